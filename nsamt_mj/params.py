@@ -1,0 +1,442 @@
+"""All parameters of the NSAMT simulation: frozen, validated dataclasses with SI units in every name.
+
+Defaults: the shift actuator is the paper's Table 1 verbatim. Everything the paper does not give is chosen here and
+each choice carries its source or reason beside the field (see also the README, "Parameters").
+
+A configuration is a (partial) TOML file whose tables are the groups below::
+
+    [teeth]
+    tooth_count = 18
+
+Unknown keys, wrong types and out-of-range values raise :class:`~nsamt_mj.errors.ParameterError` naming the key, the
+value and the valid range.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import tomli_w
+
+from nsamt_mj.errors import ParameterError
+
+_INF = math.inf
+
+
+def _p(default: Any, doc: str, lo: float = -_INF, hi: float = _INF, *, lo_open: bool = False,
+       hi_open: bool = False, choices: tuple[str, ...] | None = None) -> Any:
+    """A dataclass field with a documented valid range ``lo .. hi`` (open or closed ends) or a set of choices."""
+    return field(default=default, metadata={"doc": doc, "lo": lo, "hi": hi, "lo_open": lo_open,
+                                            "hi_open": hi_open, "choices": choices})
+
+
+def _positive(default: float, doc: str) -> Any:
+    return _p(default, doc, 0.0, _INF, lo_open=True)
+
+
+def _nonneg(default: float, doc: str) -> Any:
+    return _p(default, doc, 0.0, _INF)
+
+
+def _range_text(md: dict) -> str:
+    if md.get("choices"):
+        return "one of " + ", ".join(repr(c) for c in md["choices"])
+    lo, hi = md["lo"], md["hi"]
+    left = "(" if md["lo_open"] or lo == -_INF else "["
+    right = ")" if md["hi_open"] or hi == _INF else "]"
+    return f"{left}{lo:g}, {hi:g}{right}"
+
+
+def _check_value(key: str, value: Any, md: dict) -> None:
+    if md.get("choices"):
+        if value not in md["choices"]:
+            raise ParameterError(f"{key} = {value!r} is invalid; valid: {_range_text(md)}")
+        return
+    values = value if isinstance(value, tuple) else (value,)
+    for v in values:
+        if not math.isfinite(v):
+            raise ParameterError(f"{key} = {value!r} is not finite; valid range {_range_text(md)}")
+        lo, hi = md["lo"], md["hi"]
+        bad_lo = v <= lo if md["lo_open"] else v < lo
+        bad_hi = v >= hi if md["hi_open"] else v > hi
+        if bad_lo or bad_hi:
+            raise ParameterError(f"{key} = {value!r} is out of range; valid range {_range_text(md)}")
+
+
+class _Group:
+    """Mixin: type and range validation of every field on construction."""
+
+    _group_name: typing.ClassVar[str] = ""
+
+    def __post_init__(self) -> None:
+        hints = typing.get_type_hints(type(self))
+        for f in dataclasses.fields(self):  # type: ignore[arg-type]
+            key = f"{self._group_name}.{f.name}"
+            value = getattr(self, f.name)
+            value = _coerce(key, value, hints[f.name])
+            object.__setattr__(self, f.name, value)
+            _check_value(key, value, f.metadata)
+        self._check()
+
+    def _check(self) -> None:
+        """Cross-field checks of one group; overridden where needed."""
+
+
+def _coerce(key: str, value: Any, hint: Any) -> Any:
+    """Accept ints for floats and lists for tuples (TOML has no tuples); reject everything else that mismatches."""
+    origin = typing.get_origin(hint)
+    if hint is bool:
+        if not isinstance(value, bool):
+            raise ParameterError(f"{key} = {value!r} has type {type(value).__name__}; expected bool")
+        return value
+    if hint is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ParameterError(f"{key} = {value!r} has type {type(value).__name__}; expected int")
+        return value
+    if hint is float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ParameterError(f"{key} = {value!r} has type {type(value).__name__}; expected float")
+        return float(value)
+    if hint is str:
+        if not isinstance(value, str):
+            raise ParameterError(f"{key} = {value!r} has type {type(value).__name__}; expected str")
+        return value
+    if origin is tuple:
+        args = typing.get_args(hint)
+        if not isinstance(value, list | tuple) or len(value) != len(args):
+            raise ParameterError(f"{key} = {value!r}; expected a list of {len(args)} numbers")
+        return tuple(_coerce(key, v, a) for v, a in zip(value, args, strict=True))
+    if origin is types.UnionType:
+        raise ParameterError(f"{key}: union types are not supported")
+    return value
+
+
+@dataclass(frozen=True)
+class ShiftActuatorParams(_Group):
+    """DC-motor shift actuator, the paper's Table 1 (Eq. 3-4)."""
+
+    _group_name: typing.ClassVar[str] = "shift_actuator"
+
+    supply_voltage_v: float = _positive(12.0, "V_bat, also the voltage bound of every controller [V] (Table 1)")
+    torque_constant_n_m_per_a: float = _positive(0.02, "K_T [N·m/A] (Table 1)")
+    back_emf_constant_v_s_per_rad: float = _positive(
+        0.12, "K_e [V·s/rad] (Table 1; differs from K_T, see README: MuJoCo uses K = sqrt(K_T·K_e) for both)")
+    resistance_ohm: float = _positive(0.47, "R_a armature resistance [Ω] (Table 1)")
+    inductance_h: float = _positive(0.0216, "L_a armature inductance [H] (Table 1)")
+    rotor_inertia_kg_m2: float = _positive(0.0008, "J_m [kg·m²] (Table 1 prints kg/m², a typo)")
+    reduction_ratio: float = _positive(20.0, "i_s, two-stage reduction motor → shift shaft [-] (Table 1)")
+    finger_length_m: float = _positive(0.02, "L, shift finger length: x_slv = L·θ_s [m] (Table 1)")
+    damping_n_m_s_per_rad: float = _nonneg(0.005, "b_m motor viscous damping [N·m·s/rad] (Table 1 prints N·m/rad)")
+
+    @property
+    def motor_constant(self) -> float:
+        """K = sqrt(K_T·K_e) [N·m/A = V·s/rad]: the single constant MuJoCo's dcmotor uses for torque and back-EMF."""
+        return math.sqrt(self.torque_constant_n_m_per_a * self.back_emf_constant_v_s_per_rad)
+
+
+@dataclass(frozen=True)
+class SleeveParams(_Group):
+    """Engaging sleeve and shift fork."""
+
+    _group_name: typing.ClassVar[str] = "sleeve"
+
+    mass_kg: float = _positive(
+        0.5, "m_slv; not in the paper. A steel sleeve of ~100 mm outer diameter and ~20 mm width weighs 0.4-0.6 kg")
+    hub_friction_n: float = _nonneg(
+        5.0, "f_s, Coulomb sliding friction of the sleeve on the hub splines (Eq. 1); oiled splines, a few N")
+    fork_stiffness_n_per_m: float = _positive(
+        5.0e5, "k_fork, shift fork + finger compliance; cast/steel forks measure 1e5-1e6 N/m at the pads")
+    fork_damping_ratio: float = _nonneg(0.05, "structural damping ratio of the fork mode (sleeve on fork spring)")
+    fork_rigid: bool = _p(False, "True: sleeve and shift shaft are tied by an equality (rigid fork limit case)")
+
+    @property
+    def fork_damping_n_s_per_m(self) -> float:
+        """Viscous damping of the fork spring from its damping ratio [N·s/m]."""
+        return 2.0 * self.fork_damping_ratio * math.sqrt(self.fork_stiffness_n_per_m * self.mass_kg)
+
+
+@dataclass(frozen=True)
+class TeethParams(_Group):
+    """Dog teeth of the sleeve and of both gear rings (identical rings for gear 1 and gear 2).
+
+    Teeth are straight-sided prisms (constant tangential width, like straight dog teeth), radial extent
+    ``inner_radius_m .. outer_radius_m``, with a roof chamfer at the tip of angle β_dog measured from the shaft axis
+    (Eq. 23) and an optional flat tip land.
+    """
+
+    _group_name: typing.ClassVar[str] = "teeth"
+
+    tooth_count: int = _p(24, "N teeth on the sleeve and on each ring; DESIGN's 2x24-tooth reference model", 2, 200)
+    inner_radius_m: float = _positive(0.040, "inner (root-side) radius of the tooth band [m]")
+    outer_radius_m: float = _positive(0.044, "outer radius of the tooth band [m]")
+    sleeve_tooth_width_m: float = _positive(0.004, "W of a sleeve tooth, tangential [m]")
+    ring_tooth_width_m: float = _positive(0.004, "W_dog of a ring tooth, tangential [m] (Eq. 23)")
+    chamfer_angle_rad: float = _p(
+        math.radians(60.0),
+        "β_dog, chamfer face angle from the shaft axis (Eq. 23); 60° gives F_circ/F_axial = cot β = 0.577",
+        0.0, math.pi / 2, lo_open=True, hi_open=True)
+    tip_land_width_m: float = _nonneg(0.0006, "flat land left at the tooth tip, tangential [m]; 0 = pointed roof")
+    axial_clearance_m: float = _positive(
+        0.0015, "h_ca, axial tip-to-tip gap between sleeve teeth and each ring's teeth in neutral [m] (Eq. 23)")
+    engagement_overlap_m: float = _positive(
+        0.003, "full-width flank overlap at full engagement [m]; the sleeve's full stroke follows from it")
+    sleeve_tooth_length_m: float = _positive(0.012, "axial length of a (double-ended) sleeve tooth, tip to tip [m]")
+    ring_tooth_length_m: float = _positive(0.008, "axial length of a ring tooth, tip to root [m]")
+
+    def _check(self) -> None:
+        if self.outer_radius_m <= self.inner_radius_m:
+            raise ParameterError(
+                f"teeth.outer_radius_m = {self.outer_radius_m!r} must exceed teeth.inner_radius_m = "
+                f"{self.inner_radius_m!r}")
+        for name in ("sleeve_tooth_width_m", "ring_tooth_width_m"):
+            w = getattr(self, name)
+            if self.tip_land_width_m >= w:
+                raise ParameterError(
+                    f"teeth.tip_land_width_m = {self.tip_land_width_m!r} must be smaller than teeth.{name} = {w!r}")
+            if w >= self.inner_radius_m:
+                raise ParameterError(f"teeth.{name} = {w!r} must be smaller than teeth.inner_radius_m")
+        pitch = 2 * math.pi / self.tooth_count
+        occupied = (2 * math.atan(self.sleeve_tooth_width_m / (2 * self.inner_radius_m))
+                    + 2 * math.atan(self.ring_tooth_width_m / (2 * self.inner_radius_m)))
+        if occupied >= pitch:
+            raise ParameterError(
+                f"teeth do not fit the pitch: teeth.tooth_count = {self.tooth_count} gives a pitch of "
+                f"{math.degrees(pitch):.3f}° but a sleeve and a ring tooth occupy {math.degrees(occupied):.3f}° at "
+                f"teeth.inner_radius_m = {self.inner_radius_m}; use fewer or narrower teeth (valid: occupied < pitch)")
+        h_fd = (max(self.sleeve_tooth_width_m, self.ring_tooth_width_m) - self.tip_land_width_m) / (
+            2 * math.tan(self.chamfer_angle_rad))
+        if self.ring_tooth_length_m <= h_fd + self.engagement_overlap_m:
+            raise ParameterError(
+                f"teeth.ring_tooth_length_m = {self.ring_tooth_length_m!r} must exceed chamfer height + "
+                f"engagement overlap = {h_fd + self.engagement_overlap_m:.6g} m")
+        if self.sleeve_tooth_length_m / 2 <= h_fd + self.engagement_overlap_m:
+            raise ParameterError(
+                f"teeth.sleeve_tooth_length_m = {self.sleeve_tooth_length_m!r} must exceed 2·(chamfer height + "
+                f"engagement overlap) = {2 * (h_fd + self.engagement_overlap_m):.6g} m")
+
+
+@dataclass(frozen=True)
+class DrivelineParams(_Group):
+    """Gear rings, drive-motor shaft coupling and the vehicle seen at the output shaft."""
+
+    _group_name: typing.ClassVar[str] = "driveline"
+
+    gear1_ratio: float = _positive(2.5, "i_1 = ω_m/ω_gr1; a 2-speed EV gearbox step of 1.67 (before the final drive)")
+    gear2_ratio: float = _positive(1.5, "i_2 = ω_m/ω_gr2")
+    ring_inertia_kg_m2: float = _positive(0.004, "inertia of each idler gear with its dog ring [kg·m²]")
+    output_inertia_kg_m2: float = _positive(
+        8.4, "J_out, vehicle at the output shaft: 1500 kg, 0.30 m wheels, final drive 4: 1500·0.3²/4² [kg·m²]")
+    road_load_n_m: float = _nonneg(
+        20.0, "T_load at the output shaft: ~270 N rolling + aero at 40 km/h · 0.30 m / 4 [N·m]")
+    output_speed_rad_per_s: float = _positive(
+        150.0, "output shaft speed when the shift starts: 43 km/h with the wheels and final drive above [rad/s]")
+
+
+@dataclass(frozen=True)
+class DriveMotorParams(_Group):
+    """Traction motor that synchronises the target gear (torque-controlled)."""
+
+    _group_name: typing.ClassVar[str] = "drive_motor"
+
+    rotor_inertia_kg_m2: float = _positive(0.045, "J of a ~80 kW PMSM rotor with its input shaft [kg·m²]")
+    torque_limit_n_m: float = _positive(200.0, "T_max, peak torque of the same class of motor [N·m] (Eq. 22)")
+    torque_time_constant_s: float = _positive(
+        0.002, "first-order lag of delivered vs demanded torque: current loop + inverter, 1-3 ms [s]")
+    drive_torque_n_m: float = _nonneg(
+        40.0, "motor torque in gear 1 before the shift; reduced to zero in the torque-reduction phase [N·m]")
+
+
+@dataclass(frozen=True)
+class ContactParams(_Group):
+    """Tooth contact. MuJoCo's direct solref stiffness is per unit effective mass (DESIGN.md §3)."""
+
+    _group_name: typing.ClassVar[str] = "contact"
+
+    tooth_stiffness_n_per_m: float = _positive(
+        5.0e7, "K, physical contact stiffness of one tooth contact, calibrated on the sleeve's axial impact "
+               "(tooth bending + contact + sleeve compliance of small dog teeth: 1e7-1e8 N/m)")
+    damping_ratio: float = _p(0.1, "ζ of the calibrated axial impact contact; restitution exp(-πζ/sqrt(1-ζ²))",
+                              0.0, 2.0)
+    friction_coefficient: float = _nonneg(0.1, "μ, lubricated hardened steel on steel")
+    impedance: float = _p(0.99, "solimp d0 = dwidth: near 1 so the contact count does not change the force",
+                          0.0, 1.0, lo_open=True, hi_open=True)
+    margin_m: float = _nonneg(0.0, "collision margin [m]; 0 so contact starts at geometric touch")
+
+    def solref(self, effective_mass_kg: float) -> tuple[float, float]:
+        """(-k, -b) per unit mass so that a contact on ``effective_mass_kg`` has stiffness K and damping ratio ζ."""
+        k = self.tooth_stiffness_n_per_m / effective_mass_kg
+        return (-k, -2.0 * self.damping_ratio * math.sqrt(k))
+
+
+@dataclass(frozen=True)
+class SimulationParams(_Group):
+    """Time stepping."""
+
+    _group_name: typing.ClassVar[str] = "simulation"
+
+    timestep_s: float = _p(2.0e-5, "physics step [s]; must resolve the contact period (≥ 20 steps per period)",
+                           1e-7, 1e-3)
+    control_period_s: float = _p(1.0e-3, "controller tick [s]: the paper's 1 kHz HIL rate", 1e-5, 0.1)
+    integrator: str = _p("implicitfast", "MuJoCo integrator", choices=("implicitfast", "Euler", "RK4", "implicit"))
+
+    @property
+    def substeps(self) -> int:
+        """Physics steps per control tick."""
+        return round(self.control_period_s / self.timestep_s)
+
+    def _check(self) -> None:
+        n = self.control_period_s / self.timestep_s
+        if abs(n - round(n)) > 1e-6 * n or round(n) < 1:
+            raise ParameterError(
+                f"simulation.control_period_s = {self.control_period_s!r} must be a whole multiple of "
+                f"simulation.timestep_s = {self.timestep_s!r}")
+
+
+@dataclass(frozen=True)
+class ControlParams(_Group):
+    """Shift-actuator tracking control: ESO + backstepping (Sec. 3.2-3.3) and the PID baseline."""
+
+    _group_name: typing.ClassVar[str] = "control"
+
+    backstepping_lambda: tuple[float, float, float] = _p(
+        (80.0, 90.0, 12.0), "λ1, λ2, λ3 of the backstepping law (the paper's Sec. 4 values)", 0.0, _INF, lo_open=True)
+    eso_bandwidth_rad_per_s: float = _positive(
+        300.0, "ω_o: all four ESO poles at -ω_o (bandwidth parametrisation)")
+    pid_kp_v_per_rad: float = _nonneg(400.0, "PID proportional gain on the shift-shaft angle [V/rad]")
+    pid_ki_v_per_rad_s: float = _nonneg(2000.0, "PID integral gain [V/(rad·s)]")
+    pid_kd_v_s_per_rad: float = _nonneg(10.0, "PID derivative gain [V·s/rad]")
+    pid_derivative_filter_s: float = _positive(0.002, "time constant of the PID's derivative filter [s]")
+    nominal_inertia_scale: float = _positive(
+        1.0, "controller's nominal J_m / plant's J_m: parameter uncertainty of the nominal model (Sec. 3.3)")
+    nominal_resistance_scale: float = _positive(1.0, "controller's nominal R_a / plant's R_a")
+
+
+@dataclass(frozen=True)
+class DisturbanceParams(_Group):
+    """Time-varying interference force on the sleeve (Sec. 4): F_d(t) = F_0 + A·sin(2π f t) from onset on."""
+
+    _group_name: typing.ClassVar[str] = "disturbance"
+
+    constant_force_n: float = _p(10.0, "F_0, e.g. drag of the oil and detent spring [N]")
+    amplitude_n: float = _nonneg(30.0, "A, amplitude of the oscillating part, e.g. driveline vibration [N]")
+    frequency_hz: float = _nonneg(8.0, "f of the oscillating part [Hz]")
+    onset_s: float = _nonneg(0.0, "time the disturbance starts [s]")
+
+
+@dataclass(frozen=True)
+class Params:
+    """The complete parameter set; ``Params()`` is the documented default configuration."""
+
+    shift_actuator: ShiftActuatorParams = field(default_factory=ShiftActuatorParams)
+    sleeve: SleeveParams = field(default_factory=SleeveParams)
+    teeth: TeethParams = field(default_factory=TeethParams)
+    driveline: DrivelineParams = field(default_factory=DrivelineParams)
+    drive_motor: DriveMotorParams = field(default_factory=DriveMotorParams)
+    contact: ContactParams = field(default_factory=ContactParams)
+    simulation: SimulationParams = field(default_factory=SimulationParams)
+    control: ControlParams = field(default_factory=ControlParams)
+    disturbance: DisturbanceParams = field(default_factory=DisturbanceParams)
+
+    def __post_init__(self) -> None:
+        # The contact must be resolved in time: at least 20 steps per period of the calibrated impact.
+        omega = math.sqrt(self.contact.tooth_stiffness_n_per_m / self.sleeve.mass_kg)
+        dt_max = 2 * math.pi / omega / 20
+        if self.simulation.timestep_s > dt_max:
+            raise ParameterError(
+                f"simulation.timestep_s = {self.simulation.timestep_s!r} is too large for "
+                f"contact.tooth_stiffness_n_per_m = {self.contact.tooth_stiffness_n_per_m!r} on "
+                f"sleeve.mass_kg = {self.sleeve.mass_kg!r}: valid range (0, {dt_max:.3g}] s "
+                f"(20 steps per contact period)")
+        if self.driveline.gear2_ratio >= self.driveline.gear1_ratio:
+            raise ParameterError(
+                f"driveline.gear2_ratio = {self.driveline.gear2_ratio!r} must be smaller than "
+                f"driveline.gear1_ratio = {self.driveline.gear1_ratio!r} (gear 2 is the higher gear)")
+
+    def replace(self, **groups: dict[str, Any]) -> Params:
+        """A copy with some fields of some groups replaced: ``p.replace(teeth={"tooth_count": 18})``."""
+        return from_dict(_merge(to_dict(self), groups))
+
+
+GROUPS: dict[str, type] = {f.name: f.type for f in dataclasses.fields(Params)}  # type: ignore[misc]
+_GROUP_TYPES = {
+    "shift_actuator": ShiftActuatorParams, "sleeve": SleeveParams, "teeth": TeethParams,
+    "driveline": DrivelineParams, "drive_motor": DriveMotorParams, "contact": ContactParams,
+    "simulation": SimulationParams, "control": ControlParams, "disturbance": DisturbanceParams,
+}
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = {k: dict(v) for k, v in base.items()}
+    for group, values in over.items():
+        if group not in out:
+            raise ParameterError(f"unknown parameter group {group!r}; groups are: {', '.join(out)}")
+        if not isinstance(values, dict):
+            raise ParameterError(f"{group} must be a table of parameters, got {values!r}")
+        for k, v in values.items():
+            if k not in out[group]:
+                raise ParameterError(
+                    f"unknown parameter {group}.{k}; parameters of {group} are: {', '.join(out[group])}")
+            out[group][k] = v
+    return out
+
+
+def to_dict(params: Params) -> dict[str, dict[str, Any]]:
+    """Nested plain dict, TOML-ready (tuples as lists)."""
+    out: dict[str, dict[str, Any]] = {}
+    for g in dataclasses.fields(params):
+        grp = getattr(params, g.name)
+        out[g.name] = {f.name: (list(v) if isinstance(v := getattr(grp, f.name), tuple) else v)
+                       for f in dataclasses.fields(grp)}
+    return out
+
+
+def from_dict(data: dict[str, Any]) -> Params:
+    """Params from a (partial) nested dict; missing keys keep their defaults."""
+    merged = _merge(to_dict(Params()), data)
+    return Params(**{name: _GROUP_TYPES[name](**values) for name, values in merged.items()})
+
+
+def load(path: str | Path | None) -> Params:
+    """Defaults overridden by a partial TOML file (``None``: the defaults)."""
+    if path is None:
+        return Params()
+    p = Path(path)
+    try:
+        data = tomllib.loads(p.read_text())
+    except FileNotFoundError:
+        raise ParameterError(f"config file {str(p)!r} does not exist") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ParameterError(f"config file {str(p)!r} is not valid TOML: {exc}") from None
+    return from_dict(data)
+
+
+def dumps(params: Params) -> str:
+    """The complete parameter set as TOML, each field preceded by its documentation and valid range."""
+    lines = ["# nsamt_mj parameters (SI units; the field name carries the unit)"]
+    for g in dataclasses.fields(params):
+        grp = getattr(params, g.name)
+        lines.append("")
+        lines.append(f"[{g.name}]")
+        for f in dataclasses.fields(grp):
+            lines.append(f"# {f.metadata['doc']}; valid: {_range_text(f.metadata)}")
+            value = getattr(grp, f.name)
+            lines.append(tomli_w.dumps({f.name: list(value) if isinstance(value, tuple) else value}).strip())
+    return "\n".join(lines) + "\n"
+
+
+def documentation() -> list[tuple[str, Any, str, str]]:
+    """(key, default, valid range, doc) of every parameter, for the README and ``config dump``."""
+    rows = []
+    defaults = Params()
+    for g in dataclasses.fields(defaults):
+        grp = getattr(defaults, g.name)
+        for f in dataclasses.fields(grp):
+            rows.append((f"{g.name}.{f.name}", getattr(grp, f.name), _range_text(f.metadata), f.metadata["doc"]))
+    return rows
