@@ -1,0 +1,100 @@
+"""Command line: ``nsamt-mj {config,model,validate,track,shift,study}``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from nsamt_mj import params as params_mod
+from nsamt_mj.errors import NsamtError
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+DEFAULT_ASSETS = REPO_ROOT / "assets"
+DEFAULT_OUT = REPO_ROOT / "out"
+
+
+def _add_config(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--config", type=Path, default=None,
+                   help="partial TOML file overriding the defaults (see `nsamt-mj config dump`)")
+
+
+def _table(rows: list[list[str]], header: list[str]) -> str:
+    widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
+    line = "  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True))
+    out = [line, "  ".join("-" * w for w in widths)]
+    out += ["  ".join(str(c).ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
+    return "\n".join(out)
+
+
+def cmd_config(args: argparse.Namespace) -> int:
+    p = params_mod.load(args.config)
+    sys.stdout.write(params_mod.dumps(p))
+    return 0
+
+
+def cmd_model(args: argparse.Namespace) -> int:
+    from nsamt_mj.model import write_assets
+
+    p = params_mod.load(args.config)
+    path = write_assets(args.out, p)
+    print(f"wrote {path} and its meshes; view it with: python -m mujoco.viewer --mjcf={path}")
+    return 0
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    from nsamt_mj.validation import run_all
+
+    p = params_mod.load(args.config)
+    checks = run_all(p, args.only)
+    if args.json:
+        print(json.dumps([{k: c.as_dict()[k] for k in ("name", "reference", "simulated", "tolerance", "passed")}
+                          | {"detail": c.detail} for c in checks], indent=2))
+    else:
+        rows = [[c.name, f"{c.reference:.6g}", f"{c.simulated:.6g}", f"{c.tolerance:g}",
+                 "PASS" if c.passed else "FAIL"] for c in checks]
+        print(_table(rows, ["check", "reference", "simulated", "tolerance", "pass"]))
+        for c in checks:
+            if c.detail:
+                print(f"  {c.name}: {c.detail}")
+    return 0 if all(c.passed for c in checks) else 1
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="nsamt-mj", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("config", help="parameters")
+    csub = p.add_subparsers(dest="action", required=True)
+    dump = csub.add_parser("dump", help="print the complete parameter set as TOML (defaults + --config)")
+    _add_config(dump)
+    dump.set_defaults(func=cmd_config)
+
+    p = sub.add_parser("model", help="write the MJCF model and tooth meshes")
+    _add_config(p)
+    p.add_argument("--out", type=Path, default=DEFAULT_ASSETS, help=f"output folder (default {DEFAULT_ASSETS})")
+    p.set_defaults(func=cmd_model)
+
+    p = sub.add_parser("validate", help="check the model against analytic references")
+    _add_config(p)
+    p.add_argument("--json", action="store_true", help="print the checks as JSON")
+    p.add_argument("--only", nargs="*", default=None, help="run only these checks")
+    p.set_defaults(func=cmd_validate)
+
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except NsamtError as exc:
+        print(f"nsamt-mj: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,300 @@
+"""The NSAMT as a MuJoCo model, built procedurally with MjSpec from :class:`~nsamt_mj.params.Params`.
+
+Bodies and joints (DESIGN.md §3), shaft axis = world z:
+
+- ``output_shaft`` (hinge, vehicle inertia J_out) → ``sleeve`` (slide on the hub splines, Coulomb friction f_s);
+- ``ring1``, ``ring2`` (hinges): idler gears with their dog rings, each tied to the ``drive_motor`` rotor hinge by a
+  joint equality θ_gr,k = θ_m / i_k (the permanently meshed gear pair, rigid);
+- ``shift_shaft`` (hinge) driven by MuJoCo's ``dcmotor`` actuator with Table 1 (R_a, (K_T, K_e), L_a, gear i_s,
+  armature J_m, damping b_m, ±V_bat); the fork is a fixed tendon of length x_slv − L·θ_s with stiffness k_fork and
+  damping, or (rigid fork) a joint equality x_slv = L·θ_s;
+- every tooth is its own convex mesh geom; sleeve teeth collide only with ring teeth.
+
+Actuators: ``shift_motor`` (dcmotor, ctrl = terminal voltage [V]), ``drive_motor`` (torque demand [N·m] through a
+first-order lag, the delivered torque is the activation), ``road_load`` (torque on the output shaft [N·m]) and
+``sleeve_disturbance`` (axial force on the sleeve [N], the interference of Sec. 4).
+
+Contact stiffness: MuJoCo's direct solref ``(−k, −b)`` is per unit effective mass, so the physical tooth stiffness K
+[N/m] is calibrated on the sleeve's axial tip impact, k = K/m_slv and b = 2ζ√k. A contact whose effective mass is
+m' (a flank contact between the rotating parts, for instance) then has stiffness K·m'/m_slv and the same natural
+frequency √k and damping ratio ζ: stiffer, but resolved by the same timestep.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import trimesh
+
+from nsamt_mj import geometry
+from nsamt_mj.params import Params
+
+SLEEVE_TOOTH_MESH = "sleeve_tooth.stl"
+RING_TOOTH_MESH = "ring_tooth.stl"
+MODEL_XML = "nsamt.xml"
+
+# Collision bits: sleeve teeth have contype 1, ring teeth conaffinity 1, nothing else collides.
+_SLEEVE_CONTYPE, _SLEEVE_CONAFF = 1, 0
+_RING_CONTYPE, _RING_CONAFF = 0, 1
+
+# The gear pair and the rigid fork are stiff joint equalities; their time constant only has to be well above 2·dt.
+_EQUALITY_TIMECONST_FACTOR = 10.0
+
+JOINTS = ("output_shaft", "sleeve", "ring1", "ring2", "drive_motor", "shift_shaft")
+ACTUATORS = ("shift_motor", "drive_motor", "road_load", "sleeve_disturbance")
+CONTACT_SLOTS = 8
+"""Contacts reported per ring (largest force first) for display."""
+
+
+def _stl_bytes(mesh: trimesh.Trimesh) -> bytes:
+    return trimesh.exchange.stl.export_stl(mesh)
+
+
+def mesh_assets(params: Params) -> dict[str, bytes]:
+    """The tooth meshes as binary STL files, by file name."""
+    return {SLEEVE_TOOTH_MESH: _stl_bytes(geometry.sleeve_tooth_mesh(params.teeth)),
+            RING_TOOTH_MESH: _stl_bytes(geometry.ring_tooth_mesh(params.teeth))}
+
+
+def _quat_z(angle: float) -> list[float]:
+    return [math.cos(angle / 2), 0.0, 0.0, math.sin(angle / 2)]
+
+
+def _quat_mul(a: list[float], b: list[float]) -> list[float]:
+    out = np.zeros(4)
+    mujoco.mju_mulQuat(out, np.asarray(a, float), np.asarray(b, float))
+    return out.tolist()
+
+
+def _joint_coupling(ratio: float) -> list[float]:
+    """eq_data of a joint equality q1 = ratio·q2; index 10 is 1 as the XML parser writes it (round trip)."""
+    data = [0.0] * 12
+    data[1] = ratio
+    data[10] = 1.0
+    return data
+
+
+def _ring_inertia(mass: float, r_in: float, r_out: float) -> list[float]:
+    izz = 0.5 * mass * (r_in**2 + r_out**2)
+    return [izz / 2, izz / 2, izz]
+
+
+def build_spec(params: Params | None = None) -> mujoco.MjSpec:
+    """The complete NSAMT model as an MjSpec; :func:`compile_model` compiles it."""
+    p = params or Params()
+    t, sa, sl, dl, dm, ct, sim = (p.teeth, p.shift_actuator, p.sleeve, p.driveline, p.drive_motor, p.contact,
+                                  p.simulation)
+    layout = geometry.axial_layout(t)
+    spec = mujoco.MjSpec()
+    spec.modelname = "nsamt"
+    spec.compiler.degree = False
+    spec.compiler.autolimits = True
+    # Numbers written to the XML must be exactly the compiled ones (round trip), not rounded.
+    spec.compiler.savecompiled = False
+    spec.option.timestep = sim.timestep_s
+    spec.option.integrator = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+                              "Euler": mujoco.mjtIntegrator.mjINT_EULER, "RK4": mujoco.mjtIntegrator.mjINT_RK4,
+                              "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT}[sim.integrator]
+    spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    spec.option.gravity = [0.0, 0.0, 0.0]  # the shaft axis is horizontal in a car; gravity acts on no DOF
+    spec.option.o_margin = ct.margin_m
+    spec.visual.global_.offwidth = 1280
+    spec.visual.global_.offheight = 960
+    spec.stat.center = [0.0, 0.0, 0.0]
+    spec.stat.extent = 0.25
+
+    assets = mesh_assets(p)
+    for name in assets:
+        spec.add_mesh(name=name.removesuffix(".stl"), file=name)
+    spec.assets = assets
+
+    solref = ct.solref(sl.mass_kg)
+    solimp = [ct.impedance, ct.impedance, 0.001, 0.5, 2.0]
+    eq_solref = [_EQUALITY_TIMECONST_FACTOR * 2 * sim.timestep_s, 1.0]
+
+    spec.add_material(name="steel", rgba=[0.62, 0.64, 0.68, 1.0])
+    spec.add_material(name="sleeve", rgba=[0.85, 0.55, 0.15, 1.0])
+    spec.add_material(name="ring1", rgba=[0.25, 0.45, 0.85, 1.0])
+    spec.add_material(name="ring2", rgba=[0.20, 0.70, 0.35, 1.0])
+    spec.add_material(name="motor", rgba=[0.35, 0.35, 0.40, 1.0])
+
+    def visual(body: mujoco.MjsBody, **kw) -> None:
+        body.add_geom(contype=0, conaffinity=0, group=1, density=0.0, **kw)
+
+    def tooth(body: mujoco.MjsBody, mesh: str, angle: float, flip: bool, z: float, material: str,
+              contype: int, conaffinity: int, index: int) -> None:
+        quat = _quat_z(angle)
+        if flip:  # ring 2's teeth point towards -z: the ring tooth turned about its radial axis
+            quat = _quat_mul(quat, [0.0, 1.0, 0.0, 0.0])
+        body.add_geom(name=f"{body.name}_tooth{index:02d}", type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh,
+                      pos=[0.0, 0.0, z], quat=quat, material=material, contype=contype, conaffinity=conaffinity,
+                      condim=3, friction=[ct.friction_coefficient, 0.0, 0.0], solref=list(solref),
+                      solimp=solimp, margin=ct.margin_m, density=0.0, group=0)
+
+    r_i, r_o = t.inner_radius_m, t.outer_radius_m
+    # Output shaft with the vehicle inertia, and the sleeve sliding on it.
+    shaft = spec.worldbody.add_body(name="output_shaft")
+    shaft.mass = 5.0
+    shaft.ipos = [0.0, 0.0, 0.0]
+    shaft.inertia = [dl.output_inertia_kg_m2 / 2, dl.output_inertia_kg_m2 / 2, dl.output_inertia_kg_m2]
+    shaft.explicitinertial = True
+    shaft.add_joint(name="output_shaft", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+    visual(shaft, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.25 * r_i, 0.09], material="steel")
+    visual(shaft, type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.26 * r_i, 0.004, 0.0895], material="steel")
+
+    sleeve = shaft.add_body(name="sleeve")
+    sleeve.mass = sl.mass_kg
+    sleeve.ipos = [0.0, 0.0, 0.0]
+    sleeve.inertia = _ring_inertia(sl.mass_kg, r_i, r_o + 0.012)
+    sleeve.explicitinertial = True
+    sleeve.add_joint(name="sleeve", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
+                     range=[-layout.stop_m, layout.stop_m], frictionloss=sl.hub_friction_n)
+    visual(sleeve, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[r_o + 0.010, t.sleeve_tooth_length_m / 2 * 0.8],
+           material="sleeve", rgba=[0.85, 0.55, 0.15, 0.25])
+    for k, ang in enumerate(geometry.sleeve_tooth_angles_rad(t)):
+        tooth(sleeve, "sleeve_tooth", float(ang), False, 0.0, "sleeve", _SLEEVE_CONTYPE, _SLEEVE_CONAFF, k)
+    sleeve.add_site(name="sleeve_fork", pos=[0.0, r_o + 0.010, 0.0], size=[0.003, 0, 0])
+
+    # Gear rings: ring 1 on the -z side with teeth pointing +z, ring 2 mirrored.
+    for k_ring, sign in ((1, -1.0), (2, 1.0)):
+        ring = spec.worldbody.add_body(name=f"ring{k_ring}")
+        ring.mass = 2.0
+        ring.ipos = [0.0, 0.0, sign * (layout.ring_tip_z_m + t.ring_tooth_length_m + 0.006)]
+        ring.inertia = [dl.ring_inertia_kg_m2 / 2, dl.ring_inertia_kg_m2 / 2, dl.ring_inertia_kg_m2]
+        ring.explicitinertial = True
+        ring.add_joint(name=f"ring{k_ring}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+        root_z = sign * (layout.ring_tip_z_m + t.ring_tooth_length_m)
+        for k, ang in enumerate(geometry.ring_tooth_angles_rad(t)):
+            tooth(ring, "ring_tooth", float(ang), sign > 0, root_z, f"ring{k_ring}", _RING_CONTYPE,
+                  _RING_CONAFF, k)
+        visual(ring, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[r_o + 0.020, 0.006],
+               pos=[0, 0, root_z + sign * 0.006], material=f"ring{k_ring}")
+
+    # Drive motor rotor: gears it to both rings (the idler gears are always in mesh).
+    rotor = spec.worldbody.add_body(name="drive_motor", pos=[0.16, 0.0, 0.0])
+    rotor.mass = 10.0
+    rotor.ipos = [0.0, 0.0, 0.0]
+    rotor.inertia = [dm.rotor_inertia_kg_m2 / 2, dm.rotor_inertia_kg_m2 / 2, dm.rotor_inertia_kg_m2]
+    rotor.explicitinertial = True
+    rotor.add_joint(name="drive_motor", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+    visual(rotor, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.06, 0.05], material="motor")
+    visual(rotor, type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.058, 0.006, 0.0505], material="steel")
+    for k_ring, ratio in ((1, dl.gear1_ratio), (2, dl.gear2_ratio)):
+        spec.add_equality(name=f"gear{k_ring}_mesh", type=mujoco.mjtEq.mjEQ_JOINT, name1=f"ring{k_ring}",
+                          name2="drive_motor", data=_joint_coupling(1.0 / ratio),
+                          solref=eq_solref)
+
+    # Shift shaft (its axis along world x), with the finger reaching down to the sleeve's fork groove.
+    shift = spec.worldbody.add_body(name="shift_shaft", pos=[0.0, r_o + 0.010 + sa.finger_length_m, 0.0])
+    shift.mass = 0.2
+    shift.ipos = [0.0, 0.0, 0.0]
+    shift.inertia = [1e-5, 1e-5, 1e-5]
+    shift.explicitinertial = True
+    # θ_s > 0 moves the finger tip, and the sleeve, towards +z.
+    shift.add_joint(name="shift_shaft", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[-1, 0, 0])
+    visual(shift, type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, 0, -sa.finger_length_m, 0],
+           size=[0.003, 0, 0], material="steel")
+    visual(shift, type=mujoco.mjtGeom.mjGEOM_CYLINDER, fromto=[-0.03, 0, 0, 0.03, 0, 0], size=[0.005, 0, 0],
+           material="steel")
+
+    if sl.fork_rigid:
+        spec.add_equality(name="fork", type=mujoco.mjtEq.mjEQ_JOINT, name1="sleeve", name2="shift_shaft",
+                          data=_joint_coupling(sa.finger_length_m), solref=eq_solref)
+    else:
+        fork = spec.add_tendon(name="fork", stiffness=sl.fork_stiffness_n_per_m,
+                               damping=sl.fork_damping_n_s_per_m, springlength=[0.0, 0.0])
+        fork.wrap_joint("sleeve", 1.0)
+        fork.wrap_joint("shift_shaft", -sa.finger_length_m)
+
+    motor = spec.add_actuator(name="shift_motor", target="shift_shaft", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    motor.set_to_dcmotor(motorconst=[sa.torque_constant_n_m_per_a, sa.back_emf_constant_v_s_per_rad],
+                         resistance=sa.resistance_ohm, inductance=[sa.inductance_h, 0.0])
+    motor.gear = [sa.reduction_ratio, 0, 0, 0, 0, 0]
+    motor.armature = sa.rotor_inertia_kg_m2
+    motor.damping = [sa.damping_n_m_s_per_rad, 0.0, 0.0]
+    motor.ctrllimited = True
+    motor.ctrlrange = [-sa.supply_voltage_v, sa.supply_voltage_v]
+
+    drive = spec.add_actuator(name="drive_motor", target="drive_motor", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    drive.dyntype = mujoco.mjtDyn.mjDYN_FILTEREXACT
+    drive.dynprm = [dm.torque_time_constant_s] + [0.0] * 9
+    drive.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+    drive.gainprm = [1.0] + [0.0] * 9
+    drive.biastype = mujoco.mjtBias.mjBIAS_NONE
+    drive.ctrllimited = True
+    drive.ctrlrange = [-dm.torque_limit_n_m, dm.torque_limit_n_m]
+
+    load = spec.add_actuator(name="road_load", target="output_shaft", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    load.set_to_motor()
+    dist = spec.add_actuator(name="sleeve_disturbance", target="sleeve", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    dist.set_to_motor()
+
+    def sensor(name: str, stype: mujoco.mjtSensor, objtype: mujoco.mjtObj, objname: str) -> None:
+        spec.add_sensor(name=name, type=stype, objtype=objtype, objname=objname)
+
+    for j in JOINTS:
+        sensor(f"{j}_pos", mujoco.mjtSensor.mjSENS_JOINTPOS, mujoco.mjtObj.mjOBJ_JOINT, j)
+        sensor(f"{j}_vel", mujoco.mjtSensor.mjSENS_JOINTVEL, mujoco.mjtObj.mjOBJ_JOINT, j)
+    sensor("shift_motor_force", mujoco.mjtSensor.mjSENS_ACTUATORFRC, mujoco.mjtObj.mjOBJ_ACTUATOR, "shift_motor")
+    sensor("drive_motor_torque", mujoco.mjtSensor.mjSENS_ACTUATORFRC, mujoco.mjtObj.mjOBJ_ACTUATOR, "drive_motor")
+    if not sl.fork_rigid:
+        sensor("fork_deflection", mujoco.mjtSensor.mjSENS_TENDONPOS, mujoco.mjtObj.mjOBJ_TENDON, "fork")
+    # Net contact wrench sleeve <- ring (world frame), and the largest individual contacts for display.
+    found, force, torque, pos, normal, tangent = 1, 2, 4, 16, 32, 64
+    for k_ring in (1, 2):
+        spec.add_sensor(name=f"contact_ring{k_ring}", type=mujoco.mjtSensor.mjSENS_CONTACT,
+                        objtype=mujoco.mjtObj.mjOBJ_BODY, objname=f"ring{k_ring}",
+                        reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
+                        intprm=[found | force | torque | pos, 3, 1])
+        spec.add_sensor(name=f"contacts_ring{k_ring}", type=mujoco.mjtSensor.mjSENS_CONTACT,
+                        objtype=mujoco.mjtObj.mjOBJ_BODY, objname=f"ring{k_ring}",
+                        reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
+                        intprm=[found | force | pos | normal | tangent, 2, CONTACT_SLOTS])
+    return spec
+
+
+def compile_model(params: Params | None = None) -> mujoco.MjModel:
+    """Compile :func:`build_spec`."""
+    return build_spec(params).compile()
+
+
+def write_assets(out_dir: str | Path, params: Params | None = None) -> Path:
+    """Write the MJCF (``nsamt.xml``) and its tooth meshes into ``out_dir``; return the XML path."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    spec = build_spec(params)
+    spec.compile()
+    xml = spec.to_xml()
+    for name, data in mesh_assets(params or Params()).items():
+        (out / name).write_bytes(data)
+    path = out / MODEL_XML
+    path.write_text(xml)
+    return path
+
+
+@dataclass(frozen=True)
+class Index:
+    """Addresses into a compiled model's qpos, qvel, ctrl, act and sensordata, by name."""
+
+    qpos: dict[str, int]
+    qvel: dict[str, int]
+    ctrl: dict[str, int]
+    act: dict[str, int]
+    sensor: dict[str, slice]
+
+    @classmethod
+    def of(cls, model: mujoco.MjModel) -> Index:
+        qpos = {j: int(model.joint(j).qposadr[0]) for j in JOINTS}
+        qvel = {j: int(model.joint(j).dofadr[0]) for j in JOINTS}
+        ctrl = {a: model.actuator(a).id for a in ACTUATORS}
+        act = {a: int(model.actuator_actadr[model.actuator(a).id]) for a in ACTUATORS
+               if model.actuator_actadr[model.actuator(a).id] >= 0}
+        sensor = {}
+        for i in range(model.nsensor):
+            adr, dim = int(model.sensor_adr[i]), int(model.sensor_dim[i])
+            sensor[model.sensor(i).name] = slice(adr, adr + dim)
+        return cls(qpos, qvel, ctrl, act, sensor)
