@@ -274,7 +274,7 @@ def actuator_step_response(params: Params, voltage_v: float = 4.0, duration_s: f
         t[i] = data.time
         w[i] = data.qvel[idx.qvel["shift_shaft"]]
     nominal = NominalModel.from_params(params.shift_actuator, params.sleeve.mass_kg)
-    return t, w, nominal_speed_step(nominal.a, nominal.b, nominal.c, voltage_v, t)
+    return t, w, nominal_speed_step(nominal.a_per_s2, nominal.b_per_s, nominal.c_rad_per_v_s3, voltage_v, t)
 
 
 def nominal_speed_step(a: float, b: float, c: float, voltage_v: float, t: np.ndarray) -> np.ndarray:

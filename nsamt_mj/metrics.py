@@ -1,0 +1,104 @@
+"""Shift quality metrics, accumulated at every physics step for all simulations of a batch (arrays (nsim,)).
+
+Definitions (the README repeats them):
+
+- peak axial contact force [N]: max over the run of the axial force of the target ring on the sleeve;
+- peak circumferential contact torque [N·m]: max |torque about the shaft axis| of the target ring on the sleeve;
+- clash event: an episode in which the target ring's axial contact force exceeds the clash threshold while the
+  full-width flanks do not yet overlap (|x_slv| < H_l on the target side); events are counted by rising edges;
+- shift actuator electrical energy [J]: ∫ V·i dt, the energy the driver supplies to the shift motor (negative
+  while the motor brakes regeneratively);
+- tracking RMS error [mm]: RMS of L·θ_s − x_ref over the steps where a sleeve trajectory is being tracked, and
+  the same with the true sleeve position (including the fork's deflection).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from nsamt_mj import geometry
+from nsamt_mj.params import Params
+from nsamt_mj.sim import ClosedLoop, TickRecord, contact_wrench
+
+
+@dataclass
+class ContactMetrics:
+    """Per-simulation contact and energy metrics, each (nsim,)."""
+
+    peak_axial_force_n: np.ndarray
+    peak_circumferential_torque_n_m: np.ndarray
+    clash_events: np.ndarray
+    first_clash_time_s: np.ndarray
+    shift_energy_j: np.ndarray
+    tracking_rms_mm: np.ndarray
+    tracking_rms_true_mm: np.ndarray
+    tracking_max_mm: np.ndarray
+
+
+class ContactMetricsRecorder:
+    """Observer accumulating :class:`ContactMetrics` of ring ``target_ring`` at every physics step.
+
+    The tracking error uses the tick signal ``sleeve_reference_m`` where the controller provides it and the
+    signal ``tracking_active`` (1 where a trajectory is tracked).
+    """
+
+    def __init__(self, loop: ClosedLoop, params: Params, target_ring: int, *, clash_threshold_n: float) -> None:
+        n = loop.nsim
+        self.loop, self.ring = loop, target_ring
+        self.sign = 1.0 if target_ring == 2 else -1.0
+        self.flanks_overlap_m = geometry.axial_layout(params.teeth).flanks_overlap_m
+        self.finger_m = params.shift_actuator.finger_length_m
+        self.threshold = clash_threshold_n
+        self.dt = loop.model.opt.timestep
+        self._peak_f = np.zeros(n)
+        self._peak_t = np.zeros(n)
+        self._events = np.zeros(n, int)
+        self._first = np.full(n, np.nan)
+        self._in_clash = np.zeros(n, bool)
+        self._energy = np.zeros(n)
+        self._sq = np.zeros(n)
+        self._sq_true = np.zeros(n)
+        self._max = np.zeros(n)
+        self._count = np.zeros(n)
+
+    def on_tick(self, record: TickRecord) -> None:
+        idx = self.loop.index
+        act = record.active
+        axial, torque = contact_wrench(record.sensordata, idx, self.ring)  # (nsim, substeps)
+        axial = np.where(act[:, None], axial, 0.0)
+        torque = np.where(act[:, None], torque, 0.0)
+        self._peak_f = np.maximum(self._peak_f, axial.max(axis=1))
+        self._peak_t = np.maximum(self._peak_t, np.abs(torque).max(axis=1))
+        x = record.qpos[:, :, idx.qpos["sleeve"]]
+        before_flanks = self.sign * x < self.flanks_overlap_m
+        clash = (axial > self.threshold) & before_flanks
+        prev = np.concatenate([self._in_clash[:, None], clash[:, :-1]], axis=1)
+        rising = clash & ~prev
+        self._events += rising.sum(axis=1)
+        first_step = np.where(rising.any(axis=1), rising.argmax(axis=1), -1)
+        new_first = (first_step >= 0) & np.isnan(self._first)
+        self._first[new_first] = record.time_s[first_step[new_first]]
+        self._in_clash = clash[:, -1]
+        volt = record.ctrl[:, :, idx.ctrl["shift_motor"]]
+        cur = record.act[:, :, idx.act["shift_motor"]]
+        self._energy += np.where(act, (volt * cur).sum(axis=1) * self.dt, 0.0)
+        sig = record.commands.signals
+        if "sleeve_reference_m" in sig:
+            tracking = np.asarray(sig.get("tracking_active", np.ones(self.loop.nsim))) > 0
+            w = (tracking & act)[:, None]
+            ref = np.asarray(sig["sleeve_reference_m"])[:, None]
+            err = self.finger_m * record.qpos[:, :, idx.qpos["shift_shaft"]] - ref
+            err_true = x - ref
+            self._sq += np.where(w, err**2, 0.0).sum(axis=1)
+            self._sq_true += np.where(w, err_true**2, 0.0).sum(axis=1)
+            self._max = np.maximum(self._max, np.where(w, np.abs(err), 0.0).max(axis=1))
+            self._count += np.where(w[:, 0], err.shape[1], 0)
+
+    def result(self) -> ContactMetrics:
+        cnt = np.maximum(self._count, 1)
+        rms = np.where(self._count > 0, np.sqrt(self._sq / cnt) * 1e3, np.nan)
+        rms_true = np.where(self._count > 0, np.sqrt(self._sq_true / cnt) * 1e3, np.nan)
+        return ContactMetrics(self._peak_f.copy(), self._peak_t.copy(), self._events.copy(), self._first.copy(),
+                              self._energy.copy(), rms, rms_true, self._max * 1e3)

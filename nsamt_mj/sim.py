@@ -1,0 +1,334 @@
+"""The one closed loop: a batch of simulations on ``mujoco.batch.Batch``, numpy control at every tick.
+
+Every simulation is a batch; a single shift is a batch of one. At each control tick (period T = substeps·dt) the
+controller reads :class:`Measurements` (nsim,) and returns :class:`Commands`; then ``Batch.rollout`` advances all
+simulations ``substeps`` physics steps in C with the controls held (zero-order hold, as a real controller's DAC),
+recording the state after every physics step. Observers (metrics, the per-step trace of one simulation, Rerun)
+receive those per-step records; nothing in the physics or control code knows about them.
+
+A simulation whose MuJoCo warning counters rise or which MuJoCo reports as failed is marked failed with the reason
+and frozen; the others run on.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import mujoco
+import numpy as np
+from mujoco import batch as mjbatch
+
+from nsamt_mj.errors import ParameterError
+from nsamt_mj.model import JOINTS, Index
+from nsamt_mj.params import Params
+from nsamt_mj.state import InitialState
+
+_RECORD = ("qpos", "qvel", "act", "ctrl", "sensordata")
+
+
+@dataclass
+class Measurements:
+    """What the controllers may read at a tick, each (nsim,). Angles [rad], speeds [rad/s].
+
+    ``shift_shaft_angle_rad`` is the shift actuator's angle sensor; ``motor_*`` the drive motor's resolver;
+    ``output_*`` the output shaft (= sleeve) angle and speed sensor. The truth fields (sleeve position and the
+    rings' angles) are for metrics and the sequencer's bookkeeping of the geometry, not for feedback.
+    """
+
+    time_s: np.ndarray
+    shift_shaft_angle_rad: np.ndarray
+    shift_shaft_speed_rad_per_s: np.ndarray
+    motor_angle_rad: np.ndarray
+    motor_speed_rad_per_s: np.ndarray
+    output_angle_rad: np.ndarray
+    output_speed_rad_per_s: np.ndarray
+    shift_motor_current_a: np.ndarray
+    drive_torque_n_m: np.ndarray
+    sleeve_position_m: np.ndarray
+
+
+@dataclass
+class Commands:
+    """Controls for the next tick, each (nsim,), and named per-simulation signals for logging."""
+
+    shift_voltage_v: np.ndarray
+    drive_torque_demand_n_m: np.ndarray
+    road_load_n_m: np.ndarray
+    sleeve_disturbance_n: np.ndarray
+    signals: dict[str, np.ndarray] = field(default_factory=dict)
+
+
+class Controller(Protocol):
+    """Anything with ``step(meas) -> Commands`` and a ``done`` mask (nsim,) that ends a simulation early."""
+
+    def step(self, meas: Measurements) -> Commands: ...
+
+    @property
+    def done(self) -> np.ndarray: ...
+
+
+@dataclass
+class TickRecord:
+    """The per-step records of one tick for all simulations: arrays (nsim, substeps, ...)."""
+
+    time_s: np.ndarray  # (substeps,) times after each step, shared by all simulations
+    qpos: np.ndarray
+    qvel: np.ndarray
+    act: np.ndarray
+    ctrl: np.ndarray
+    sensordata: np.ndarray
+    commands: Commands
+    active: np.ndarray  # (nsim,) simulations that stepped in this tick
+
+
+class Observer(Protocol):
+    def on_tick(self, record: TickRecord) -> None: ...
+
+
+@dataclass
+class RunResult:
+    """Outcome of a batch run."""
+
+    nsim: int
+    duration_s: float
+    steps: int
+    failed: np.ndarray  # (nsim,) bool
+    failure_reason: list[str]
+    end_time_s: np.ndarray  # (nsim,) when each simulation stopped (done, failed or the end)
+
+
+def _warning_names() -> list[str]:
+    return [mujoco.mjtWarning(i).name for i in range(mujoco.mjtWarning.mjNWARNING.value)]
+
+
+class ClosedLoop:
+    """nsim simulations of one model, stepped in control ticks on a thread pool.
+
+    Args:
+      model: the compiled NSAMT model.
+      params: the parameters it was built from (timestep, control period).
+      nsim: number of simulations.
+      nthread: batch threads, 0 for all CPUs.
+    """
+
+    def __init__(self, model: mujoco.MjModel, params: Params, nsim: int, *, nthread: int = 0) -> None:
+        if nsim < 1:
+            raise ParameterError(f"nsim = {nsim} must be ≥ 1")
+        self.model = model
+        self.params = params
+        self.nsim = nsim
+        self.index = Index.of(model)
+        self.substeps = params.simulation.substeps
+        self.batch = mjbatch.Batch(model, nsim, nthread=nthread)
+        self._warn_names = _warning_names()
+        n, s = nsim, self.substeps
+        self._out = {"qpos": np.zeros((n, s, model.nq)), "qvel": np.zeros((n, s, model.nv)),
+                     "act": np.zeros((n, s, model.na)), "ctrl": np.zeros((n, s, model.nu)),
+                     "sensordata": np.zeros((n, s, model.nsensordata))}
+
+    def measurements(self, time_s: float, qpos: np.ndarray, qvel: np.ndarray, act: np.ndarray) -> Measurements:
+        """Sensor readings from the state rows (nsim, nq/nv/na)."""
+        i = self.index
+        t = np.full(self.nsim, time_s)
+        return Measurements(
+            time_s=t,
+            shift_shaft_angle_rad=qpos[:, i.qpos["shift_shaft"]].copy(),
+            shift_shaft_speed_rad_per_s=qvel[:, i.qvel["shift_shaft"]].copy(),
+            motor_angle_rad=qpos[:, i.qpos["drive_motor"]].copy(),
+            motor_speed_rad_per_s=qvel[:, i.qvel["drive_motor"]].copy(),
+            output_angle_rad=qpos[:, i.qpos["output_shaft"]].copy(),
+            output_speed_rad_per_s=qvel[:, i.qvel["output_shaft"]].copy(),
+            shift_motor_current_a=act[:, i.act["shift_motor"]].copy(),
+            drive_torque_n_m=act[:, i.act["drive_motor"]].copy(),
+            sleeve_position_m=qpos[:, i.qpos["sleeve"]].copy(),
+        )
+
+    def run(self, controller: Controller, initial: InitialState, duration_s: float,
+            observers: Sequence[Observer] = ()) -> RunResult:
+        """Run all simulations from ``initial`` for ``duration_s`` or until the controller says done."""
+        if initial.nsim != self.nsim:
+            raise ParameterError(f"initial state has {initial.nsim} simulations, the loop {self.nsim}")
+        if not (duration_s > 0 and math.isfinite(duration_s)):
+            raise ParameterError(f"duration_s = {duration_s!r} must be positive and finite")
+        b, idx = self.batch, self.index
+        b.reset()
+        b.qpos[:] = initial.qpos
+        b.qvel[:] = initial.qvel
+        b.act[:] = initial.act
+        b.ctrl[:] = 0.0
+        b.forward()
+        dt = self.model.opt.timestep
+        period = dt * self.substeps
+        nticks = round(duration_s / period)
+        failed = np.zeros(self.nsim, bool)
+        reasons = [""] * self.nsim
+        end_time = np.full(self.nsim, nticks * period)
+        qpos, qvel, act = b.qpos.copy(), b.qvel.copy(), b.act.copy()
+        steps = 0
+        warn_before = b.warning[:, :, 1].copy()
+        for k in range(nticks):
+            t0 = k * period
+            meas = self.measurements(t0, qpos, qvel, act)
+            cmd = controller.step(meas)
+            active = ~(failed | controller.done)
+            end_time[~active & (end_time > t0)] = t0
+            if not active.any():
+                break
+            ctrl = b.ctrl
+            ctrl[:, idx.ctrl["shift_motor"]] = cmd.shift_voltage_v
+            ctrl[:, idx.ctrl["drive_motor"]] = cmd.drive_torque_demand_n_m
+            ctrl[:, idx.ctrl["road_load"]] = cmd.road_load_n_m
+            ctrl[:, idx.ctrl["sleeve_disturbance"]] = cmd.sleeve_disturbance_n
+            ids = np.flatnonzero(active)
+            out = self._out if len(ids) == self.nsim else {
+                k: np.zeros((len(ids), *v.shape[1:])) for k, v in self._out.items()}
+            try:
+                rec = b.rollout(self.substeps, record=_RECORD, ids=ids, out=out)
+            except mjbatch.SimulationError as exc:
+                # The others ran to completion into ``out``; the failed ones keep their state and stop here.
+                for i in exc.ids:
+                    failed[i] = True
+                    reasons[i] = f"MuJoCo error in the tick starting at t = {t0:.6f} s: {b.error(int(i))}"
+                    end_time[i] = t0
+                rec = out
+            warn_now = b.warning[:, :, 1]
+            rising = np.any(warn_now > warn_before, axis=1) & active
+            for i in np.flatnonzero(rising):
+                names = [self._warn_names[w] for w in np.flatnonzero(warn_now[i] > warn_before[i])]
+                failed[i] = True
+                reasons[i] = f"MuJoCo warning {', '.join(names)} in the tick starting at t = {t0:.6f} s"
+                end_time[i] = t0
+            warn_before = warn_now.copy()
+            finite = np.all(np.isfinite(rec["qpos"][:, -1]), axis=1) & np.all(np.isfinite(rec["qvel"][:, -1]), axis=1)
+            for j in np.flatnonzero(~finite):
+                i = ids[j]
+                failed[i] = True
+                reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
+            full = self._expand(rec, ids)
+            qpos[ids], qvel[ids], act[ids] = full["qpos"][ids, -1], full["qvel"][ids, -1], full["act"][ids, -1]
+            times = t0 + dt * np.arange(1, self.substeps + 1)
+            record = TickRecord(times, full["qpos"], full["qvel"], full["act"], full["ctrl"], full["sensordata"],
+                                cmd, active & ~failed)
+            steps += self.substeps
+            for obs in observers:
+                obs.on_tick(record)
+        return RunResult(self.nsim, nticks * period, steps, failed, reasons, end_time)
+
+    def _expand(self, rec: dict, ids: np.ndarray) -> dict[str, np.ndarray]:
+        """Records of a subset of simulations placed into the full (nsim, ...) buffers."""
+        if len(ids) == self.nsim:
+            return rec
+        for name, arr in rec.items():
+            self._out[name][ids] = arr
+        return self._out
+
+
+@dataclass
+class Trace:
+    """Per-physics-step columns of one simulation of a run, each (nstep, ...), SI units in the names."""
+
+    columns: dict[str, np.ndarray]
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.columns[name]
+
+    def __contains__(self, name: str) -> bool:
+        return name in self.columns
+
+    @property
+    def nstep(self) -> int:
+        return len(self.columns["time_s"])
+
+
+def contact_wrench(sensordata: np.ndarray, index: Index, ring: int) -> tuple[np.ndarray, np.ndarray]:
+    """(axial force [N], circumferential torque [N·m]) of ring ``ring`` on the sleeve, from the netforce sensor.
+
+    sensordata (..., nsensordata) → two (...) arrays. Axial is positive pushing the sleeve away from the ring
+    (compressive); the torque is about the shaft axis, on the sleeve.
+    """
+    s = sensordata[..., index.sensor[f"contact_ring{ring}"]]
+    force, torque, pos = s[..., 1:4], s[..., 4:7], s[..., 7:10]
+    axial = force[..., 2] if ring == 1 else -force[..., 2]
+    torque_axis = pos[..., 0] * force[..., 1] - pos[..., 1] * force[..., 0] + torque[..., 2]
+    return axial, torque_axis
+
+
+def contact_points(sensordata: np.ndarray, index: Index, ring: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The largest individual contacts of ``ring`` on the sleeve: (found (..., K) bool, pos (..., K, 3) [m],
+    force on the sleeve (..., K, 3) [N], world frame)."""
+    s = sensordata[..., index.sensor[f"contacts_ring{ring}"]]
+    s = s.reshape(*s.shape[:-1], -1, 13)
+    found = s[..., 0] > 0
+    f, pos, normal, tangent = s[..., 1:4], s[..., 4:7], s[..., 7:10], s[..., 10:13]
+    bitangent = np.cross(normal, tangent)
+    force = f[..., 0:1] * normal + f[..., 1:2] * tangent + f[..., 2:3] * bitangent
+    return found, pos, force
+
+
+class TraceRecorder:
+    """Observer keeping every physics step of one simulation (chosen by index) as a :class:`Trace`."""
+
+    def __init__(self, loop: ClosedLoop, sim: int = 0) -> None:
+        if not 0 <= sim < loop.nsim:
+            raise ParameterError(f"sim = {sim} is not a simulation of this batch; valid range [0, {loop.nsim - 1}]")
+        self.loop, self.sim = loop, sim
+        self._chunks: list[dict[str, np.ndarray]] = []
+
+    def on_tick(self, record: TickRecord) -> None:
+        if not record.active[self.sim]:
+            return
+        s = self.sim
+        n = len(record.time_s)
+        chunk = {"time_s": record.time_s.copy(), "qpos": record.qpos[s].copy(), "qvel": record.qvel[s].copy(),
+                 "act": record.act[s].copy(), "ctrl": record.ctrl[s].copy(),
+                 "sensordata": record.sensordata[s].copy()}
+        for name, values in record.commands.signals.items():
+            chunk[f"signal/{name}"] = np.repeat(np.asarray(values)[s:s + 1], n, axis=0)
+        self._chunks.append(chunk)
+
+    def raw_chunks(self, start: int = 0) -> list[dict[str, np.ndarray]]:
+        """The per-tick raw records kept so far, from chunk ``start`` on (for streaming observers)."""
+        return self._chunks[start:]
+
+    def trace(self) -> Trace:
+        """All recorded steps as named columns."""
+        return Trace(trace_columns(self._chunks, self.loop.index, step0=0))
+
+
+def trace_columns(chunks: Sequence[dict[str, np.ndarray]], index: Index, *, step0: int = 0) -> dict[str, np.ndarray]:
+    """Named per-step columns (SI units in the names) from raw per-tick records of one simulation.
+
+    ``step0`` is the number of physics steps before the first chunk (the step counter starts at 1).
+    """
+    if not chunks:
+        return {"time_s": np.zeros(0), "step": np.zeros(0, int)}
+    raw = {k: np.concatenate([c[k] for c in chunks]) for k in chunks[0]}
+    idx = index
+    cols: dict[str, np.ndarray] = {"time_s": raw["time_s"], "step": step0 + np.arange(1, len(raw["time_s"]) + 1)}
+    for j in JOINTS:
+        unit = "m" if j == "sleeve" else "rad"
+        cols[f"{j}_position_{unit}"] = raw["qpos"][:, idx.qpos[j]]
+        cols[f"{j}_velocity_{unit}_per_s"] = raw["qvel"][:, idx.qvel[j]]
+    cols["shift_voltage_v"] = raw["ctrl"][:, idx.ctrl["shift_motor"]]
+    cols["shift_current_a"] = raw["act"][:, idx.act["shift_motor"]]
+    cols["drive_torque_demand_n_m"] = raw["ctrl"][:, idx.ctrl["drive_motor"]]
+    cols["drive_torque_n_m"] = raw["act"][:, idx.act["drive_motor"]]
+    cols["road_load_n_m"] = raw["ctrl"][:, idx.ctrl["road_load"]]
+    cols["sleeve_disturbance_n"] = raw["ctrl"][:, idx.ctrl["sleeve_disturbance"]]
+    for ring in (1, 2):
+        axial, torque = contact_wrench(raw["sensordata"], idx, ring)
+        cols[f"axial_force_ring{ring}_n"] = axial
+        cols[f"circumferential_torque_ring{ring}_n_m"] = torque
+        found, pos, force = contact_points(raw["sensordata"], idx, ring)
+        cols[f"contact_found_ring{ring}"] = found
+        cols[f"contact_pos_ring{ring}_m"] = pos
+        cols[f"contact_force_ring{ring}_n"] = force
+    if "fork_deflection" in idx.sensor:
+        cols["fork_deflection_m"] = raw["sensordata"][:, idx.sensor["fork_deflection"]][:, 0]
+    for k, v in raw.items():
+        if k.startswith("signal/"):
+            cols[k] = v
+    return cols
