@@ -124,6 +124,18 @@ class NominalModel:
         return -(self.load_gain_rad_per_n_s3 * np.asarray(force_n, dtype=float)
                  + self.load_rate_gain_rad_per_n_s2 * np.asarray(force_rate_n_per_s, dtype=float))
 
+    def inverse_voltage(self, reference: np.ndarray, disturbance: np.ndarray | float = 0.0) -> np.ndarray:
+        """Voltage (nsim,) [V] that makes the nominal plant follow a reference exactly (the inverse model).
+
+        reference: (nsim, 4) [θ, θ', θ'', θ'''] [rad, rad/s, rad/s², rad/s³]; disturbance: d (nsim,) [rad/s³].
+        u = (θ''' - a θ' - b θ'' - d)/c.
+        """
+        ref = np.asarray(reference, dtype=float)
+        if ref.ndim != 2 or ref.shape[1] != 4:
+            raise ParameterError(f"reference has shape {ref.shape}; expected (nsim, 4)")
+        return (ref[:, 3] - self.a_per_s2 * ref[:, 1] - self.b_per_s * ref[:, 2]
+                - np.asarray(disturbance, dtype=float)) / self.c_rad_per_v_s3
+
     @property
     def steady_speed_rad_per_s_per_v(self) -> float:
         """Steady-state shaft speed per volt, -c/a [rad/(s·V)] (set θ''' = θ'' = 0, d = 0)."""

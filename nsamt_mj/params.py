@@ -309,10 +309,15 @@ class ControlParams(_Group):
         (80.0, 90.0, 12.0), "λ1, λ2, λ3 of the backstepping law (the paper's Sec. 4 values)", 0.0, _INF, lo_open=True)
     eso_bandwidth_rad_per_s: float = _positive(
         300.0, "ω_o: all four ESO poles at -ω_o (bandwidth parametrisation)")
-    pid_kp_v_per_rad: float = _nonneg(400.0, "PID proportional gain on the shift-shaft angle [V/rad]")
-    pid_ki_v_per_rad_s: float = _nonneg(2000.0, "PID integral gain [V/(rad·s)]")
-    pid_kd_v_s_per_rad: float = _nonneg(10.0, "PID derivative gain [V·s/rad]")
-    pid_derivative_filter_s: float = _positive(0.002, "time constant of the PID's derivative filter [s]")
+    pid_kp_v_per_rad: float = _nonneg(
+        31.0, "PID proportional gain on the shift-shaft angle [V/rad]. All four PID defaults are "
+              "controllers.pid.tune_pid on the nominal model of the default actuator and sleeve (loop shaping: gain "
+              "crossover 15 rad/s, phase margin 45°, T_i = 4·T_d, T_f = T_d/10, the 1 ms hold delay included), "
+              "rounded")
+    pid_ki_v_per_rad_s: float = _nonneg(102.0, "PID integral gain [V/(rad·s)] (tune_pid, see pid_kp_v_per_rad)")
+    pid_kd_v_s_per_rad: float = _nonneg(2.35, "PID derivative gain [V·s/rad] (tune_pid, see pid_kp_v_per_rad)")
+    pid_derivative_filter_s: float = _positive(
+        0.0076, "time constant of the PID's derivative filter, T_d/10 [s] (tune_pid, see pid_kp_v_per_rad)")
     nominal_inertia_scale: float = _positive(
         1.0, "controller's nominal J_m / plant's J_m: parameter uncertainty of the nominal model (Sec. 3.3)")
     nominal_resistance_scale: float = _positive(1.0, "controller's nominal R_a / plant's R_a")

@@ -1,0 +1,364 @@
+r"""Jerk-limited axial trajectories of the engaging sleeve, planned with ruckig, sampled in batch with numpy.
+
+Coordinates: sleeve position x [m] (x_slv = L·θ_s, Eq. 4); the shaft-angle reference of a controller is
+``sample(t) / finger_length_m``.
+
+Limits (:func:`actuator_limits`): a trajectory is trackable at ±V when the nominal inverse model
+:math:`u = (\dddot\theta - a\dot\theta - b\ddot\theta)/c` stays inside the voltage range. For any point of the box
+:math:`|\dot x| \le v_{max},\ |\ddot x| \le a_{max},\ |\dddot x| \le j_{max}` the triangle inequality bounds it by
+its worst corner, :math:`|u| \le (|a| v_{max} + |b| a_{max} + j_{max}) / (c L)`. The limits spend a fraction h
+(``headroom``) of V on that bound, so every trajectory within them needs at most h·V on the nominal plant, and the
+rest is left for feedback: rejecting the load (the default disturbance, 40 N peak with a 1.5 kN/s rate, needs
+≈ 1.05 V through d = -L(R_a F_L + L_a F_L')/(L_a J_eq)), hub friction and model error. The bound is a guarantee,
+not a typical demand: the three maxima never occur at the same instant of a jerk-limited profile.
+
+Trajectories (:class:`SleeveTrajectory`) are piecewise-constant-jerk segments in (nsim, nseg) arrays, taken from
+ruckig's profiles (durations and jerks) and integrated exactly, so sampling is a vectorized polynomial evaluation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
+
+from controllers.nominal import NominalModel
+from nsamt_mj.errors import InfeasibleRequestError, ParameterError
+
+# Planning tolerance on times [s]: ruckig solves its profiles to ~1e-12 s; a microsecond is far below the 1 ms tick.
+_TIME_TOL_S = 1e-9
+
+
+@dataclass(frozen=True)
+class SleeveLimits:
+    """Symmetric kinematic limits of the sleeve."""
+
+    max_velocity_m_per_s: float
+    max_acceleration_m_per_s2: float
+    max_jerk_m_per_s3: float
+
+    def __post_init__(self) -> None:
+        for name in ("max_velocity_m_per_s", "max_acceleration_m_per_s2", "max_jerk_m_per_s3"):
+            value = getattr(self, name)
+            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+                raise ParameterError(f"SleeveLimits.{name} = {value!r} is invalid; valid range (0, inf)")
+
+
+def actuator_limits(model: NominalModel, finger_length_m: float, voltage_limit_v: float, headroom: float = 0.75,
+                    budget_shares: tuple[float, float, float] = (1 / 3, 1 / 3, 1 / 3)) -> SleeveLimits:
+    r"""Sleeve limits whose worst corner needs at most ``headroom``·V on the nominal model.
+
+    The voltage budget h·V·c·L [m/s³] is split between the three terms of the bound:
+    :math:`v_{max} = s_v h V c L/|a|`, :math:`a_{max} = s_a h V c L/|b|`, :math:`j_{max} = s_j h V c L`.
+
+    Args:
+        model: nominal actuator model.
+        finger_length_m: L [m].
+        voltage_limit_v: V [V].
+        headroom: h in (0, 1]; 0.75 leaves 3 V of 12 V for feedback, ≈ 2.9 times what the default load
+            disturbance needs.
+        budget_shares: (s_v, s_a, s_j), positive, summing to 1. Equal shares come within 2 % of the shortest
+            rest-to-rest time of 4-6 mm strokes (the engagement stroke), found by optimising the shares for the
+            Table 1 actuator with ruckig; short strokes would favour jerk, long ones velocity.
+    """
+    for name, value in (("finger_length_m", finger_length_m), ("voltage_limit_v", voltage_limit_v)):
+        if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+            raise ParameterError(f"{name} = {value!r} is invalid; valid range (0, inf)")
+    if not (isinstance(headroom, int | float) and 0 < headroom <= 1):
+        raise ParameterError(f"headroom = {headroom!r} is out of range; valid range (0, 1]")
+    shares = np.asarray(budget_shares, dtype=float)
+    if shares.shape != (3,) or not np.all(shares > 0) or abs(shares.sum() - 1) > 1e-9:
+        raise ParameterError(f"budget_shares = {budget_shares!r} is invalid; valid: three positive numbers "
+                             f"summing to 1")
+    budget = headroom * voltage_limit_v * model.c_rad_per_v_s3 * finger_length_m
+    return SleeveLimits(max_velocity_m_per_s=float(shares[0] * budget / abs(model.a_per_s2)),
+                        max_acceleration_m_per_s2=float(shares[1] * budget / abs(model.b_per_s)),
+                        max_jerk_m_per_s3=float(shares[2] * budget))
+
+
+def _integrate(state: np.ndarray, jerk: np.ndarray, tau: np.ndarray) -> np.ndarray:
+    """Exact constant-jerk motion: state (..., 3) [x, v, a], jerk (...), tau (...) -> state (..., 3)."""
+    x, v, a = state[..., 0], state[..., 1], state[..., 2]
+    return np.stack([x + tau * (v + tau * (a / 2 + tau * jerk / 6)), v + tau * (a + tau * jerk / 2),
+                     a + tau * jerk], axis=-1)
+
+
+class SleeveTrajectory:
+    """A batch of piecewise-constant-jerk trajectories.
+
+    Before its start a trajectory returns its start state, after its end its end state, both with zero jerk; for the
+    rest-to-rest plans of this module that is the sleeve holding still.
+    """
+
+    def __init__(self, start_time_s: np.ndarray, start_state: np.ndarray, durations_s: np.ndarray,
+                 jerks_m_per_s3: np.ndarray) -> None:
+        """start_time_s (nsim,) [s]; start_state (nsim, 3) [m, m/s, m/s²]; durations_s (nsim, nseg) ≥ 0 [s];
+        jerks_m_per_s3 (nsim, nseg) [m/s³] held over each segment."""
+        dur = np.asarray(durations_s, dtype=float)
+        if dur.ndim != 2 or dur.shape[1] < 1:
+            raise ParameterError(f"durations_s has shape {dur.shape}; expected (nsim, nseg) with nseg ≥ 1")
+        nsim, nseg = dur.shape
+        t0 = _finite("start_time_s", start_time_s, (nsim,))
+        s0 = _finite("start_state", start_state, (nsim, 3))
+        dur = _finite("durations_s", dur, (nsim, nseg))
+        jerk = _finite("jerks_m_per_s3", jerks_m_per_s3, (nsim, nseg))
+        if np.any(dur < 0):
+            raise ParameterError("durations_s has negative entries; valid range [0, inf)")
+        states = np.empty((nsim, nseg + 1, 3))
+        states[:, 0] = s0
+        for k in range(nseg):  # a loop over segments, each step vectorized over the batch
+            states[:, k + 1] = _integrate(states[:, k], jerk[:, k], dur[:, k])
+        self._t0 = t0
+        self._dur = dur
+        self._ends = np.cumsum(dur, axis=1)
+        self._jerk = jerk
+        self._states = states
+        for arr in (self._t0, self._dur, self._ends, self._jerk, self._states):
+            arr.setflags(write=False)
+
+    @property
+    def nsim(self) -> int:
+        """Number of trajectories."""
+        return self._dur.shape[0]
+
+    @property
+    def start_time_s(self) -> np.ndarray:
+        """(nsim,) start times [s]."""
+        return self._t0
+
+    @property
+    def duration_s(self) -> np.ndarray:
+        """(nsim,) durations [s]."""
+        return self._ends[:, -1]
+
+    @property
+    def end_time_s(self) -> np.ndarray:
+        """(nsim,) end times [s]."""
+        return self._t0 + self._ends[:, -1]
+
+    @property
+    def start_state(self) -> np.ndarray:
+        """(nsim, 3) [x, ẋ, ẍ] at the start."""
+        return self._states[:, 0]
+
+    @property
+    def end_state(self) -> np.ndarray:
+        """(nsim, 3) [x, ẋ, ẍ] at the end."""
+        return self._states[:, -1]
+
+    @property
+    def durations_s(self) -> np.ndarray:
+        """(nsim, nseg) segment durations [s]."""
+        return self._dur
+
+    @property
+    def jerks_m_per_s3(self) -> np.ndarray:
+        """(nsim, nseg) segment jerks [m/s³]."""
+        return self._jerk
+
+    def sample(self, t: np.ndarray) -> np.ndarray:
+        """[x, ẋ, ẍ, x'''] (nsim, 4) [m, m/s, m/s², m/s³] of each trajectory at its own time t (nsim,) [s]."""
+        t = _finite("t", t, (self.nsim,))
+        tau = t - self._t0
+        rows = np.arange(self.nsim)
+        # The active segment is the first one ending after tau; zero-length segments are skipped by construction.
+        idx = np.minimum(np.sum(self._ends <= tau[:, None], axis=1), self._dur.shape[1] - 1)
+        local = tau - (self._ends[rows, idx] - self._dur[rows, idx])
+        jerk = self._jerk[rows, idx]
+        out = np.empty((self.nsim, 4))
+        out[:, :3] = _integrate(self._states[rows, idx], jerk, local)
+        out[:, 3] = jerk
+        before = tau < 0
+        after = tau >= self._ends[:, -1]
+        out[before, :3] = self._states[before, 0]
+        out[after, :3] = self._states[after, -1]
+        out[before | after, 3] = 0.0
+        return out
+
+
+def _finite(name: str, value: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+    arr = np.array(value, dtype=float)
+    if arr.shape != shape:
+        raise ParameterError(f"{name} has shape {arr.shape}; expected {shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ParameterError(f"{name} has non-finite entries; valid: finite values")
+    return arr
+
+
+def _broadcast(**arrays: np.ndarray | float) -> tuple[np.ndarray, ...]:
+    """The inputs as float arrays broadcast to one (nsim,) shape."""
+    try:
+        out = np.broadcast_arrays(*(np.atleast_1d(np.asarray(v, dtype=float)) for v in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in arrays.items())
+        raise ParameterError(f"inputs do not broadcast to one (nsim,) shape: {shapes}") from None
+    if out[0].ndim != 1:
+        raise ParameterError(f"inputs must be scalars or (nsim,) arrays; got shape {out[0].shape}")
+    for name, arr in zip(arrays, out, strict=True):
+        if not np.all(np.isfinite(arr)):
+            raise ParameterError(f"{name} has non-finite entries; valid: finite values")
+    return tuple(np.array(a) for a in out)
+
+
+class _Planner:
+    """One ruckig instance for a single degree of freedom, reused over the batch."""
+
+    def __init__(self, limits: SleeveLimits) -> None:
+        self._otg = Ruckig(1)
+        self._inp = InputParameter(1)
+        self._traj = Trajectory(1)
+        self._inp.max_velocity = [limits.max_velocity_m_per_s]
+        self._inp.max_acceleration = [limits.max_acceleration_m_per_s2]
+        self._inp.max_jerk = [limits.max_jerk_m_per_s3]
+
+    def segments(self, start: tuple[float, float, float], target: tuple[float, float, float],
+                 minimum_duration: float | None = None) -> tuple[np.ndarray, np.ndarray, float]:
+        """Durations (11,) and jerks (11,) of ruckig's profile (2 brake + 7 main + 2 accel phases) and its
+        duration [s]."""
+        inp = self._inp
+        inp.current_position, inp.current_velocity, inp.current_acceleration = ([v] for v in start)
+        inp.target_position, inp.target_velocity, inp.target_acceleration = ([v] for v in target)
+        inp.minimum_duration = minimum_duration
+        try:
+            result = self._otg.calculate(inp, self._traj)
+        except RuckigError as exc:
+            raise ParameterError(f"ruckig rejected the request {start} -> {target}: {exc}") from None
+        if result not in (Result.Working, Result.Finished):
+            raise InfeasibleRequestError(f"ruckig found no trajectory {start} -> {target}: {result}")
+        prof = self._traj.profiles[0][0]
+        durations = np.concatenate([prof.brake.t, prof.t, prof.accel.t])
+        jerks = np.concatenate([prof.brake.j, prof.j, prof.accel.j])
+        return durations, jerks, self._traj.duration
+
+
+def plan_move(x0: np.ndarray | float, x1: np.ndarray | float, *, limits: SleeveLimits,
+              duration: np.ndarray | float | None = None,
+              start_time_s: np.ndarray | float = 0.0) -> SleeveTrajectory:
+    """Rest-to-rest moves x0 -> x1 (nsim,) [m], time-optimal or stretched to ``duration`` (nsim,) [s].
+
+    A stretched move is ruckig's profile for ``minimum_duration``: the same jerk limits, lower peaks.
+
+    Raises:
+        InfeasibleRequestError: a requested duration is shorter than the time-optimal one (given in the message).
+    """
+    req: np.ndarray | None = None
+    if duration is None:
+        x0, x1, t0 = _broadcast(x0=x0, x1=x1, start_time_s=start_time_s)
+    else:
+        x0, x1, t0, req = _broadcast(x0=x0, x1=x1, start_time_s=start_time_s, duration=duration)
+    planner = _Planner(limits)
+    nsim = x0.shape[0]
+    durations, jerks = np.zeros((nsim, 11)), np.zeros((nsim, 11))
+    too_short = []
+    for i in range(nsim):  # planning is once per shift; only sampling runs every tick
+        if req is not None and req[i] < 0:
+            raise ParameterError(f"duration[{i}] = {req[i]!r} is invalid; valid range [0, inf)")
+        want = None if req is None else float(req[i])
+        durations[i], jerks[i], got = planner.segments((x0[i], 0.0, 0.0), (x1[i], 0.0, 0.0), want)
+        if want is not None and abs(got - want) > _TIME_TOL_S:
+            optimal = planner.segments((x0[i], 0.0, 0.0), (x1[i], 0.0, 0.0))[2]
+            too_short.append(f"duration[{i}] = {want:.6g} s < time-optimal {optimal:.6g} s")
+    if too_short:
+        raise InfeasibleRequestError("requested move durations are infeasible: " + "; ".join(too_short[:5])
+                                     + (f" (and {len(too_short) - 5} more)" if len(too_short) > 5 else ""))
+    start = np.stack([x0, np.zeros(nsim), np.zeros(nsim)], axis=1)
+    return SleeveTrajectory(t0, start, durations, jerks)
+
+
+def reachable_velocity(distance_m: np.ndarray, limits: SleeveLimits) -> np.ndarray:
+    r"""Largest speed [m/s] reachable from rest over ``distance_m`` (nsim,) ≥ 0, ending with zero acceleration.
+
+    By time reversal it is also the largest speed from which the sleeve stops within that distance. The symmetric
+    acceleration pulse from 0 to v lasts :math:`T = 2\sqrt{v/j}` (v ≤ a²/j) or :math:`v/a + a/j` and its velocity
+    is point-symmetric about v/2, so it covers D = v·T/2; inverted: :math:`v = (D^2 j)^{1/3}` for
+    :math:`D \le a^3/j^2`, else :math:`v = (\sqrt{a^4/j^2 + 8aD} - a^2/j)/2`; capped at v_max.
+    """
+    d = np.abs(np.asarray(distance_m, dtype=float))
+    a, j = limits.max_acceleration_m_per_s2, limits.max_jerk_m_per_s3
+    short = np.cbrt(d * d * j)
+    long = (np.sqrt(a**4 / j**2 + 8 * a * d) - a * a / j) / 2
+    return np.minimum(np.where(d <= a**3 / j**2, short, long), limits.max_velocity_m_per_s)
+
+
+def _through_inputs(limits: SleeveLimits, entry_velocity_m_per_s: np.ndarray | float | None,
+                    **arrays: np.ndarray | float) -> tuple[np.ndarray, ...]:
+    """The broadcast inputs of :func:`plan_through` followed by the signed velocity at B, checked."""
+    if entry_velocity_m_per_s is None:
+        out = _broadcast(**arrays)
+        speed = None
+    else:
+        *out, speed = _broadcast(**arrays, entry_velocity_m_per_s=entry_velocity_m_per_s)
+    named = dict(zip(arrays, out, strict=True))
+    return (*out, _entry(named["x0"], named["x_b"], named["x_end"], limits, speed))
+
+
+def _entry(x0: np.ndarray, x_b: np.ndarray, x_end: np.ndarray, limits: SleeveLimits,
+           speed: np.ndarray | None) -> np.ndarray:
+    """Signed velocity at B, checked; see :func:`plan_through`."""
+    direction = np.sign(x_end - x0)
+    bad = ((x_b - x0) * direction < 0) | ((x_end - x_b) * direction < 0) | ((x_end == x0) & (x_b != x0))
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise ParameterError(f"x_b[{i}] = {x_b[i]!r} is out of range; valid range: between x0[{i}] = {x0[i]!r} "
+                             f"and x_end[{i}] = {x_end[i]!r}")
+    cap = np.minimum(reachable_velocity(x_b - x0, limits), reachable_velocity(x_end - x_b, limits))
+    if speed is None:
+        return direction * cap
+    bad = (speed < 0) | (speed > cap * (1 + 1e-12))
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise ParameterError(
+            f"entry_velocity_m_per_s[{i}] = {speed[i]!r} is out of range; valid range [0, {cap[i]:.6g}] m/s (the "
+            f"speed the sleeve can reach from rest before x_b and still stop by x_end, within the limits)")
+    return direction * np.minimum(speed, cap)
+
+
+def earliest_arrival_time(x0: np.ndarray | float, x_b: np.ndarray | float, x_end: np.ndarray | float, *,
+                          limits: SleeveLimits, entry_velocity_m_per_s: np.ndarray | float | None = None,
+                          start_time_s: np.ndarray | float = 0.0) -> np.ndarray:
+    """Earliest time [s] (nsim,) at which :func:`plan_through` can pass x_b, starting from rest at start_time_s."""
+    x0, x_b, t0, x_end, v_b = _through_inputs(limits, entry_velocity_m_per_s, x0=x0, x_b=x_b,
+                                               start_time_s=start_time_s, x_end=x_end)
+    planner = _Planner(limits)
+    return t0 + np.array([planner.segments((x0[i], 0.0, 0.0), (x_b[i], v_b[i], 0.0))[2]
+                          for i in range(x0.shape[0])])
+
+
+def plan_through(x0: np.ndarray | float, x_b: np.ndarray | float, t_b: np.ndarray | float,
+                 x_end: np.ndarray | float, *, limits: SleeveLimits,
+                 entry_velocity_m_per_s: np.ndarray | float | None = None,
+                 start_time_s: np.ndarray | float = 0.0) -> SleeveTrajectory:
+    """From rest at x0, pass x_b exactly at time t_b, continue to x_end and stop there; (nsim,) each, [m], [s].
+
+    The sleeve reaches B with zero acceleration and the speed ``entry_velocity_m_per_s`` (default: the largest
+    speed it can reach from rest within x0 -> x_b and still stop within x_b -> x_end, without moving backwards or
+    past x_end; the higher the axial speed, the shorter the engagement). It waits at x0 and leaves at the latest
+    moment, on the time-optimal profile to (x_b, v_b, 0): this gives the largest entry speed for any t_b, keeps the
+    sleeve in neutral, clear of both rings, as long as possible, and a later re-plan of t_b costs nothing. From B it
+    stops time-optimally at x_end.
+
+    Raises:
+        InfeasibleRequestError: t_b earlier than the earliest feasible arrival (given in the message).
+    """
+    x0, x_b, t_b, t0, x_end, v_b = _through_inputs(limits, entry_velocity_m_per_s, x0=x0, x_b=x_b, t_b=t_b,
+                                                    start_time_s=start_time_s, x_end=x_end)
+    planner = _Planner(limits)
+    nsim = x0.shape[0]
+    durations, jerks = np.zeros((nsim, 23)), np.zeros((nsim, 23))
+    late = []
+    for i in range(nsim):  # planning is once per shift; only sampling runs every tick
+        d1, j1, t1 = planner.segments((x0[i], 0.0, 0.0), (x_b[i], v_b[i], 0.0))
+        wait = t_b[i] - t0[i] - t1
+        if wait < -_TIME_TOL_S:
+            late.append(f"t_b[{i}] = {t_b[i]:.6g} s < earliest feasible arrival {t0[i] + t1:.6g} s")
+            continue
+        d2, j2, _ = planner.segments((x_b[i], v_b[i], 0.0), (x_end[i], 0.0, 0.0))
+        durations[i] = np.concatenate([[max(wait, 0.0)], d1, d2])
+        jerks[i] = np.concatenate([[0.0], j1, j2])
+    if late:
+        raise InfeasibleRequestError("sleeve arrival times are infeasible: " + "; ".join(late[:5])
+                                     + (f" (and {len(late) - 5} more)" if len(late) > 5 else ""))
+    start = np.stack([x0, np.zeros(nsim), np.zeros(nsim)], axis=1)
+    return SleeveTrajectory(t0, start, durations, jerks)
