@@ -8,6 +8,7 @@ One tick: ESO update with the angle measured now and the voltage held over the l
 from __future__ import annotations
 
 import enum
+import functools
 
 import numpy as np
 
@@ -15,7 +16,8 @@ from controllers.backstepping import BacksteppingGains, backstepping_voltage
 from controllers.eso import ExtendedStateObserver
 from controllers.nominal import NominalModel
 from controllers.pid import PIDController, PIDGains
-from controllers.trajectory import SleeveLimits, SleeveTrajectory, actuator_limits
+from controllers.trajectory import SleeveLimits, SleeveTrajectory, trackable_limits
+from nsamt_mj import geometry
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 
@@ -35,10 +37,22 @@ def nominal_model(params: Params) -> NominalModel:
                                     resistance_scale=c.nominal_resistance_scale)
 
 
+TRAJECTORY_HEADROOM = 0.85
+"""Share of V the planned trajectories may need on the nominal model; the rest (1.8 V of 12 V, 1.6x what the
+default disturbance needs) is left to the feedback for disturbances, friction and model error."""
+
+
 def sleeve_limits(params: Params) -> SleeveLimits:
-    """Kinematic limits of planned sleeve trajectories, feasible at ±V on the nominal model."""
-    return actuator_limits(nominal_model(params), params.shift_actuator.finger_length_m,
-                           params.shift_actuator.supply_voltage_v)
+    """Kinematic limits of planned sleeve trajectories, trackable within 85 % of V on the nominal model for the
+    strokes of a shift (one full stroke, and gear to gear)."""
+    stroke = geometry.axial_layout(params.teeth).engaged_m
+    return _limits(nominal_model(params), params.shift_actuator.finger_length_m,
+                   params.shift_actuator.supply_voltage_v, (stroke, 2 * stroke))
+
+
+@functools.lru_cache(maxsize=64)
+def _limits(model: NominalModel, finger_m: float, volt: float, strokes: tuple[float, ...]) -> SleeveLimits:
+    return trackable_limits(model, finger_m, volt, strokes_m=strokes, headroom=TRAJECTORY_HEADROOM)
 
 
 def hold_trajectory(position_m: np.ndarray, time_s: np.ndarray) -> SleeveTrajectory:

@@ -362,3 +362,70 @@ def plan_through(x0: np.ndarray | float, x_b: np.ndarray | float, t_b: np.ndarra
                                      + (f" (and {len(late) - 5} more)" if len(late) > 5 else ""))
     start = np.stack([x0, np.zeros(nsim), np.zeros(nsim)], axis=1)
     return SleeveTrajectory(t0, start, durations, jerks)
+
+
+def peak_nominal_voltage(trajectory: SleeveTrajectory, model: NominalModel, finger_length_m: float) -> np.ndarray:
+    r"""Largest |u| [V] (nsim,) the nominal inverse model needs along each trajectory, exactly.
+
+    Within a constant-jerk segment :math:`u = (j - a\dot\theta - b\ddot\theta)/c` with :math:`\dot\theta` quadratic
+    and :math:`\ddot\theta` linear in time, so u is a quadratic whose extremes lie at the segment ends or its
+    vertex; no sampling is needed.
+    """
+    dur, jerk = trajectory.durations_s, trajectory.jerks_m_per_s3
+    nsim, nseg = dur.shape
+    a, b, c = model.a_per_s2, model.b_per_s, model.c_rad_per_v_s3
+    state = trajectory.start_state
+    peak = np.zeros(nsim)
+    for k in range(nseg):  # a loop over segments, vectorized over the batch
+        v0, acc0, j = state[:, 1], state[:, 2], jerk[:, k]
+        # u(τ) = (j - a(v0 + acc0 τ + j τ²/2) - b(acc0 + j τ)) / (c L): coefficients of τ², τ, 1
+        q2, q1, q0 = -a * j / 2, -a * acc0 - b * j, j - a * v0 - b * acc0
+        end = dur[:, k]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            vertex = np.where(q2 != 0, -q1 / (2 * q2), 0.0)
+        vertex = np.clip(vertex, 0.0, end)
+        for tau in (np.zeros(nsim), end, vertex):
+            u = (q0 + tau * (q1 + tau * q2)) / (c * finger_length_m)
+            peak = np.maximum(peak, np.where(end > 0, np.abs(u), 0.0))
+        state = _integrate(state, j, end)
+    return peak
+
+
+def trackable_limits(model: NominalModel, finger_length_m: float, voltage_limit_v: float, *,
+                     strokes_m: tuple[float, ...], headroom: float = 0.85,
+                     budget_shares: tuple[float, float, float] = (0.5, 0.3, 0.2)) -> SleeveLimits:
+    """The fastest scaling of :func:`actuator_limits`' shape whose rest-to-rest moves need at most headroom·V.
+
+    :func:`actuator_limits` guarantees the bound at the box's worst corner, which a jerk-limited profile never
+    visits (its speed peaks when its acceleration is zero): for the slow Table 1 actuator that costs a third of the
+    shift time. Here the limits keep the corner bound's proportions and are scaled up, by bisection, until the
+    exact peak voltage (:func:`peak_nominal_voltage`) of the time-optimal moves over ``strokes_m`` — the planned
+    moves of a shift — reaches headroom·V. Moves through a point at a given speed combine such profiles.
+    """
+    if not (isinstance(headroom, int | float) and 0 < headroom <= 1):
+        raise ParameterError(f"headroom = {headroom!r} is out of range; valid range (0, 1]")
+    if not strokes_m or any(not (s > 0 and math.isfinite(s)) for s in strokes_m):
+        raise ParameterError(f"strokes_m = {strokes_m!r} is invalid; valid: positive finite lengths [m]")
+    base = actuator_limits(model, finger_length_m, voltage_limit_v, 1.0, budget_shares)
+    strokes = np.asarray(strokes_m, float)
+
+    def limits(scale: float) -> SleeveLimits:
+        return SleeveLimits(base.max_velocity_m_per_s * scale, base.max_acceleration_m_per_s2 * scale,
+                            base.max_jerk_m_per_s3 * scale)
+
+    def ok(scale: float) -> bool:
+        moves = plan_move(np.zeros_like(strokes), strokes, limits=limits(scale))
+        return bool(np.all(peak_nominal_voltage(moves, model, finger_length_m) <= headroom * voltage_limit_v))
+
+    lo, hi = 0.0, 1.0
+    while ok(hi):  # the corner bound at headroom 1 is safe for scale ≤ 1/headroom·...; grow until it fails
+        lo, hi = hi, 2 * hi
+        if hi > 1e3:
+            break
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ok(mid) else (lo, mid)
+    if lo == 0.0:
+        raise InfeasibleRequestError(f"no positive limits keep the strokes {strokes_m} within "
+                                     f"{headroom * voltage_limit_v:g} V")
+    return limits(lo)

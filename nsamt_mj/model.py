@@ -152,7 +152,8 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     sleeve.inertia = _ring_inertia(sl.mass_kg, r_i, r_o + 0.012)
     sleeve.explicitinertial = True
     sleeve.add_joint(name="sleeve", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
-                     range=[-layout.stop_m, layout.stop_m], frictionloss=sl.hub_friction_n)
+                     range=[-layout.stop_m, layout.stop_m], frictionloss=sl.hub_friction_n,
+                     solref_limit=list(solref), solimp_limit=solimp)
     visual(sleeve, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[r_o + 0.010, t.sleeve_tooth_length_m / 2 * 0.8],
            material="sleeve", rgba=[0.85, 0.55, 0.15, 0.25])
     for k, ang in enumerate(geometry.sleeve_tooth_angles_rad(t)):

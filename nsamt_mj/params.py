@@ -176,17 +176,19 @@ class TeethParams(_Group):
     tooth_count: int = _p(24, "N teeth on the sleeve and on each ring; DESIGN's 2x24-tooth reference model", 2, 200)
     inner_radius_m: float = _positive(0.040, "inner (root-side) radius of the tooth band [m]")
     outer_radius_m: float = _positive(0.044, "outer radius of the tooth band [m]")
-    sleeve_tooth_width_m: float = _positive(0.004, "W of a sleeve tooth, tangential [m]")
-    ring_tooth_width_m: float = _positive(0.004, "W_dog of a ring tooth, tangential [m] (Eq. 23)")
+    sleeve_tooth_width_m: float = _positive(
+        0.003, "W of a sleeve tooth, tangential [m]; with the ring teeth 43 % of the pitch stays free (backlash)")
+    ring_tooth_width_m: float = _positive(0.003, "W_dog of a ring tooth, tangential [m] (Eq. 23)")
     chamfer_angle_rad: float = _p(
         math.radians(60.0),
         "β_dog, chamfer face angle from the shaft axis (Eq. 23); 60° gives F_circ/F_axial = cot β = 0.577",
         0.0, math.pi / 2, lo_open=True, hi_open=True)
-    tip_land_width_m: float = _nonneg(0.0006, "flat land left at the tooth tip, tangential [m]; 0 = pointed roof")
+    tip_land_width_m: float = _nonneg(0.0004, "flat land left at the tooth tip, tangential [m]; 0 = pointed roof")
     axial_clearance_m: float = _positive(
-        0.0015, "h_ca, axial tip-to-tip gap between sleeve teeth and each ring's teeth in neutral [m] (Eq. 23)")
+        0.0005, "h_ca, axial tip-to-tip gap between sleeve teeth and each ring's teeth in neutral [m] (Eq. 23); "
+                "small, as in compact dog clutches, because the Table 1 actuator is slow (J_m·i_s² = 0.32 kg·m²)")
     engagement_overlap_m: float = _positive(
-        0.003, "full-width flank overlap at full engagement [m]; the sleeve's full stroke follows from it")
+        0.0015, "full-width flank overlap at full engagement [m]; the sleeve's full stroke follows from it")
     sleeve_tooth_length_m: float = _positive(0.012, "axial length of a (double-ended) sleeve tooth, tip to tip [m]")
     ring_tooth_length_m: float = _positive(0.008, "axial length of a ring tooth, tip to root [m]")
 
@@ -236,7 +238,7 @@ class DrivelineParams(_Group):
     road_load_n_m: float = _nonneg(
         20.0, "T_load at the output shaft: ~270 N rolling + aero at 40 km/h · 0.30 m / 4 [N·m]")
     output_speed_rad_per_s: float = _positive(
-        150.0, "output shaft speed when the shift starts: 43 km/h with the wheels and final drive above [rad/s]")
+        120.0, "output shaft speed when the shift starts: 35 km/h with the wheels and final drive above [rad/s]")
 
 
 @dataclass(frozen=True)
@@ -308,7 +310,8 @@ class ControlParams(_Group):
     backstepping_lambda: tuple[float, float, float] = _p(
         (80.0, 90.0, 12.0), "λ1, λ2, λ3 of the backstepping law (the paper's Sec. 4 values)", 0.0, _INF, lo_open=True)
     eso_bandwidth_rad_per_s: float = _positive(
-        300.0, "ω_o: all four ESO poles at -ω_o (bandwidth parametrisation)")
+        700.0, "ω_o: all four ESO poles at -ω_o (bandwidth parametrisation); 4·atan(ω/ω_o) = 16° of lag on the "
+               "8 Hz default disturbance, ω_o·dt = 0.7 < 1 at 1 kHz")
     pid_kp_v_per_rad: float = _nonneg(
         31.0, "PID proportional gain on the shift-shaft angle [V/rad]. All four PID defaults are "
               "controllers.pid.tune_pid on the nominal model of the default actuator and sleeve (loop shaping: gain "

@@ -154,9 +154,9 @@ def check_timestep_convergence(params: Params) -> Check:
 def chamfer_force_ratio(params: Params, *, friction: float) -> float:
     """F_circ/F_axial of a slow chamfer-on-chamfer push of the sleeve into ring 2, median over the sliding phase.
 
-    The sleeve is pushed by the shift motor at low voltage; ring 2 (with the rotor and ring 1 on the gear meshes)
-    is held back by a constant drive-motor torque and slides away as the chamfers pass each other; the vehicle
-    inertia keeps the sleeve from turning.
+    The sleeve is pushed by the shift motor at low voltage; once the chamfers touch, ring 2 (with the rotor and
+    ring 1 on the gear meshes) is held back by a constant drive-motor torque and slides away as the chamfers pass
+    each other; the vehicle inertia keeps the sleeve from turning.
     """
     params = params.replace(contact={"friction_coefficient": friction})
     model = compile_model(params)
@@ -173,15 +173,19 @@ def chamfer_force_ratio(params: Params, *, friction: float) -> float:
                        motor_speed_rad_per_s=0.0, relative_angle_ring2_rad=d2, sleeve_speed_m_per_s=v0)
     state.load(model, data)
     data.ctrl[idx.ctrl["shift_motor"]] = 4.0
-    # Hold the ring back: torque on the rotor turning ring 2 towards +θ (against the push, which turns it -θ).
-    data.ctrl[idx.ctrl["drive_motor"]] = 3.0
-    data.act[idx.act["drive_motor"]] = 3.0
+    ring_vel = idx.qvel["ring2"]
+    held = False
     ratios = []
     x_end = layout.flanks_overlap_m
     for _ in range(int(0.2 / model.opt.timestep)):
         mujoco.mj_step(model, data)
         axial, circ = sleeve_ring_contact_forces(model, data, 2)
-        if axial > 5.0:
+        if not held and axial > 1.0 and abs(data.qvel[ring_vel]) > 1e-3:
+            # The chamfer has started to turn the ring: from now on hold it back with a constant torque on the
+            # rotor against that motion, so the sleeve slides the ring away steadily.
+            data.ctrl[idx.ctrl["drive_motor"]] = -3.0 * math.copysign(1.0, data.qvel[ring_vel])
+            held = True
+        if held and axial > 5.0:
             ratios.append(circ / axial)
         if data.qpos[idx.qpos["sleeve"]] >= x_end:
             break

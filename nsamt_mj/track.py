@@ -1,0 +1,114 @@
+"""The tracking experiment (Sec. 4, Fig. 12): the sleeve follows a planned trajectory from neutral to engaged on the
+real plant (dcmotor, fork spring, hub friction, the time-varying disturbance, optional model error), once with
+ESO + backstepping and once with PID, from the same state. The target ring is aligned, so no tooth touches.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from controllers.tracking import ShiftActuatorTracker, TrackingLaw
+from controllers.trajectory import SleeveTrajectory, plan_move
+from nsamt_mj import disturbance, geometry
+from nsamt_mj.model import compile_model
+from nsamt_mj.params import Params
+from nsamt_mj.sim import ClosedLoop, Commands, Measurements, Observer, Trace, TraceRecorder
+from nsamt_mj.state import make_state
+
+SETTLING_BAND_M = 0.02e-3
+"""|error| band for the settling time [m]: 20 µm, a third of the chamfer tip land's margin per side."""
+
+
+class TrackingController:
+    """Closed-loop controller of the tracking experiment: a trajectory for the shift actuator, zero drive torque."""
+
+    def __init__(self, params: Params, nsim: int, law: TrackingLaw | str, trajectory: SleeveTrajectory,
+                 theta0_rad: np.ndarray) -> None:
+        self.params = params
+        self.tracker = ShiftActuatorTracker(params, nsim, law)
+        self.tracker.reset(theta0_rad)
+        self.tracker.follow(trajectory)
+        self.nsim = nsim
+        self.done = np.zeros(nsim, bool)
+
+    def step(self, meas: Measurements) -> Commands:
+        u = self.tracker.step(meas.time_s, meas.shift_shaft_angle_rad)
+        z = np.zeros(self.nsim)
+        force = disturbance.sleeve_force_n(meas.time_s, self.params.disturbance)
+        sig = self.tracker.signals()
+        sig["tracking_active"] = np.ones(self.nsim)
+        sig["disturbance_force_n"] = force
+        sig["disturbance_rad_per_s3"] = disturbance.lumped_disturbance_rad_per_s3(meas.time_s, self.params)
+        return Commands(shift_voltage_v=u, drive_torque_demand_n_m=z, road_load_n_m=z, sleeve_disturbance_n=force,
+                        signals=sig)
+
+
+@dataclass
+class TrackingResult:
+    """One law's run: the per-step trace and the table's numbers."""
+
+    law: TrackingLaw
+    trace: Trace
+    rms_error_mm: float
+    max_error_mm: float
+    rms_true_error_mm: float
+    max_true_error_mm: float
+    settling_time_ms: float
+    max_abs_voltage_v: float
+    eso_disturbance_correlation: float
+    trajectory_end_s: float
+
+    def as_dict(self) -> dict[str, float]:
+        return {"rms_error_mm": self.rms_error_mm, "max_error_mm": self.max_error_mm,
+                "rms_true_error_mm": self.rms_true_error_mm, "max_true_error_mm": self.max_true_error_mm,
+                "settling_time_ms": self.settling_time_ms, "max_abs_voltage_v": self.max_abs_voltage_v}
+
+
+def settling_time_s(time_s: np.ndarray, error_m: np.ndarray, t_end: float, band_m: float) -> float:
+    """Time after ``t_end`` from which |error| stays within ``band_m`` to the end of the run (inf if never)."""
+    outside = np.flatnonzero(np.abs(error_m) > band_m)
+    if outside.size == 0:
+        return 0.0
+    last = outside[-1]
+    if last == len(time_s) - 1:
+        return float("inf")
+    return max(0.0, float(time_s[last + 1] - t_end))
+
+
+def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.1,
+                 observers: Sequence[Observer] = ()) -> TrackingResult:
+    """Track the neutral → engaged trajectory with ``law``; ``hold_s`` of holding afterwards for settling."""
+    law = TrackingLaw(law)
+    model = compile_model(params)
+    layout = geometry.axial_layout(params.teeth)
+    loop = ClosedLoop(model, params, 1)
+    initial = make_state(model, params, sleeve_position_m=0.0, output_speed_rad_per_s=0.0,
+                         motor_speed_rad_per_s=0.0)
+    t_start = 0.01  # a few ticks of holding first: the observer starts from rest, as the plant does
+    traj = plan_move(np.zeros(1), np.full(1, layout.engaged_m), limits=ShiftActuatorTracker(params, 1).limits,
+                     start_time_s=np.full(1, t_start))
+    ctrl = TrackingController(params, 1, law, traj, np.zeros(1))
+    recorder = TraceRecorder(loop, 0)
+    t_end = float(traj.end_time_s[0])
+    loop.run(ctrl, initial, t_end + hold_s, [recorder, *observers])
+    tr = recorder.trace()
+    ref = tr["signal/sleeve_reference_m"]
+    err = params.shift_actuator.finger_length_m * tr["shift_shaft_position_rad"] - ref
+    err_true = tr["sleeve_position_m"] - ref
+    # The ESO's disturbance estimate against the injected one, both as d [rad/s³], at the control ticks (the
+    # estimate is held between ticks) while the disturbance acts.
+    d_hat = tr["signal/eso_disturbance_rad_per_s3"]
+    d_true = tr["signal/disturbance_rad_per_s3"]
+    on = tr["time_s"] >= max(params.disturbance.onset_s, t_start)
+    corr = float(np.corrcoef(d_hat[on], d_true[on])[0, 1]) if np.std(d_true[on]) > 0 else float("nan")
+    return TrackingResult(
+        law=law, trace=tr,
+        rms_error_mm=float(np.sqrt(np.mean(err**2)) * 1e3), max_error_mm=float(np.max(np.abs(err)) * 1e3),
+        rms_true_error_mm=float(np.sqrt(np.mean(err_true**2)) * 1e3),
+        max_true_error_mm=float(np.max(np.abs(err_true)) * 1e3),
+        settling_time_ms=settling_time_s(tr["time_s"], err, t_end, SETTLING_BAND_M) * 1e3,
+        max_abs_voltage_v=float(np.max(np.abs(tr["shift_voltage_v"]))),
+        eso_disturbance_correlation=corr, trajectory_end_s=t_end)
