@@ -202,8 +202,8 @@ def _broadcast(**arrays: np.ndarray | float) -> tuple[np.ndarray, ...]:
     return tuple(np.array(a) for a in out)
 
 
-class _Planner:
-    """One ruckig instance for a single degree of freedom, reused over the batch."""
+class SegmentPlanner:
+    """One ruckig instance for a single degree of freedom, reused over the batch: profiles between two states."""
 
     def __init__(self, limits: SleeveLimits) -> None:
         self._otg = Ruckig(1)
@@ -248,7 +248,7 @@ def plan_move(x0: np.ndarray | float, x1: np.ndarray | float, *, limits: SleeveL
         x0, x1, t0 = _broadcast(x0=x0, x1=x1, start_time_s=start_time_s)
     else:
         x0, x1, t0, req = _broadcast(x0=x0, x1=x1, start_time_s=start_time_s, duration=duration)
-    planner = _Planner(limits)
+    planner = SegmentPlanner(limits)
     nsim = x0.shape[0]
     durations, jerks = np.zeros((nsim, 11)), np.zeros((nsim, 11))
     too_short = []
@@ -321,7 +321,7 @@ def earliest_arrival_time(x0: np.ndarray | float, x_b: np.ndarray | float, x_end
     """Earliest time [s] (nsim,) at which :func:`plan_through` can pass x_b, starting from rest at start_time_s."""
     x0, x_b, t0, x_end, v_b = _through_inputs(limits, entry_velocity_m_per_s, x0=x0, x_b=x_b,
                                                start_time_s=start_time_s, x_end=x_end)
-    planner = _Planner(limits)
+    planner = SegmentPlanner(limits)
     return t0 + np.array([planner.segments((x0[i], 0.0, 0.0), (x_b[i], v_b[i], 0.0))[2]
                           for i in range(x0.shape[0])])
 
@@ -344,7 +344,7 @@ def plan_through(x0: np.ndarray | float, x_b: np.ndarray | float, t_b: np.ndarra
     """
     x0, x_b, t_b, t0, x_end, v_b = _through_inputs(limits, entry_velocity_m_per_s, x0=x0, x_b=x_b, t_b=t_b,
                                                     start_time_s=start_time_s, x_end=x_end)
-    planner = _Planner(limits)
+    planner = SegmentPlanner(limits)
     nsim = x0.shape[0]
     durations, jerks = np.zeros((nsim, 23)), np.zeros((nsim, 23))
     late = []

@@ -16,20 +16,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 import time
 from collections.abc import Callable
-from pathlib import Path
 
 import mujoco
-import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-
-from nsamt_mj import geometry  # noqa: E402
-from nsamt_mj.model import Index, compile_model  # noqa: E402
-from nsamt_mj.params import Params  # noqa: E402
-from nsamt_mj.state import make_state  # noqa: E402
+from nsamt_mj import geometry
+from nsamt_mj.model import Index, compile_model
+from nsamt_mj.params import Params
+from nsamt_mj.state import make_state
 
 
 def _time_steps(model: mujoco.MjModel, data: mujoco.MjData, n: int, before: Callable[[], None] | None = None

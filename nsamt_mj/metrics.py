@@ -5,7 +5,8 @@ Definitions (the README repeats them):
 - peak axial contact force [N]: max over the run of the axial force of the target ring on the sleeve;
 - peak circumferential contact torque [N·m]: max |torque about the shaft axis| of the target ring on the sleeve;
 - clash event: an episode in which the target ring's axial contact force exceeds the clash threshold while the
-  full-width flanks do not yet overlap (|x_slv| < H_l on the target side); events are counted by rising edges;
+  full-width flanks do not yet overlap (|x_slv| < H_l on the target side); an episode ends when the force has
+  stayed below the threshold for 2 ms, so one clash that chatters counts once;
 - shift actuator electrical energy [J]: ∫ V·i dt, the energy the driver supplies to the shift motor (negative
   while the motor brakes regeneratively);
 - tracking RMS error [mm]: RMS of L·θ_s − x_ref over the steps where a sleeve trajectory is being tracked, and
@@ -21,6 +22,9 @@ import numpy as np
 from nsamt_mj import geometry
 from nsamt_mj.params import Params
 from nsamt_mj.sim import ClosedLoop, TickRecord, contact_wrench
+
+CLASH_QUIET_S = 0.002
+"""Time below the clash threshold that ends a clash episode [s]."""
 
 
 @dataclass
@@ -56,7 +60,9 @@ class ContactMetricsRecorder:
         self._peak_t = np.zeros(n)
         self._events = np.zeros(n, int)
         self._first = np.full(n, np.nan)
-        self._in_clash = np.zeros(n, bool)
+        self._last_clash_step = np.full(n, -(10**12))
+        self._quiet_steps = round(CLASH_QUIET_S / self.dt)
+        self._step = 0
         self._energy = np.zeros(n)
         self._sq = np.zeros(n)
         self._sq_true = np.zeros(n)
@@ -69,18 +75,23 @@ class ContactMetricsRecorder:
         axial, torque = contact_wrench(record.sensordata, idx, self.ring)  # (nsim, substeps)
         axial = np.where(act[:, None], axial, 0.0)
         torque = np.where(act[:, None], torque, 0.0)
-        self._peak_f = np.maximum(self._peak_f, axial.max(axis=1))
+        self._peak_f = np.maximum(self._peak_f, np.maximum(axial.max(axis=1), 0.0))
         self._peak_t = np.maximum(self._peak_t, np.abs(torque).max(axis=1))
         x = record.qpos[:, :, idx.qpos["sleeve"]]
         before_flanks = self.sign * x < self.flanks_overlap_m
         clash = (axial > self.threshold) & before_flanks
-        prev = np.concatenate([self._in_clash[:, None], clash[:, :-1]], axis=1)
-        rising = clash & ~prev
-        self._events += rising.sum(axis=1)
-        first_step = np.where(rising.any(axis=1), rising.argmax(axis=1), -1)
+        nsub = clash.shape[1]
+        steps = self._step + np.arange(nsub)
+        last = np.maximum.accumulate(np.where(clash, steps, -(10**12)), axis=1)
+        carried = self._last_clash_step[:, None]
+        previous = np.concatenate([carried, np.maximum(last[:, :-1], carried)], axis=1)
+        starts = clash & (steps - previous > self._quiet_steps)
+        self._events += starts.sum(axis=1)
+        first_step = np.where(starts.any(axis=1), starts.argmax(axis=1), -1)
         new_first = (first_step >= 0) & np.isnan(self._first)
         self._first[new_first] = record.time_s[first_step[new_first]]
-        self._in_clash = clash[:, -1]
+        self._last_clash_step = np.maximum(self._last_clash_step, last[:, -1])
+        self._step += nsub
         volt = record.ctrl[:, :, idx.ctrl["shift_motor"]]
         cur = record.act[:, :, idx.act["shift_motor"]]
         self._energy += np.where(act, (volt * cur).sum(axis=1) * self.dt, 0.0)

@@ -238,7 +238,7 @@ class DrivelineParams(_Group):
     road_load_n_m: float = _nonneg(
         20.0, "T_load at the output shaft: ~270 N rolling + aero at 40 km/h · 0.30 m / 4 [N·m]")
     output_speed_rad_per_s: float = _positive(
-        120.0, "output shaft speed when the shift starts: 35 km/h with the wheels and final drive above [rad/s]")
+        100.0, "output shaft speed when the shift starts: 29 km/h with the wheels and final drive above [rad/s]")
 
 
 @dataclass(frozen=True)
@@ -248,7 +248,7 @@ class DriveMotorParams(_Group):
     _group_name: typing.ClassVar[str] = "drive_motor"
 
     rotor_inertia_kg_m2: float = _positive(0.045, "J of a ~80 kW PMSM rotor with its input shaft [kg·m²]")
-    torque_limit_n_m: float = _positive(200.0, "T_max, peak torque of the same class of motor [N·m] (Eq. 22)")
+    torque_limit_n_m: float = _positive(250.0, "T_max, peak torque of the same class of motor [N·m] (Eq. 22)")
     torque_time_constant_s: float = _positive(
         0.002, "first-order lag of delivered vs demanded torque: current loop + inverter, 1-3 ms [s]")
     drive_torque_n_m: float = _nonneg(
@@ -339,6 +339,33 @@ class DisturbanceParams(_Group):
 
 
 @dataclass(frozen=True)
+class ShiftParams(_Group):
+    """The shift sequence (Sec. 2.1, 3.1) and its metrics."""
+
+    _group_name: typing.ClassVar[str] = "shift"
+
+    command_time_s: float = _nonneg(0.01, "time of the shift command; before it the motor drives in the old gear [s]")
+    torque_ramp_time_s: float = _positive(
+        0.01, "duration of the torque-reduction and torque-recovery ramps of the drive motor [s]")
+    conventional_speed_threshold_rad_per_s: float = _positive(
+        3.0, "conventional strategy: push the sleeve in once |Δω| is below this (≈ 30 rpm) [rad/s]")
+    clear_margin_m: float = _nonneg(
+        0.1e-3, "axial distance past the old ring's tooth tips before the drive motor may apply torque [m]")
+    alignment_margin_s: float = _nonneg(
+        0.005, "spare time planned between the drive motor's earliest alignment and the sleeve's arrival [s]; "
+               "covers a change of the best tooth gap between planning and start (up to pitch/|Δω| = 4 ms)")
+    max_sync_time_s: float = _positive(
+        0.3, "a shift whose synchronisation would take longer is refused before the sleeve leaves the gear [s]")
+    engage_timeout_s: float = _positive(
+        0.2, "engagement counts as blocked if full depth is not reached this long after the tips meet [s]")
+    clash_force_threshold_n: float = _positive(
+        20.0, "axial tooth force above which a contact before the flanks overlap counts as a clash event [N]; "
+              "above the friction-only level (< 5 N) and far below a clash (hundreds of N)")
+    recovery_torque_n_m: float = _nonneg(
+        40.0, "drive torque restored in the new gear (same motor torque as before the shift) [N·m]")
+
+
+@dataclass(frozen=True)
 class Params:
     """The complete parameter set; ``Params()`` is the documented default configuration."""
 
@@ -351,6 +378,7 @@ class Params:
     simulation: SimulationParams = field(default_factory=SimulationParams)
     control: ControlParams = field(default_factory=ControlParams)
     disturbance: DisturbanceParams = field(default_factory=DisturbanceParams)
+    shift: ShiftParams = field(default_factory=ShiftParams)
 
     def __post_init__(self) -> None:
         # The contact must be resolved in time: at least 20 steps per period of the calibrated impact.
@@ -377,6 +405,7 @@ _GROUP_TYPES = {
     "shift_actuator": ShiftActuatorParams, "sleeve": SleeveParams, "teeth": TeethParams,
     "driveline": DrivelineParams, "drive_motor": DriveMotorParams, "contact": ContactParams,
     "simulation": SimulationParams, "control": ControlParams, "disturbance": DisturbanceParams,
+    "shift": ShiftParams,
 }
 
 

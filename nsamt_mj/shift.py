@@ -1,0 +1,150 @@
+"""The full shift (Sec. 3.1, Fig. 11) on the MuJoCo plant: one or many simulations, one strategy per batch.
+
+:func:`run_shift` builds the model, the initial state (engaged in the old gear with the drive torque on the flanks,
+the vehicle coasting at the shift speed, a given relative angle to the target ring), runs the
+:class:`~controllers.sequencer.ShiftSequencer` in the batch closed loop and returns per-simulation metrics
+(:class:`ShiftMetrics`), the sequencer's event times and, for one chosen simulation, the per-step trace.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from controllers.sequencer import ShiftDirection, ShiftEvent, ShiftPhase, ShiftSequencer, Strategy, parse_enum
+from controllers.tracking import TrackingLaw
+from nsamt_mj import geometry
+from nsamt_mj.errors import ParameterError
+from nsamt_mj.metrics import ContactMetricsRecorder
+from nsamt_mj.model import compile_model
+from nsamt_mj.params import Params
+from nsamt_mj.sim import ClosedLoop, Observer, RunResult, Trace, TraceRecorder
+from nsamt_mj.state import InitialState, make_state
+
+MAX_SHIFT_DURATION_S = 1.0
+"""Simulated time after which a shift that has not finished is cut off (and counted as not done) [s]."""
+
+
+def shift_initial_state(params: Params, direction: ShiftDirection, initial_angle_rad: np.ndarray,
+                        model=None) -> InitialState:
+    """Engaged in the old gear, flanks in contact under the drive torque, Δθ to the target ring as given (nsim,)."""
+    model = model if model is not None else compile_model(params)
+    layout = geometry.axial_layout(params.teeth)
+    half = geometry.engagement_half_window_rad(params.teeth)
+    s = direction.sign
+    w_out = params.driveline.output_speed_rad_per_s
+    i_old = params.driveline.gear1_ratio if direction is ShiftDirection.UP else params.driveline.gear2_ratio
+    # The driving ring is ahead of the sleeve by the backlash: θ_slv − θ_old = −half window (flanks touching).
+    old_rel = -half * (1.0 - 1e-4)
+    angles = np.asarray(initial_angle_rad, float)
+    kw = {"relative_angle_ring2_rad": angles, "relative_angle_ring1_rad": old_rel} if direction is \
+        ShiftDirection.UP else {"relative_angle_ring1_rad": angles, "relative_angle_ring2_rad": old_rel}
+    return make_state(model, params, sleeve_position_m=-s * layout.engaged_m, output_speed_rad_per_s=w_out,
+                      motor_speed_rad_per_s=i_old * w_out, drive_torque_n_m=params.drive_motor.drive_torque_n_m,
+                      nsim=len(angles), **kw)
+
+
+@dataclass
+class ShiftMetrics:
+    """Per-simulation results of a shift batch, each (nsim,)."""
+
+    initial_angle_rad: np.ndarray
+    shift_time_s: np.ndarray
+    """command → torque recovered (NaN if the shift did not finish)."""
+    engagement_time_s: np.ndarray
+    """sleeve crossing neutral → flanks carrying torque."""
+    peak_axial_force_n: np.ndarray
+    peak_circumferential_torque_n_m: np.ndarray
+    clash_events: np.ndarray
+    engaged: np.ndarray
+    failed: np.ndarray
+    failure_reason: list[str]
+    tracking_rms_mm: np.ndarray
+    tracking_rms_true_mm: np.ndarray
+    shift_energy_j: np.ndarray
+    tips_delta_omega_rad_per_s: np.ndarray
+    tips_delta_theta_rad: np.ndarray
+    predicted_clash: np.ndarray
+    """the geometric predicate at the relative angle measured when the tips met (straight push)."""
+
+    def summary(self, i: int = 0) -> dict[str, float | int | bool]:
+        """The main job's JSON fields of simulation ``i``."""
+        return {"shift_time_s": _num(self.shift_time_s[i]), "engagement_time_s": _num(self.engagement_time_s[i]),
+                "peak_axial_force_n": _num(self.peak_axial_force_n[i]),
+                "peak_circumferential_torque_nm": _num(self.peak_circumferential_torque_n_m[i]),
+                "clash_events": int(self.clash_events[i]), "engaged": bool(self.engaged[i]),
+                "tracking_rms_mm": _num(self.tracking_rms_mm[i]),
+                "shift_energy_j": _num(self.shift_energy_j[i]),
+                "tips_delta_omega_rad_per_s": _num(self.tips_delta_omega_rad_per_s[i]),
+                "tips_delta_theta_deg": _num(math.degrees(self.tips_delta_theta_rad[i]))
+                if np.isfinite(self.tips_delta_theta_rad[i]) else None,
+                "failure": self.failure_reason[i] or None}
+
+
+def _num(x: float) -> float | None:
+    return float(x) if np.isfinite(x) else None
+
+
+@dataclass
+class ShiftRun:
+    """A shift batch: what was run, its metrics, the sequencer's times and events, one simulation's trace."""
+
+    strategy: Strategy
+    direction: ShiftDirection
+    metrics: ShiftMetrics
+    phase_start_s: np.ndarray
+    events: list[ShiftEvent]
+    run: RunResult
+    trace: Trace | None
+    trace_sim: int | None
+
+
+def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Sequence[float] | np.ndarray, *,
+              direction: ShiftDirection | str = ShiftDirection.UP, law: TrackingLaw | str = TrackingLaw.BACKSTEPPING,
+              trace_sim: int | None = 0, observers: Sequence[Observer] = (), nthread: int = 0,
+              duration_s: float = MAX_SHIFT_DURATION_S) -> ShiftRun:
+    """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch."""
+    strategy = parse_enum(Strategy, "strategy", strategy)
+    direction = parse_enum(ShiftDirection, "direction", direction)
+    angles = np.atleast_1d(np.asarray(initial_angle_rad, float))
+    if angles.ndim != 1 or not np.all(np.isfinite(angles)):
+        raise ParameterError(f"initial_angle_rad = {initial_angle_rad!r} must be a finite 1-D sequence of angles")
+    nsim = len(angles)
+    if trace_sim is not None and not 0 <= trace_sim < nsim:
+        raise ParameterError(f"trace_sim = {trace_sim} is not a simulation of this batch; valid range "
+                             f"[0, {nsim - 1}]")
+    model = compile_model(params)
+    loop = ClosedLoop(model, params, nsim, nthread=nthread)
+    initial = shift_initial_state(params, direction, angles, model)
+    seq = ShiftSequencer(params, nsim, strategy, direction, law)
+    contact = ContactMetricsRecorder(loop, params, direction.target_ring,
+                                     clash_threshold_n=params.shift.clash_force_threshold_n)
+    recorders: list[Observer] = [contact]
+    tracer = None
+    if trace_sim is not None:
+        tracer = TraceRecorder(loop, trace_sim)
+        recorders.append(tracer)
+    result = loop.run(seq, initial, duration_s, [*recorders, *observers])
+    cm = contact.result()
+    times = seq.times
+    done_t = times.phase_start_s[:, ShiftPhase.DONE]
+    reasons = [r or f for r, f in zip(result.failure_reason, seq.failure, strict=True)]
+    not_done = np.isnan(done_t)
+    for i in np.flatnonzero(not_done):
+        if not reasons[i]:
+            reasons[i] = f"not finished within {duration_s} s (phase {ShiftPhase(int(seq.phase[i])).name})"
+    metrics = ShiftMetrics(
+        initial_angle_rad=angles, shift_time_s=done_t - params.shift.command_time_s,
+        engagement_time_s=times.engaged_s - times.neutral_s, peak_axial_force_n=cm.peak_axial_force_n,
+        peak_circumferential_torque_n_m=cm.peak_circumferential_torque_n_m, clash_events=cm.clash_events,
+        engaged=~np.isnan(times.engaged_s), failed=result.failed | (seq.phase == ShiftPhase.FAILED),
+        failure_reason=reasons, tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
+        shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=times.tips_delta_omega_rad_per_s,
+        tips_delta_theta_rad=times.tips_delta_theta_rad,
+        predicted_clash=np.where(np.isfinite(times.tips_delta_theta_rad),
+                                 geometry.clashes(np.nan_to_num(times.tips_delta_theta_rad), params.teeth), False))
+    return ShiftRun(strategy, direction, metrics, times.phase_start_s, times.events, result,
+                    tracer.trace() if tracer else None, trace_sim)
