@@ -664,6 +664,15 @@ class AlignmentController:
         least = _plan_fixed_time(z, y_abs, th, p, tau_fixed, limit)
         lock_now = active & ~self._locked
         k_new = np.where(pre & least.feasible, least.k, best.k)
+        # Of the two gaps either side of where a constant deceleration would end, the least-peak one may start with
+        # a short arc that speeds the rings apart (a torque reversal at the start of the synchronisation); the
+        # other one, when it is also feasible, brakes from the first tick: prefer it.
+        k_other = np.where(least.k * p + th > y_abs + 0.5 * z * tau_fixed, least.k - 1, least.k + 1)
+        other = _fixed_time(z, y_abs - (th + k_other * p), tau_fixed, limit)
+        least_sol = _fixed_time(z, y_abs - (th + least.k * p), tau_fixed, limit)
+        reverses = (least_sol.profile.first_sign * z > 0) & (least_sol.profile.switch_time_s > 0)
+        brakes = (other.profile.first_sign * z <= 0) & other.feasible
+        k_new = np.where(pre & least.feasible & reverses & brakes, k_other, k_new)
         k = np.where(lock_now, k_new, self._k)
         fixed = _fixed_time(z, y_abs - (th + k * p), tau_fixed, limit)
         relock = pre & self._locked & ~fixed.feasible & least.feasible

@@ -10,9 +10,11 @@ Phases (:class:`ShiftPhase`) of a 1→2 upshift (and mirrored, a 2→1 downshift
    (time-optimal dual target, :class:`~controllers.alignment.AlignmentController`), timed to the sleeve's arrival
    at B; *conventional*: speed only, with a proportional speed loop, while the sleeve waits in neutral;
 5. ENGAGE — from the tips meeting (active) or from |Δω| < threshold (conventional) to the flanks overlapping
-   enough to carry torque; active: the motor holds Δω = 0 and the angle; conventional: the motor is released
+   enough to carry torque; active: the motor holds Δω = 0 and the angle, then, once the full-width flanks overlap,
+   takes up the backlash (turns the ring gently onto the driving flank); conventional: the motor is released
    (zero torque) before the tips meet, so the chamfers can turn the ring;
-6. TORQUE_RECOVERY — the drive torque ramps up in the new gear;
+6. TORQUE_RECOVERY — the drive torque ramps up in the new gear; the shift ends when the delivered torque is
+   there, and the simulation goes on for a settling time so the take-up of the backlash is measured;
 7. DONE, or FAILED (refused, blocked) with the reason in :attr:`ShiftSequencer.failure`.
 
 Everything is an array over the simulations; the phase is an int array of :class:`ShiftPhase` values.
@@ -33,6 +35,19 @@ from nsamt_mj import disturbance, geometry
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.sim import Commands, Measurements
+
+TAKEUP_TIME_S = 0.015
+"""Planned duration of the backlash take-up after the flanks overlap [s]."""
+TAKEUP_PRELOAD_RAD = 0.0
+"""The take-up target relative to the flank contact [rad]: exactly on it, which the hold regulator approaches
+exponentially (a target past it is hit at the plan's final speed, one short of it is closed by the torque ramp:
+both measured to double the circumferential peak)."""
+TAKEUP_TOLERANCE_RAD = 1e-3
+"""Take-up counts as landed within this angle of its target [rad] (0.06°)."""
+TAKEUP_SPEED_TOLERANCE_RAD_PER_S = 0.3
+"""... and below this relative speed [rad/s]."""
+TAKEUP_TIMEOUT_S = 0.06
+"""The torque recovery starts at the latest this long after the take-up began [s]."""
 
 
 class ShiftPhase(enum.IntEnum):
@@ -130,6 +145,12 @@ class ShiftTimes:
     """Δω when the tips meet [rad/s]."""
     tips_delta_theta_rad: np.ndarray
     """Δθ wrapped into one pitch when the tips meet [rad] (0 = aligned)."""
+    flanks_s: np.ndarray
+    """when the sleeve reached H_l, where the full-width flanks start to overlap [s]."""
+    tips_delta_f_rad_per_s2: np.ndarray
+    """Δf (the sleeve's deceleration by the road load) when the tips meet [rad/s²]."""
+    torque_recovered_s: np.ndarray
+    """when the delivered drive torque reached the new gear's torque (within 5 %) [s]: the end of the shift."""
     events: list[ShiftEvent] = field(default_factory=list)
 
 
@@ -176,13 +197,21 @@ class ShiftSequencer:
         # Conventional speed loop: P on Δω with the same bandwidth as the alignment's hold regulator.
         self.speed_gain_per_s = 80.0
         self.phase = np.full(nsim, ShiftPhase.DRIVE, dtype=np.int64)
-        self.times = ShiftTimes(np.full((nsim, len(ShiftPhase)), np.nan), *(np.full(nsim, np.nan) for _ in range(6)))
+        self.times = ShiftTimes(np.full((nsim, len(ShiftPhase)), np.nan), *(np.full(nsim, np.nan) for _ in range(9)))
         self.failure = [""] * nsim
         self._ramp_start = np.zeros(nsim)
         self._ramp_from = np.zeros(nsim)
         self._last_demand = np.zeros(nsim)
         self._started = False
         self._late_noted = np.zeros(nsim, bool)
+        # Backlash take-up (active): a second alignment controller whose "aligned" angle is the driving flank.
+        half = geometry.engagement_half_window_rad(t)
+        self.takeup = AlignmentController(self.accel_gain, params.drive_motor.torque_limit_n_m,
+                                          params.drive_motor.torque_time_constant_s, self.pitch,
+                                          -half - TAKEUP_PRELOAD_RAD, self.dt, nsim)
+        self._taking_up = np.zeros(nsim, bool)
+        self._takeup_done = np.zeros(nsim, bool)
+        self._takeup_start = np.full(nsim, np.nan)
 
     # ------------------------------------------------------------------------------------------ bookkeeping
     @property
@@ -254,23 +283,31 @@ class ShiftSequencer:
         demand[red] = self._ramp_from[red] * (1.0 - ramp[red])
 
         if self.strategy is Strategy.ACTIVE:
-            demand = self._active(t, xi, d_omega, d_theta, d_f, demand)
+            demand = self._active(t, xi, d_omega, d_theta, d_f, demand, meas.drive_torque_n_m)
         else:
             demand = self._conventional(t, xi, d_omega, d_f, demand)
 
         newly = ~np.isnan(self.times.tips_meet_s) & np.isnan(self.times.tips_delta_omega_rad_per_s)
         self.times.tips_delta_omega_rad_per_s[newly] = d_omega[newly]
         self.times.tips_delta_theta_rad[newly] = geometry.wrap_relative_angle(d_theta[newly], p.teeth)
+        self.times.tips_delta_f_rad_per_s2[newly] = d_f[newly]
+        flanks = np.isnan(self.times.flanks_s) & (xi >= self.layout.flanks_overlap_m)
+        self.times.flanks_s[flanks] = t[flanks]
 
         # ENGAGE → TORQUE_RECOVERY once the flanks carry torque; blocked after the timeout
         ph = self.phase
-        eng = (ph == ShiftPhase.ENGAGE) & (xi >= self.xi_engaged)
+        reached = (ph == ShiftPhase.ENGAGE) & (xi >= self.xi_engaged) & np.isnan(self.times.engaged_s)
+        self.times.engaged_s[reached] = t[reached]
+        eng = (ph == ShiftPhase.ENGAGE) & ~np.isnan(self.times.engaged_s)
+        if self.strategy is Strategy.ACTIVE:
+            eng &= self._takeup_done
         if eng.any():
-            self.times.engaged_s[eng] = t[eng]
             self._ramp_start[eng] = t[eng]
+            self._ramp_from[eng] = np.clip(self._last_demand[eng], 0.0, None)
             self._enter(eng, ShiftPhase.TORQUE_RECOVERY, t)
             if self.strategy is Strategy.ACTIVE:
                 self.alignment.release(eng)
+                self.takeup.release(eng)
         start_engage = self.times.phase_start_s[:, ShiftPhase.ENGAGE]
         blocked = (self.phase == ShiftPhase.ENGAGE) & (t - start_engage > sp.engage_timeout_s)
         if blocked.any():
@@ -278,9 +315,11 @@ class ShiftSequencer:
                                    f"(tooth butt on the tip lands or the chamfers)")
         rec = self.phase == ShiftPhase.TORQUE_RECOVERY
         up = np.clip((t - self._ramp_start) / sp.torque_ramp_time_s, 0.0, 1.0)
-        demand[rec] = self.drive_torque_new * up[rec]
-        finished = rec & (up >= 1.0) & (np.abs(meas.drive_torque_n_m - self.drive_torque_new)
-                                        <= 0.05 * max(self.drive_torque_new, 1.0))
+        demand[rec] = self._ramp_from[rec] + (self.drive_torque_new - self._ramp_from[rec]) * up[rec]
+        recovered = rec & (up >= 1.0) & np.isnan(self.times.torque_recovered_s) & (
+            np.abs(meas.drive_torque_n_m - self.drive_torque_new) <= 0.05 * max(self.drive_torque_new, 1.0))
+        self.times.torque_recovered_s[recovered] = t[recovered]
+        finished = rec & (t - self.times.torque_recovered_s >= sp.settle_time_s - 1e-12)
         self._enter(finished, ShiftPhase.DONE, t)
         demand[self.phase == ShiftPhase.DONE] = self.drive_torque_new
         demand = np.clip(demand, -p.drive_motor.torque_limit_n_m, p.drive_motor.torque_limit_n_m)
@@ -359,9 +398,9 @@ class ShiftSequencer:
         self._enter(keep, ShiftPhase.DISENGAGE, t)
 
     def _active(self, t: np.ndarray, xi: np.ndarray, d_omega: np.ndarray, d_theta: np.ndarray, d_f: np.ndarray,
-                demand: np.ndarray) -> np.ndarray:
+                demand: np.ndarray, delivered: np.ndarray) -> np.ndarray:
         ph = self.phase
-        on = (ph == ShiftPhase.SYNCHRONIZE) | (ph == ShiftPhase.ENGAGE)
+        on = (ph == ShiftPhase.SYNCHRONIZE) | ((ph == ShiftPhase.ENGAGE) & ~self._taking_up)
         if on.any():
             cmd = self.alignment.command(t, d_omega, d_theta, d_f)
             demand = np.where(on, cmd, demand)
@@ -370,6 +409,27 @@ class ShiftSequencer:
             if late.any():
                 self._stretch_online(late, t, st.earliest_arrival_s)
                 demand = np.where(late, self.alignment.command(t, d_omega, d_theta, d_f), demand)
+        # Backlash take-up: once the full-width flanks overlap, the drive motor turns the ring onto the sleeve's
+        # driving flank (Δθ = −half window) and lands there with zero relative speed, so the torque recovery
+        # loads closed flanks instead of slamming the ring through the backlash (a clunk of kN·m).
+        start = (ph == ShiftPhase.ENGAGE) & ~self._taking_up & (xi >= self.layout.flanks_overlap_m)
+        if start.any():
+            self.alignment.release(start)
+            lim = self.params.drive_motor.torque_limit_n_m
+            self.takeup.plan(t, t, initial_torque_n_m=np.clip(delivered, -lim, lim), sims=start)
+            earliest = self.takeup.earliest_arrival(t, d_omega, d_theta, d_f)
+            arrival = np.maximum(earliest + 0.002, t + TAKEUP_TIME_S)
+            self.takeup.plan(t, arrival, sims=start)
+            self._taking_up |= start
+            self._takeup_start[start] = t[start]
+        taking = self._taking_up & (ph == ShiftPhase.ENGAGE)
+        if taking.any():
+            cmd = self.takeup.command(t, d_omega, d_theta, d_f)
+            demand = np.where(taking, cmd, demand)
+            st = self.takeup.status
+            landed = (st.mode == 3) & (np.abs(st.target_delta_theta_rad - d_theta) < TAKEUP_TOLERANCE_RAD) & (
+                np.abs(d_omega) < TAKEUP_SPEED_TOLERANCE_RAD_PER_S)
+            self._takeup_done |= taking & (landed | (t - self._takeup_start > TAKEUP_TIMEOUT_S))
         tips = (ph == ShiftPhase.SYNCHRONIZE) & (xi >= self.xi_b)
         self.times.tips_meet_s[tips] = t[tips]
         self._enter(tips, ShiftPhase.ENGAGE, t)

@@ -14,6 +14,7 @@ from nsamt_mj.errors import NsamtError
 REPO_ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_ASSETS = REPO_ROOT / "assets"
 DEFAULT_OUT = REPO_ROOT / "out"
+DEFAULT_INITIAL_ANGLE_DEG = 5.0
 
 
 def _add_config(p: argparse.ArgumentParser) -> None:
@@ -62,6 +63,44 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return 0 if all(c.passed for c in checks) else 1
 
 
+def cmd_shift(args: argparse.Namespace) -> int:
+    import math
+
+    from nsamt_mj.jobs import shift_job, shift_table
+
+    p = params_mod.load(args.config)
+    strategies = ["active", "conventional"] if args.strategy == "both" else [args.strategy]
+    result = shift_job(p, strategies=strategies, direction=args.shift,
+                       initial_angle_rad=math.radians(args.initial_angle_deg), out_dir=args.out, law=args.law,
+                       rerun_args=args, figures_on=not args.no_figures)
+    if args.json:
+        print(json.dumps({k: result[k] for k in strategies}, indent=2))
+    else:
+        print(shift_table(result))
+        for path in result.get("recordings", []):
+            print(f"rerun recording: {path}  (open with: rerun {path})")
+        if result.get("figures"):
+            print(f"figures: {args.out}/fig11_{args.shift}_*.png")
+    ok = all(result[k]["engaged"] for k in strategies)
+    return 0 if ok else 1
+
+
+def cmd_track(args: argparse.Namespace) -> int:
+    from nsamt_mj.jobs import track_job, track_table
+
+    p = params_mod.load(args.config)
+    result = track_job(p, out_dir=args.out, rerun_args=args, figures_on=not args.no_figures)
+    if args.json:
+        print(json.dumps({k: result[k] for k in ("backstepping", "pid", "eso_disturbance_correlation")}, indent=2))
+    else:
+        print(track_table(result))
+        for path in result.get("recordings", []):
+            print(f"rerun recording: {path}  (open with: rerun {path})")
+        if result.get("figures"):
+            print(f"figures: {args.out}/fig12_*.png")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="nsamt-mj", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -83,6 +122,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--only", nargs="*", default=None, help="run only these checks")
     p.set_defaults(func=cmd_validate)
 
+    from nsamt_mj.rerun_log import add_rerun_args
+
+    p = sub.add_parser("shift", help="the full shift, active alignment vs the conventional strategy (main job)")
+    _add_config(p)
+    p.add_argument("--strategy", choices=("active", "conventional", "both"), default="both")
+    p.add_argument("--shift", choices=("up", "down"), default="up", help="up: 1→2, down: 2→1")
+    p.add_argument("--initial-angle-deg", type=float, default=DEFAULT_INITIAL_ANGLE_DEG,
+                   help="relative angle sleeve − target ring at the start, 0 = aligned "
+                        f"(default {DEFAULT_INITIAL_ANGLE_DEG}°: a clash for the conventional strategy)")
+    p.add_argument("--law", choices=("backstepping", "pid"), default="backstepping",
+                   help="shift-actuator tracking law")
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT / "shift", help="output folder")
+    p.add_argument("--json", action="store_true", help="print the metrics as JSON")
+    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    add_rerun_args(p, DEFAULT_OUT / "shift" / "shift.rrd")
+    p.set_defaults(func=cmd_shift)
+
+    p = sub.add_parser("track", help="sleeve trajectory tracking: ESO + backstepping vs PID (Fig. 12)")
+    _add_config(p)
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT / "track", help="output folder")
+    p.add_argument("--json", action="store_true", help="print the metrics as JSON")
+    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    add_rerun_args(p, DEFAULT_OUT / "track" / "track.rrd")
+    p.set_defaults(func=cmd_track)
     return parser
 
 

@@ -2,7 +2,10 @@
 
 Definitions (the README repeats them):
 
-- peak axial contact force [N]: max over the run of the axial force of the target ring on the sleeve;
+- peak axial contact force [N]: max of the axial force of the target ring on the sleeve during the engagement,
+  from the sleeve leaving neutral until the flanks carry torque (the paper's axial impact force, Fig. 11d);
+- peak loaded axial force [N]: the same max over the whole run, including the flanks' friction when the sleeve
+  still slides while torque is transmitted;
 - peak circumferential contact torque [N·m]: max |torque about the shaft axis| of the target ring on the sleeve;
 - clash event: an episode in which the target ring's axial contact force exceeds the clash threshold while the
   full-width flanks do not yet overlap (|x_slv| < H_l on the target side); an episode ends when the force has
@@ -32,6 +35,7 @@ class ContactMetrics:
     """Per-simulation contact and energy metrics, each (nsim,)."""
 
     peak_axial_force_n: np.ndarray
+    peak_loaded_axial_force_n: np.ndarray
     peak_circumferential_torque_n_m: np.ndarray
     clash_events: np.ndarray
     first_clash_time_s: np.ndarray
@@ -48,11 +52,15 @@ class ContactMetricsRecorder:
     signal ``tracking_active`` (1 where a trajectory is tracked).
     """
 
-    def __init__(self, loop: ClosedLoop, params: Params, target_ring: int, *, clash_threshold_n: float) -> None:
+    def __init__(self, loop: ClosedLoop, params: Params, target_ring: int, *, clash_threshold_n: float,
+                 engaged_m: float | None = None) -> None:
         n = loop.nsim
         self.loop, self.ring = loop, target_ring
         self.sign = 1.0 if target_ring == 2 else -1.0
-        self.flanks_overlap_m = geometry.axial_layout(params.teeth).flanks_overlap_m
+        layout = geometry.axial_layout(params.teeth)
+        self.flanks_overlap_m = layout.flanks_overlap_m
+        self.engaged_m = layout.engaged_m if engaged_m is None else engaged_m
+        self._peak_loaded = np.zeros(n)
         self.finger_m = params.shift_actuator.finger_length_m
         self.threshold = clash_threshold_n
         self.dt = loop.model.opt.timestep
@@ -75,9 +83,12 @@ class ContactMetricsRecorder:
         axial, torque = contact_wrench(record.sensordata, idx, self.ring)  # (nsim, substeps)
         axial = np.where(act[:, None], axial, 0.0)
         torque = np.where(act[:, None], torque, 0.0)
-        self._peak_f = np.maximum(self._peak_f, np.maximum(axial.max(axis=1), 0.0))
-        self._peak_t = np.maximum(self._peak_t, np.abs(torque).max(axis=1))
         x = record.qpos[:, :, idx.qpos["sleeve"]]
+        xi = self.sign * x
+        engaging = (xi >= 0.0) & (xi < self.engaged_m)
+        self._peak_f = np.maximum(self._peak_f, np.maximum(np.where(engaging, axial, 0.0).max(axis=1), 0.0))
+        self._peak_loaded = np.maximum(self._peak_loaded, np.maximum(axial.max(axis=1), 0.0))
+        self._peak_t = np.maximum(self._peak_t, np.abs(torque).max(axis=1))
         before_flanks = self.sign * x < self.flanks_overlap_m
         clash = (axial > self.threshold) & before_flanks
         nsub = clash.shape[1]
@@ -111,5 +122,5 @@ class ContactMetricsRecorder:
         cnt = np.maximum(self._count, 1)
         rms = np.where(self._count > 0, np.sqrt(self._sq / cnt) * 1e3, np.nan)
         rms_true = np.where(self._count > 0, np.sqrt(self._sq_true / cnt) * 1e3, np.nan)
-        return ContactMetrics(self._peak_f.copy(), self._peak_t.copy(), self._events.copy(), self._first.copy(),
+        return ContactMetrics(self._peak_f.copy(), self._peak_loaded.copy(), self._peak_t.copy(), self._events.copy(), self._first.copy(),
                               self._energy.copy(), rms, rms_true, self._max * 1e3)

@@ -264,8 +264,10 @@ class ContactParams(_Group):
     tooth_stiffness_n_per_m: float = _positive(
         5.0e7, "K, physical contact stiffness of one tooth contact, calibrated on the sleeve's axial impact "
                "(tooth bending + contact + sleeve compliance of small dog teeth: 1e7-1e8 N/m)")
-    damping_ratio: float = _p(0.1, "ζ of the calibrated axial impact contact; restitution exp(-πζ/sqrt(1-ζ²))",
-                              0.0, 2.0)
+    damping_ratio: float = _p(
+        0.7, "ζ of the calibrated axial impact contact (restitution exp(-πζ/sqrt(1-ζ²)) = 0.05: oil-damped teeth); "
+             "below ζ ≈ 0.65 engaged flanks fall into a contact-chatter limit cycle at dt = 2e-5 s with 25 % "
+             "torque ripple (experiments/contact_damping_ripple.py)", 0.0, 2.0)
     friction_coefficient: float = _nonneg(0.1, "μ, lubricated hardened steel on steel")
     impedance: float = _p(0.99, "solimp d0 = dwidth: near 1 so the contact count does not change the force",
                           0.0, 1.0, lo_open=True, hi_open=True)
@@ -363,6 +365,8 @@ class ShiftParams(_Group):
               "above the friction-only level (< 5 N) and far below a clash (hundreds of N)")
     recovery_torque_n_m: float = _nonneg(
         40.0, "drive torque restored in the new gear (same motor torque as before the shift) [N·m]")
+    settle_time_s: float = _nonneg(
+        0.04, "simulated after the torque is recovered, so the flanks' take-up of the backlash is in the metrics [s]")
 
 
 @dataclass(frozen=True)

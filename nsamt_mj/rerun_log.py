@@ -556,13 +556,15 @@ def rerun_mode(args: argparse.Namespace) -> str:
     return "save" if (args.rerun_file or getattr(args, "rerun_default_save", None)) else "off"
 
 
-def start_recording(args: argparse.Namespace, application_id: str, recording_name: str
-                    ) -> rr.RecordingStream | None:
+def start_recording(args: argparse.Namespace, application_id: str, recording_name: str, *,
+                    file_suffix: str = "") -> rr.RecordingStream | None:
     """A new recording stream (its own, not the global one) with the sink ``args`` chose and the default
     blueprint, or None when off.
 
-    ``save`` creates the file's folder; ``serve`` hosts a gRPC server and a web viewer on it (port 9090, the
-    address is printed); ``spawn`` needs a display and the ``rerun`` viewer.
+    ``save`` creates the file's folder and writes ``<stem><file_suffix>.rrd`` (one file per recording of a command
+    that records several runs); ``serve`` hosts a gRPC server and a web viewer on it (port 9090, the address is
+    printed), and further recordings of the same command join that server; ``spawn`` needs a display and the
+    ``rerun`` viewer.
     """
     mode = rerun_mode(args)
     if mode == "off":
@@ -574,30 +576,39 @@ def start_recording(args: argparse.Namespace, application_id: str, recording_nam
         if path is None:
             raise ParameterError("--rerun save needs --rerun-file PATH (this command has no default file)")
         path = Path(path)
+        path = path.with_name(path.stem + file_suffix + (path.suffix or ".rrd"))
         path.parent.mkdir(parents=True, exist_ok=True)
         rec.save(path, default_blueprint=blueprint)
+        args.rerun_saved = [*getattr(args, "rerun_saved", []), path]
     elif mode == "spawn":
         rec.spawn(default_blueprint=blueprint)
     elif mode == "serve":
-        uri = rec.serve_grpc(default_blueprint=blueprint)
-        rr.serve_web_viewer(open_browser=False, connect_to=uri)
-        print(f"rerun: web viewer at http://localhost:9090/?url={quote(uri, safe='')} (gRPC server {uri})",
-              file=sys.stderr)
+        served = getattr(args, "rerun_served_uri", None)
+        if served:
+            rec.connect_grpc(served, default_blueprint=blueprint)
+        else:
+            uri = rec.serve_grpc(default_blueprint=blueprint)
+            rr.serve_web_viewer(open_browser=False, connect_to=uri)
+            args.rerun_served_uri = uri
+            print(f"rerun: web viewer at http://localhost:9090/?url={quote(uri, safe='')} (gRPC server {uri})",
+                  file=sys.stderr)
     else:
         rec.connect_grpc(args.rerun_url, default_blueprint=blueprint)
     rec.send_recording_name(recording_name)
     return rec
 
 
-def stop_recording(recording: rr.RecordingStream | None, args: argparse.Namespace) -> None:
-    """Flush and close the recording (a saved file gets its footer); with ``--rerun serve`` keep serving until
-    Ctrl-C so the viewer can still load the data."""
+def stop_recording(recording: rr.RecordingStream | None, args: argparse.Namespace, *, last: bool = True) -> None:
+    """Flush and close the recording (a saved file gets its footer); with ``--rerun serve`` and ``last`` keep
+    serving until Ctrl-C so the viewer can still load the data."""
     if recording is None:
         return
     try:
         recording.flush()
     except RuntimeError as exc:  # e.g. --rerun connect without a viewer: the simulation's results still stand
         print(f"rerun: recording not delivered: {exc}", file=sys.stderr)
+    if rerun_mode(args) == "serve" and not last:
+        return  # the server lives in the first stream; it keeps serving until the last one is stopped
     if rerun_mode(args) == "serve":
         print("rerun: serving; press Ctrl-C to stop", file=sys.stderr)
         try:

@@ -9,7 +9,7 @@ the vehicle coasting at the shift speed, a given relative angle to the target ri
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,6 +57,9 @@ class ShiftMetrics:
     engagement_time_s: np.ndarray
     """sleeve crossing neutral → flanks carrying torque."""
     peak_axial_force_n: np.ndarray
+    """during the engagement: neutral → flanks carrying torque (the paper's axial impact force)."""
+    peak_loaded_axial_force_n: np.ndarray
+    """over the whole run, including the flanks' friction under load."""
     peak_circumferential_torque_n_m: np.ndarray
     clash_events: np.ndarray
     engaged: np.ndarray
@@ -68,12 +71,14 @@ class ShiftMetrics:
     tips_delta_omega_rad_per_s: np.ndarray
     tips_delta_theta_rad: np.ndarray
     predicted_clash: np.ndarray
-    """the geometric predicate at the relative angle measured when the tips met (straight push)."""
+    """the geometric predicate (straight push) at the relative angle the teeth would have when the sleeve reaches
+    H_l: the angle measured when the tips met, carried forward with the measured Δω and Δf (the ring coasts)."""
 
     def summary(self, i: int = 0) -> dict[str, float | int | bool]:
         """The main job's JSON fields of simulation ``i``."""
         return {"shift_time_s": _num(self.shift_time_s[i]), "engagement_time_s": _num(self.engagement_time_s[i]),
                 "peak_axial_force_n": _num(self.peak_axial_force_n[i]),
+                "peak_loaded_axial_force_n": _num(self.peak_loaded_axial_force_n[i]),
                 "peak_circumferential_torque_nm": _num(self.peak_circumferential_torque_n_m[i]),
                 "clash_events": int(self.clash_events[i]), "engaged": bool(self.engaged[i]),
                 "tracking_rms_mm": _num(self.tracking_rms_mm[i]),
@@ -86,6 +91,14 @@ class ShiftMetrics:
 
 def _num(x: float) -> float | None:
     return float(x) if np.isfinite(x) else None
+
+
+def _predicted_clash(times, params: Params) -> np.ndarray:
+    """The straight-push predicate at Δθ(t_H) = Δθ_tips + Δω_tips·τ + Δf·τ²/2, τ = t_H − t_tips."""
+    tau = np.nan_to_num(times.flanks_s - times.tips_meet_s)
+    angle = (times.tips_delta_theta_rad + times.tips_delta_omega_rad_per_s * tau
+             + 0.5 * np.nan_to_num(times.tips_delta_f_rad_per_s2) * tau**2)
+    return np.where(np.isfinite(angle), geometry.clashes(np.nan_to_num(angle), params.teeth), False)
 
 
 @dataclass
@@ -104,9 +117,12 @@ class ShiftRun:
 
 def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Sequence[float] | np.ndarray, *,
               direction: ShiftDirection | str = ShiftDirection.UP, law: TrackingLaw | str = TrackingLaw.BACKSTEPPING,
-              trace_sim: int | None = 0, observers: Sequence[Observer] = (), nthread: int = 0,
-              duration_s: float = MAX_SHIFT_DURATION_S) -> ShiftRun:
-    """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch."""
+              trace_sim: int | None = 0, observers: Callable[[ClosedLoop], Sequence[Observer]] | None = None,
+              nthread: int = 0, duration_s: float = MAX_SHIFT_DURATION_S) -> ShiftRun:
+    """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch.
+
+    ``observers`` makes extra observers (e.g. a Rerun recorder) for the batch's closed loop.
+    """
     strategy = parse_enum(Strategy, "strategy", strategy)
     direction = parse_enum(ShiftDirection, "direction", direction)
     angles = np.atleast_1d(np.asarray(initial_angle_rad, float))
@@ -121,16 +137,18 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
     initial = shift_initial_state(params, direction, angles, model)
     seq = ShiftSequencer(params, nsim, strategy, direction, law)
     contact = ContactMetricsRecorder(loop, params, direction.target_ring,
-                                     clash_threshold_n=params.shift.clash_force_threshold_n)
+                                     clash_threshold_n=params.shift.clash_force_threshold_n,
+                                     engaged_m=seq.xi_engaged)
     recorders: list[Observer] = [contact]
     tracer = None
     if trace_sim is not None:
         tracer = TraceRecorder(loop, trace_sim)
         recorders.append(tracer)
-    result = loop.run(seq, initial, duration_s, [*recorders, *observers])
+    extra = list(observers(loop)) if observers else []
+    result = loop.run(seq, initial, duration_s, [*recorders, *extra])
     cm = contact.result()
     times = seq.times
-    done_t = times.phase_start_s[:, ShiftPhase.DONE]
+    done_t = np.where(np.isnan(times.phase_start_s[:, ShiftPhase.DONE]), np.nan, times.torque_recovered_s)
     reasons = [r or f for r, f in zip(result.failure_reason, seq.failure, strict=True)]
     not_done = np.isnan(done_t)
     for i in np.flatnonzero(not_done):
@@ -139,12 +157,12 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
     metrics = ShiftMetrics(
         initial_angle_rad=angles, shift_time_s=done_t - params.shift.command_time_s,
         engagement_time_s=times.engaged_s - times.neutral_s, peak_axial_force_n=cm.peak_axial_force_n,
+        peak_loaded_axial_force_n=cm.peak_loaded_axial_force_n,
         peak_circumferential_torque_n_m=cm.peak_circumferential_torque_n_m, clash_events=cm.clash_events,
         engaged=~np.isnan(times.engaged_s), failed=result.failed | (seq.phase == ShiftPhase.FAILED),
         failure_reason=reasons, tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
         shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=times.tips_delta_omega_rad_per_s,
         tips_delta_theta_rad=times.tips_delta_theta_rad,
-        predicted_clash=np.where(np.isfinite(times.tips_delta_theta_rad),
-                                 geometry.clashes(np.nan_to_num(times.tips_delta_theta_rad), params.teeth), False))
+        predicted_clash=_predicted_clash(times, params))
     return ShiftRun(strategy, direction, metrics, times.phase_start_s, times.events, result,
                     tracer.trace() if tracer else None, trace_sim)

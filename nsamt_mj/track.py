@@ -5,7 +5,7 @@ ESO + backstepping and once with PID, from the same state. The target ring is al
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,8 +18,8 @@ from nsamt_mj.params import Params
 from nsamt_mj.sim import ClosedLoop, Commands, Measurements, Observer, Trace, TraceRecorder
 from nsamt_mj.state import make_state
 
-SETTLING_BAND_M = 0.02e-3
-"""|error| band for the settling time [m]: 20 µm, a third of the chamfer tip land's margin per side."""
+SETTLING_BAND_M = 0.05e-3
+"""|error| band for the settling time [m]: 50 µm, the RMS error the tracking must beat."""
 
 
 class TrackingController:
@@ -68,18 +68,19 @@ class TrackingResult:
 
 
 def settling_time_s(time_s: np.ndarray, error_m: np.ndarray, t_end: float, band_m: float) -> float:
-    """Time after ``t_end`` from which |error| stays within ``band_m`` to the end of the run (inf if never)."""
+    """Time after the trajectory's end ``t_end`` from which |error| stays within ``band_m`` for the rest of the
+    run [s]; NaN if it is still outside at the end of the run (not settled within the observed hold)."""
     outside = np.flatnonzero(np.abs(error_m) > band_m)
     if outside.size == 0:
         return 0.0
     last = outside[-1]
     if last == len(time_s) - 1:
-        return float("inf")
+        return float("nan")
     return max(0.0, float(time_s[last + 1] - t_end))
 
 
-def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.1,
-                 observers: Sequence[Observer] = ()) -> TrackingResult:
+def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.3,
+                 observers: Callable[[ClosedLoop], Sequence[Observer]] | None = None) -> TrackingResult:
     """Track the neutral → engaged trajectory with ``law``; ``hold_s`` of holding afterwards for settling."""
     law = TrackingLaw(law)
     model = compile_model(params)
@@ -93,7 +94,8 @@ def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.1,
     ctrl = TrackingController(params, 1, law, traj, np.zeros(1))
     recorder = TraceRecorder(loop, 0)
     t_end = float(traj.end_time_s[0])
-    loop.run(ctrl, initial, t_end + hold_s, [recorder, *observers])
+    extra = list(observers(loop)) if observers else []
+    loop.run(ctrl, initial, t_end + hold_s, [recorder, *extra])
     tr = recorder.trace()
     ref = tr["signal/sleeve_reference_m"]
     err = params.shift_actuator.finger_length_m * tr["shift_shaft_position_rad"] - ref

@@ -131,24 +131,33 @@ def impact_reference(params: Params, speed_m_per_s: float = 0.05) -> float:
     return speed_m_per_s * math.sqrt(k * m) * kelvin_voigt_peak_factor(params.contact.damping_ratio)
 
 
-def check_impact(params: Params) -> Check:
-    ref = impact_reference(params)
-    sim = impact_peak_force(params)
+def check_impact(params: Params) -> list[Check]:
+    """The stiffness calibration undamped (the literal v·√(K·m_eff)) and at the configured damping ratio."""
     k, m = params.contact.tooth_stiffness_n_per_m, params.sleeve.mass_kg
-    return _relative_check("tip impact peak axial force [N]", ref, sim, 0.10,
-                           f"v = 0.05 m/s, K = {k:g} N/m, m_eff = {m} kg, ζ = {params.contact.damping_ratio}; "
-                           f"undamped v·√(K·m) = {0.05 * math.sqrt(k * m):.1f} N")
+    undamped = params.replace(contact={"damping_ratio": 0.0})
+    checks = [_relative_check("tip impact peak axial force, ζ = 0 [N]", impact_reference(undamped),
+                              impact_peak_force(undamped), 0.10,
+                              f"v = 0.05 m/s, K = {k:g} N/m, m_eff = {m} kg: v·√(K·m) = {0.05 * math.sqrt(k * m):.1f} N")]
+    z = params.contact.damping_ratio
+    if 0.0 < z < 1.0:
+        checks.append(_relative_check(
+            f"tip impact peak axial force, ζ = {z:g} [N]", impact_reference(params), impact_peak_force(params), 0.10,
+            f"linear spring-damper contact: v·√(K·m)·f(ζ), f({z:g}) = {kelvin_voigt_peak_factor(z):.4f}"))
+    return checks
 
 
 def check_timestep_convergence(params: Params) -> Check:
+    """Halving dt changes the undamped impact peak by < 5 %: the contact period is resolved.
+
+    (With damping the linear damper's force jumps at the touch, so its peak depends on where within a step the
+    touch falls; the undamped peak is the calibration's own convergence.)
+    """
+    undamped = params.replace(contact={"damping_ratio": 0.0})
     dt = params.simulation.timestep_s
-    f1 = impact_peak_force(params, timestep_s=dt)
-    f2 = impact_peak_force(params, timestep_s=dt / 2)
-    return _relative_check("impact peak: dt vs dt/2 [N]", f2, f1, 0.05, f"dt = {dt:g} s: {f1:.2f} N, "
+    f1 = impact_peak_force(undamped, timestep_s=dt)
+    f2 = impact_peak_force(undamped, timestep_s=dt / 2)
+    return _relative_check("impact peak (ζ = 0): dt vs dt/2 [N]", f2, f1, 0.05, f"dt = {dt:g} s: {f1:.2f} N, "
                            f"dt/2: {f2:.2f} N")
-
-
-# --------------------------------------------------------------------------------------------------- chamfer push
 
 
 def chamfer_force_ratio(params: Params, *, friction: float) -> float:

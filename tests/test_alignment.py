@@ -394,7 +394,23 @@ def test_gap_lock_does_not_flip_near_a_tie():
     gaps = np.array(gaps)
     assert set(np.unique(gaps)) <= {10, 11}
     assert np.all(gaps == gaps[0])
-    assert set(np.unique(gaps[0])) == {10, 11}  # a real tie: the jitter splits the first choice
+    # At a tie both gaps have the same peak; the controller prefers the one it reaches by braking from the first
+    # tick (gap 10, short of the constant-deceleration landing point), so the jitter does not split the choice.
+    assert set(np.unique(gaps[0])) == {10}
+
+
+def test_first_command_brakes_when_a_braking_gap_is_feasible():
+    # With time to spare, the synchronisation never starts with a counter-torque spike that speeds the rings apart.
+    rng = np.random.default_rng(3)
+    nsim = 200
+    ctl = AlignmentController(GAIN, T_MAX, LAG, PITCH, 0.0, DT, nsim)
+    omega = rng.uniform(-120.0, 120.0, nsim)
+    omega = np.where(np.abs(omega) < 5.0, 5.0, omega)
+    theta = rng.uniform(-math.pi, math.pi, nsim)
+    earliest = ctl.earliest_arrival(0.0, omega, theta, 0.0)
+    ctl.plan(0.0, earliest + 0.01)
+    torque = ctl.command(0.0, omega, theta, 0.0)
+    assert np.all(torque * omega >= -1e-9)  # u = −g·T opposes Δω: |Δω| falls from the first tick
 
 
 @settings(max_examples=60, deadline=None)
