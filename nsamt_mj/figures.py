@@ -13,11 +13,11 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only: works without a display
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from controllers.sequencer import ShiftPhase  # noqa: E402
-from nsamt_mj.sim import Trace  # noqa: E402
+from controllers.sequencer import ShiftPhase
+from nsamt_mj.sim import Trace
 
 _COLORS = {"active": "tab:green", "conventional": "tab:red", "backstepping": "tab:blue", "pid": "tab:orange"}
 
@@ -40,14 +40,14 @@ def shift_panels(traces: Mapping[str, Trace], out_dir: Path, *, target_ring: int
     names = list(traces)
     panels = []
 
-    def each(ax: plt.Axes, fn) -> None:  # noqa: ANN001
+    def each(ax: plt.Axes, fn) -> None:
         for name in names:
             fn(ax, name, traces[name], _COLORS.get(name, None))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
 
     def a(ax: plt.Axes) -> None:
-        def f(ax, name, tr, c):  # noqa: ANN001
+        def f(ax, name, tr, c):
             ax.plot(_ms(tr), tr["output_shaft_velocity_rad_per_s"], color=c, label=f"sleeve ({name})")
             ax.plot(_ms(tr), tr[f"ring{target_ring}_velocity_rad_per_s"], color=c, ls="--",
                     label=f"ring {target_ring} ({name})")
@@ -68,27 +68,27 @@ def shift_panels(traces: Mapping[str, Trace], out_dir: Path, *, target_ring: int
         ax.legend(fontsize=7, loc="lower right")
 
     def c(ax: plt.Axes) -> None:
-        def f(ax, name, tr, col):  # noqa: ANN001
+        def f(ax, name, tr, col):
             ax.step(_ms(tr), tr["signal/phase"], where="post", color=col, label=name)
         each(ax, f)
         ax.set_yticks([p.value for p in ShiftPhase], [p.name.lower() for p in ShiftPhase], fontsize=7)
         ax.set(title="(c) gear state / shift phase", xlabel="t [ms]")
 
     def d(ax: plt.Axes) -> None:
-        def f(ax, name, tr, col):  # noqa: ANN001
+        def f(ax, name, tr, col):
             ax.plot(_ms(tr), tr[f"axial_force_ring{target_ring}_n"], color=col, label=name)
         each(ax, f)
         ax.set(title=f"(d) axial tooth force, ring {target_ring} on the sleeve", xlabel="t [ms]", ylabel="F [N]")
 
     def e(ax: plt.Axes) -> None:
-        def f(ax, name, tr, col):  # noqa: ANN001
+        def f(ax, name, tr, col):
             ax.plot(_ms(tr), tr["drive_torque_demand_n_m"], color=col, ls="--", label=f"demanded ({name})")
             ax.plot(_ms(tr), tr["drive_torque_n_m"], color=col, label=f"actual ({name})")
         each(ax, f)
         ax.set(title="(e) drive motor torque", xlabel="t [ms]", ylabel="T_m [N·m]")
 
     def g(ax: plt.Axes) -> None:
-        def f(ax, name, tr, col):  # noqa: ANN001
+        def f(ax, name, tr, col):
             ax.plot(_ms(tr), tr["signal/sleeve_reference_m"] * 1e3, color=col, ls="--", label=f"planned ({name})")
             ax.plot(_ms(tr), tr["shift_shaft_position_rad"] * finger_length_m * 1e3, color=col,
                     label=f"L·θ_s ({name})")

@@ -144,5 +144,6 @@ def track_table(result: dict) -> str:
             ("max_abs_voltage_v", "max |u| [V]", 2)]
     rows = [[label, *(_fmt(result[n][k], 1, d) for n in names)] for k, label, d in keys]
     text = table(rows, ["metric", "ESO + backstepping", "PID"])
-    text += f"\nESO disturbance estimate vs injected disturbance: correlation {result['eso_disturbance_correlation']:.3f}"
+    corr = result["eso_disturbance_correlation"]
+    text += f"\nESO disturbance estimate vs injected disturbance: correlation {corr:.3f}"
     return text

@@ -122,5 +122,6 @@ class ContactMetricsRecorder:
         cnt = np.maximum(self._count, 1)
         rms = np.where(self._count > 0, np.sqrt(self._sq / cnt) * 1e3, np.nan)
         rms_true = np.where(self._count > 0, np.sqrt(self._sq_true / cnt) * 1e3, np.nan)
-        return ContactMetrics(self._peak_f.copy(), self._peak_loaded.copy(), self._peak_t.copy(), self._events.copy(), self._first.copy(),
-                              self._energy.copy(), rms, rms_true, self._max * 1e3)
+        return ContactMetrics(self._peak_f.copy(), self._peak_loaded.copy(), self._peak_t.copy(),
+                              self._events.copy(), self._first.copy(), self._energy.copy(), rms, rms_true,
+                              self._max * 1e3)

@@ -137,7 +137,8 @@ def check_impact(params: Params) -> list[Check]:
     undamped = params.replace(contact={"damping_ratio": 0.0})
     checks = [_relative_check("tip impact peak axial force, ζ = 0 [N]", impact_reference(undamped),
                               impact_peak_force(undamped), 0.10,
-                              f"v = 0.05 m/s, K = {k:g} N/m, m_eff = {m} kg: v·√(K·m) = {0.05 * math.sqrt(k * m):.1f} N")]
+                              f"v = 0.05 m/s, K = {k:g} N/m, m_eff = {m} kg: "
+                              f"v·√(K·m) = {0.05 * math.sqrt(k * m):.1f} N")]
     z = params.contact.damping_ratio
     if 0.0 < z < 1.0:
         checks.append(_relative_check(
