@@ -670,7 +670,10 @@ class AlignmentController:
         k_other = np.where(least.k * p + th > y_abs + 0.5 * z * tau_fixed, least.k - 1, least.k + 1)
         other = _fixed_time(z, y_abs - (th + k_other * p), tau_fixed, limit)
         least_sol = _fixed_time(z, y_abs - (th + least.k * p), tau_fixed, limit)
-        reverses = (least_sol.profile.first_sign * z > 0) & (least_sol.profile.switch_time_s > 0)
+        # Only while synchronising (the rings move apart by more than a pitch over the horizon): near rest every
+        # gap but the nearest lies beyond a tooth, which must not be crossed once the teeth overlap.
+        reverses = (least_sol.profile.first_sign * z > 0) & (least_sol.profile.switch_time_s > 0) & (
+            np.abs(z) * tau_fixed > p)
         brakes = (other.profile.first_sign * z <= 0) & other.feasible
         k_new = np.where(pre & least.feasible & reverses & brakes, k_other, k_new)
         k = np.where(lock_now, k_new, self._k)

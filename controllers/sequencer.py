@@ -36,7 +36,7 @@ from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.sim import Commands, Measurements
 
-TAKEUP_TIME_S = 0.015
+TAKEUP_TIME_S = 0.025
 """Planned duration of the backlash take-up after the flanks overlap [s]."""
 TAKEUP_PRELOAD_RAD = 0.0
 """The take-up target relative to the flank contact [rad]: exactly on it, which the hold regulator approaches

@@ -400,12 +400,12 @@ def test_gap_lock_does_not_flip_near_a_tie():
 
 
 def test_first_command_brakes_when_a_braking_gap_is_feasible():
-    # With time to spare, the synchronisation never starts with a counter-torque spike that speeds the rings apart.
+    # With time to spare, a synchronisation (the rings sweep several pitches before they meet) never starts with a
+    # counter-torque spike that speeds the rings apart.
     rng = np.random.default_rng(3)
     nsim = 200
     ctl = AlignmentController(GAIN, T_MAX, LAG, PITCH, 0.0, DT, nsim)
-    omega = rng.uniform(-120.0, 120.0, nsim)
-    omega = np.where(np.abs(omega) < 5.0, 5.0, omega)
+    omega = rng.choice([-1.0, 1.0], nsim) * rng.uniform(60.0, 120.0, nsim)
     theta = rng.uniform(-math.pi, math.pi, nsim)
     earliest = ctl.earliest_arrival(0.0, omega, theta, 0.0)
     ctl.plan(0.0, earliest + 0.01)
