@@ -10,7 +10,8 @@ analytic reference that does not depend on the simulation code:
 4. the shift actuator without contact: shaft speed step response vs the nominal linear model (a, b, c);
 5. timestep convergence of check 1;
 6. round trip of the parameters into the compiled MjModel (and the committed assets);
-7. one second of shifting-like motion with zero MuJoCo warnings.
+7. one second of shifting-like motion with zero MuJoCo warnings;
+8. engaged flanks transmitting torque: the mean equals the rigid-body value, the ripple is small.
 """
 
 from __future__ import annotations
@@ -392,6 +393,51 @@ def check_warnings(params: Params) -> Check:
                  f"up to {max_con} simultaneous contacts")
 
 
+# --------------------------------------------------------------------------------------------------- engaged flanks
+
+
+def flank_torque(params: Params, drive_torque_n_m: float = 100.0, duration_s: float = 0.06
+                 ) -> tuple[float, float, float]:
+    """Engaged in gear 1, the drive motor accelerating the vehicle: (mean, std, reference) of the torque the
+    flanks transmit to the sleeve over the second half of the run [N·m].
+
+    Reference, rigid bodies: α = (T_m·i_1 − T_load)/(J_out + J_in·i_1²), τ_flank = J_out·α + T_load, with J_in the
+    rotor and both idler gears reflected to the rotor and J_out the vehicle plus the sleeve.
+    """
+    from controllers.sequencer import input_inertia_kg_m2, output_inertia_kg_m2
+
+    model = compile_model(params)
+    data = mujoco.MjData(model)
+    idx = Index.of(model)
+    layout = geometry.axial_layout(params.teeth)
+    dl = params.driveline
+    half = geometry.engagement_half_window_rad(params.teeth)
+    make_state(model, params, sleeve_position_m=-layout.engaged_m, output_speed_rad_per_s=100.0,
+               motor_speed_rad_per_s=100.0 * dl.gear1_ratio, relative_angle_ring1_rad=-half * (1 - 1e-4),
+               drive_torque_n_m=drive_torque_n_m).load(model, data)
+    data.ctrl[idx.ctrl["drive_motor"]] = drive_torque_n_m
+    data.ctrl[idx.ctrl["road_load"]] = -dl.road_load_n_m
+    n = int(duration_s / model.opt.timestep)
+    torque = np.empty(n)
+    for i in range(n):
+        mujoco.mj_step(model, data)
+        s = data.sensordata[idx.sensor["contact_ring1"]]
+        torque[i] = s[7] * s[2] - s[8] * s[1] + s[6]
+    tail = torque[n // 2:]
+    j_out, j_in = output_inertia_kg_m2(params), input_inertia_kg_m2(params)
+    alpha = (drive_torque_n_m * dl.gear1_ratio - dl.road_load_n_m) / (j_out + j_in * dl.gear1_ratio**2)
+    return float(np.mean(tail)), float(np.std(tail)), j_out * alpha + dl.road_load_n_m
+
+
+def check_flanks(params: Params) -> list[Check]:
+    mean, std, ref = flank_torque(params)
+    return [_relative_check("engaged flanks: transmitted torque vs rigid bodies [N·m]", ref, mean, 0.01,
+                            "gear 1, 100 N·m drive torque, 20 N·m road load"),
+            Check("engaged flanks: torque ripple std/mean (relative)", 0.0, std / abs(mean), 0.01,
+                  std / abs(mean) <= 0.01, f"contact damping ratio ζ = {params.contact.damping_ratio}; contact "
+                                           f"chatter below ζ ≈ 0.65 (experiments/contact_damping_ripple.py)")]
+
+
 CHECKS: dict[str, Callable[[Params], Check | list[Check]]] = {
     "impact": check_impact,
     "chamfer": lambda p: [check_chamfer(p, 0.0), check_chamfer(p, p.contact.friction_coefficient or 0.1)],
@@ -400,6 +446,7 @@ CHECKS: dict[str, Callable[[Params], Check | list[Check]]] = {
     "timestep": check_timestep_convergence,
     "round_trip": lambda p: check_round_trip(p, Path(__file__).resolve().parent.parent / "assets"),
     "warnings": check_warnings,
+    "flanks": check_flanks,
 }
 
 

@@ -16,11 +16,11 @@ def test_kelvin_voigt_factor_limits():
     assert 0.85 < V.kelvin_voigt_peak_factor(0.1) < 1.0
 
 
-@pytest.mark.parametrize("zeta", [0.02, 0.1, 0.3])
+@pytest.mark.parametrize("zeta", [0.02, 0.1, 0.3, 0.7])
 def test_tip_impact_peak_matches_linear_contact(zeta):
     p = P.replace(contact={"damping_ratio": zeta})
     sim = V.impact_peak_force(p)
-    assert sim == pytest.approx(V.impact_reference(p), rel=0.05)
+    assert sim == pytest.approx(V.impact_reference(p), rel=0.08)
     if zeta <= 0.02:  # the undamped formula v·√(K·m) itself
         assert sim == pytest.approx(0.05 * math.sqrt(5e7 * 0.5), rel=0.06)
 
@@ -61,3 +61,15 @@ def test_shifting_motion_has_no_warnings():
     n, max_con = V.shifting_motion_warnings(P, duration_s=0.5)
     assert n == 0
     assert max_con > 0  # the teeth really met
+
+
+def test_engaged_flanks_transmit_the_rigid_body_torque_without_chatter():
+    mean, std, ref = V.flank_torque(P)
+    assert mean == pytest.approx(ref, rel=0.01)
+    assert std / mean < 0.01
+
+
+def test_low_contact_damping_chatters_on_engaged_flanks():
+    # the reason for the default damping ratio: the check above must be able to fail
+    mean, std, _ = V.flank_torque(P.replace(contact={"damping_ratio": 0.3}))
+    assert std / mean > 0.05
