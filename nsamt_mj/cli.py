@@ -36,6 +36,15 @@ def cmd_config(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_config_doc(args: argparse.Namespace) -> int:
+    print("| parameter | default | valid | meaning and source |")
+    print("|---|---|---|---|")
+    for key, default, valid, doc in params_mod.documentation():
+        value = f"{default:.6g}" if isinstance(default, float) else str(default)
+        print(f"| `{key}` | {value} | {valid} | {doc} |")
+    return 0
+
+
 def cmd_model(args: argparse.Namespace) -> int:
     from nsamt_mj.model import write_assets
 
@@ -110,6 +119,8 @@ def build_parser() -> argparse.ArgumentParser:
     dump = csub.add_parser("dump", help="print the complete parameter set as TOML (defaults + --config)")
     _add_config(dump)
     dump.set_defaults(func=cmd_config)
+    doc = csub.add_parser("doc", help="print every parameter with its default, range and source as a Markdown table")
+    doc.set_defaults(func=cmd_config_doc)
 
     p = sub.add_parser("model", help="write the MJCF model and tooth meshes")
     _add_config(p)
