@@ -138,6 +138,8 @@ class ShiftActuatorTracker:
         """Named per-simulation signals of the last tick, for logging."""
         return {"sleeve_reference_m": self.reference[:, 0].copy(),
                 "sleeve_reference_velocity_m_per_s": self.reference[:, 1].copy(),
+                "sleeve_reference_acceleration_m_per_s2": self.reference[:, 2].copy(),
+                "sleeve_reference_jerk_m_per_s3": self.reference[:, 3].copy(),
                 "eso_disturbance_rad_per_s3": self.estimate[:, 3].copy(),
                 "eso_shaft_speed_rad_per_s": self.estimate[:, 1].copy(),
                 "shift_voltage_command_v": self._u.copy()}

@@ -24,7 +24,7 @@ import numpy as np
 
 from nsamt_mj import geometry
 from nsamt_mj.params import Params
-from nsamt_mj.sim import ClosedLoop, TickRecord, contact_wrench
+from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, TickRecord, contact_wrench, reference_between_ticks
 
 CLASH_QUIET_S = 0.002
 """Time below the clash threshold that ends a clash episode [s]."""
@@ -48,8 +48,9 @@ class ContactMetrics:
 class ContactMetricsRecorder:
     """Observer accumulating :class:`ContactMetrics` of ring ``target_ring`` at every physics step.
 
-    The tracking error uses the tick signal ``sleeve_reference_m`` where the controller provides it and the
-    signal ``tracking_active`` (1 where a trajectory is tracked).
+    The tracking error uses the tick signals of the sleeve reference and its derivatives where the controller
+    provides them (the reference between ticks is their cubic) and the signal ``tracking_active`` (1 where a
+    trajectory is tracked).
     """
 
     def __init__(self, loop: ClosedLoop, params: Params, target_ring: int, *, clash_threshold_n: float,
@@ -107,10 +108,11 @@ class ContactMetricsRecorder:
         cur = record.act[:, :, idx.act["shift_motor"]]
         self._energy += np.where(act, (volt * cur).sum(axis=1) * self.dt, 0.0)
         sig = record.commands.signals
-        if "sleeve_reference_m" in sig:
+        if all(name in sig for name in REFERENCE_SIGNALS):
             tracking = np.asarray(sig.get("tracking_active", np.ones(self.loop.nsim))) > 0
             w = (tracking & act)[:, None]
-            ref = np.asarray(sig["sleeve_reference_m"])[:, None]
+            tau = (record.time_s - (record.time_s[0] - self.dt))[None, :]
+            ref = reference_between_ticks(*(np.asarray(sig[name])[:, None] for name in REFERENCE_SIGNALS), tau)
             err = self.finger_m * record.qpos[:, :, idx.qpos["shift_shaft"]] - ref
             err_true = x - ref
             self._sq += np.where(w, err**2, 0.0).sum(axis=1)

@@ -282,7 +282,9 @@ class TraceRecorder:
             return
         s = self.sim
         n = len(record.time_s)
-        chunk = {"time_s": record.time_s.copy(), "qpos": record.qpos[s].copy(), "qvel": record.qvel[s].copy(),
+        tick_start = record.time_s[0] - (record.time_s[1] - record.time_s[0] if n > 1 else 0.0)
+        chunk = {"time_s": record.time_s.copy(), "tick_start_s": np.full(n, tick_start),
+                 "qpos": record.qpos[s].copy(), "qvel": record.qvel[s].copy(),
                  "act": record.act[s].copy(), "ctrl": record.ctrl[s].copy(),
                  "sensordata": record.sensordata[s].copy()}
         for name, values in record.commands.signals.items():
@@ -331,4 +333,20 @@ def trace_columns(chunks: Sequence[dict[str, np.ndarray]], index: Index, *, step
     for k, v in raw.items():
         if k.startswith("signal/"):
             cols[k] = v
+    if all(f"signal/{name}" in cols for name in REFERENCE_SIGNALS):
+        # The controller samples its trajectory at the tick; between ticks it is exactly the cubic of the tick's
+        # state and jerk (piecewise-constant jerk), so the per-step reference has no zero-order-hold sawtooth.
+        cols["signal/sleeve_reference_m"] = reference_between_ticks(
+            *(cols[f"signal/{name}"] for name in REFERENCE_SIGNALS), raw["time_s"] - raw["tick_start_s"])
     return cols
+
+
+REFERENCE_SIGNALS = ("sleeve_reference_m", "sleeve_reference_velocity_m_per_s",
+                     "sleeve_reference_acceleration_m_per_s2", "sleeve_reference_jerk_m_per_s3")
+"""Tick signals of a sleeve reference with its derivatives, from which the per-step reference is rebuilt."""
+
+
+def reference_between_ticks(x: np.ndarray, v: np.ndarray, a: np.ndarray, j: np.ndarray, tau: np.ndarray
+                            ) -> np.ndarray:
+    """x + v·τ + a·τ²/2 + j·τ³/6: a tick's reference state carried τ [s] into the tick (broadcasting)."""
+    return x + tau * (v + tau * (a / 2 + tau * j / 6))
