@@ -376,11 +376,12 @@ class ShiftSequencer:
             plan = self.planner.plan(start_xi, t0, arrival, direction)
         sync_time = sync - tc
         refuse = sync_time > sp.max_sync_time_s
-        if refuse.any():
+        for j in np.flatnonzero(refuse):
             bad = np.zeros(self.nsim, bool)
-            bad[ids[refuse]] = True
-            self._fail(bad, t, f"refused: the drive motor needs more than {sp.max_sync_time_s} s to synchronise "
-                               f"(Δω = {float(d_omega[ids[refuse][0]]):.1f} rad/s); the sleeve stays in gear")
+            bad[ids[j]] = True
+            self._fail(bad, t, f"refused: the drive motor needs {1e3 * sync_time[j]:.0f} ms > "
+                               f"{1e3 * sp.max_sync_time_s:.0f} ms to synchronise Δω = {float(d_omega[ids[j]]):.1f} "
+                               f"rad/s; the sleeve stays in gear")
         ok = ~refuse
         keep = np.zeros(self.nsim, bool)
         keep[ids[ok]] = True

@@ -7,15 +7,17 @@ old gear, ξ = 0 neutral, ξ_B = +h_ca the point where the sleeve's tooth tips r
 depth.
 
 The plan has three parts: the time-optimal jerk-limited move from the current state to neutral arriving with speed
-v, a cruise at v from neutral to B, and the time-optimal stop at full depth. The arrival time at B falls
-monotonically as v rises (both the run-up and the cruise get shorter), so every t_B later than the arrival at the
-highest admissible v is met by exactly one v, found by bisection: a late drive motor slows the sleeve down in
-neutral rather than letting it arrive early. The highest admissible v is the smaller of the limit speed and the
-speed from which the sleeve can still stop by full depth.
+v, a cruise at v from neutral to B, and the time-optimal stop at full depth. Admissible speeds keep the run-up
+moving forward (never backing into the old gear or overshooting neutral) and let the sleeve stop by full depth.
+From rest the arrival at B falls monotonically as v rises; from a moving start it does down to the speed of the
+earliest arrival, which is searched for. Every t_B between the earliest and the latest arrival (the slowest
+cruise) is met by exactly one v on that branch, found by bisection: a late drive motor slows the sleeve down in
+neutral rather than letting it arrive early.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -76,30 +78,41 @@ class EngagementPlanner:
         d1, j1, _ = self._planner.segments(tuple(start), (0.0, v, 0.0))
         return _min_velocity(start, d1, j1) >= -1e-9
 
-    def _speed_range(self, start: np.ndarray) -> tuple[float, float]:
-        """[v_lo, v_hi] of crossing speeds reachable from ``start`` without overshoot (from rest: (0, v_max])."""
-        vmax = self.max_crossing_speed_m_per_s
-        if start[1] == 0.0 and start[2] == 0.0:
-            return _MIN_CROSSING_SPEED_M_PER_S, vmax
-        grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, vmax, 32)
+    def _speeds(self, start: np.ndarray) -> tuple[float, float, float, float]:
+        """(v_lo, t_lo, v_best, t_best): the slowest admissible crossing speed and its arrival, and the speed of
+        the earliest arrival and that arrival [s after the start].
+
+        Admissible: the run-up to neutral moves forward only (no backing into the old gear, no overshoot past
+        neutral). From a moving start the arrival is not monotone in v over the whole range (a fast crossing may
+        need a longer run-up), so the earliest is searched on a grid and refined; between v_lo and v_best it
+        falls monotonically, which the bisection of :meth:`plan` uses.
+        """
+        grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
         ok = np.array([self._feasible(start, v) for v in grid])
         if not ok.any():
             raise InfeasibleRequestError(f"no crossing speed reaches neutral from the sleeve state {tuple(start)} "
-                                         f"without overshoot")
-        lo_i, hi_i = int(np.argmax(ok)), len(ok) - 1 - int(np.argmax(ok[::-1]))
-        lo, hi = grid[lo_i], grid[hi_i]
-        if hi_i + 1 < len(grid):  # refine the upper edge, where the earliest arrival lies
-            a, b = hi, grid[hi_i + 1]
-            for _ in range(30):
-                mid = 0.5 * (a + b)
-                a, b = (mid, b) if self._feasible(start, mid) else (a, mid)
-            hi = a
-        return lo, hi
+                                         f"moving forward only")
+        times = np.array([self._one(start, v)[2] if good else np.inf for v, good in zip(grid, ok, strict=True)])
+        best = int(np.argmin(times))
+        lo_v, hi_v = grid[max(best - 1, 0)], grid[min(best + 1, len(grid) - 1)]
+        v_best, t_best = grid[best], times[best]
+        phi = (math.sqrt(5) - 1) / 2  # golden-section refinement of the minimum between the grid neighbours
+        a, b = lo_v, hi_v
+        for _ in range(40):
+            c, d = b - phi * (b - a), a + phi * (b - a)
+            tc = self._one(start, c)[2] if self._feasible(start, c) else np.inf
+            td = self._one(start, d)[2] if self._feasible(start, d) else np.inf
+            if tc < t_best:
+                v_best, t_best = c, tc
+            if td < t_best:
+                v_best, t_best = d, td
+            a, b = (a, d) if tc <= td else (c, b)
+        v_lo = float(grid[int(np.argmax(ok))])
+        return v_lo, float(times[int(np.argmax(ok))]), float(v_best), float(t_best)
 
     def earliest_arrival_s(self, start_xi: np.ndarray, t0: np.ndarray) -> np.ndarray:
         """Earliest t_B (nsim,) from ξ-states ``start_xi`` (nsim, 3) at times ``t0`` (nsim,)."""
-        return np.array([t0[i] + self._one(start_xi[i], self._speed_range(start_xi[i])[1])[2]
-                         for i in range(len(t0))])
+        return np.array([t0[i] + self._speeds(start_xi[i])[3] for i in range(len(t0))])
 
     def plan(self, start_xi: np.ndarray, t0: np.ndarray, arrival_s: np.ndarray, direction: np.ndarray
              ) -> EngagementPlan:
@@ -119,16 +132,20 @@ class EngagementPlanner:
         speeds, clears, stretched = np.zeros(n), np.zeros(n), np.zeros(n, bool)
         late = []
         for i in range(n):
-            v_lo, v_hi = self._speed_range(start_xi[i])
-            dur, jerk, t_b, clear = self._one(start_xi[i], v_hi)
+            v_lo, t_lo, v_hi, t_hi = self._speeds(start_xi[i])
             want = arrival_s[i] - t0[i]
-            if want < t_b - 1e-9:
-                late.append(f"arrival_s[{i}] = {arrival_s[i]:.6g} s < earliest {t0[i] + t_b:.6g} s")
+            if want < t_hi - 1e-9:
+                late.append(f"arrival_s[{i}] = {arrival_s[i]:.6g} s < earliest {t0[i] + t_hi:.6g} s")
+                continue
+            if want > t_lo + 1e-9:
+                late.append(f"arrival_s[{i}] = {arrival_s[i]:.6g} s > latest {t0[i] + t_lo:.6g} s (crossing neutral "
+                            f"at {1e3 * v_lo:.2g} mm/s; any later the sleeve would have to stop in neutral)")
                 continue
             v = v_hi
+            dur, jerk, t_b, clear = self._one(start_xi[i], v)
             if want > t_b + 1e-9:
                 lo, hi = v_lo, v_hi
-                for _ in range(60):  # bisection on the arrival time, monotone over the reachable speeds
+                for _ in range(60):  # bisection on the arrival time, monotone between v_lo and v_best
                     mid = 0.5 * (lo + hi)
                     if self._one(start_xi[i], mid)[2] > want:
                         lo = mid
@@ -142,7 +159,8 @@ class EngagementPlanner:
             rows.append((dur, jerk))
             speeds[i], clears[i] = v, t0[i] + clear
         if late:
-            raise InfeasibleRequestError("engagement arrivals are infeasible: " + "; ".join(late[:5]))
+            raise InfeasibleRequestError("engagement arrivals are infeasible: " + "; ".join(late[:5])
+                                         + (f" (and {len(late) - 5} more)" if len(late) > 5 else ""))
         durations = np.stack([r[0] for r in rows])
         jerks = np.stack([r[1] for r in rows]) * direction[:, None]
         start_x = start_xi * direction[:, None]

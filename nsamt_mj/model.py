@@ -41,8 +41,8 @@ MODEL_XML = "nsamt.xml"
 _SLEEVE_CONTYPE, _SLEEVE_CONAFF = 1, 0
 _RING_CONTYPE, _RING_CONAFF = 0, 1
 
-# The gear pair and the rigid fork are stiff joint equalities; their time constant only has to be well above 2·dt.
-_EQUALITY_TIMECONST_FACTOR = 10.0
+# The gear pair and the rigid fork are stiff joint equalities; their time constant only has to be above 2·dt.
+_EQUALITY_TIMECONST_FACTOR = 2.0
 
 JOINTS = ("output_shaft", "sleeve", "ring1", "ring2", "drive_motor", "shift_shaft")
 ACTUATORS = ("shift_motor", "drive_motor", "road_load", "sleeve_disturbance")
@@ -115,6 +115,8 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     solref = ct.solref(sl.mass_kg)
     solimp = [ct.impedance, ct.impedance, 0.001, 0.5, 2.0]
     eq_solref = [_EQUALITY_TIMECONST_FACTOR * 2 * sim.timestep_s, 1.0]
+    # MuJoCo's default equality impedance (0.9, 0.95) would leave the gear mesh visibly soft under load.
+    eq_solimp = [0.999, 0.999, 0.001, 0.5, 2.0]
 
     spec.add_material(name="steel", rgba=[0.62, 0.64, 0.68, 1.0])
     spec.add_material(name="sleeve", rgba=[0.85, 0.55, 0.15, 1.0])
@@ -187,7 +189,7 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     for k_ring, ratio in ((1, dl.gear1_ratio), (2, dl.gear2_ratio)):
         spec.add_equality(name=f"gear{k_ring}_mesh", type=mujoco.mjtEq.mjEQ_JOINT, name1=f"ring{k_ring}",
                           name2="drive_motor", data=_joint_coupling(1.0 / ratio),
-                          solref=eq_solref)
+                          solref=eq_solref, solimp=eq_solimp)
 
     # Shift shaft (its axis along world x), with the finger reaching down to the sleeve's fork groove.
     shift = spec.worldbody.add_body(name="shift_shaft", pos=[0.0, r_o + 0.010 + sa.finger_length_m, 0.0])
@@ -204,7 +206,7 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
 
     if sl.fork_rigid:
         spec.add_equality(name="fork", type=mujoco.mjtEq.mjEQ_JOINT, name1="sleeve", name2="shift_shaft",
-                          data=_joint_coupling(sa.finger_length_m), solref=eq_solref)
+                          data=_joint_coupling(sa.finger_length_m), solref=eq_solref, solimp=eq_solimp)
     else:
         fork = spec.add_tendon(name="fork", stiffness=sl.fork_stiffness_n_per_m,
                                damping=sl.fork_damping_n_s_per_m, springlength=[0.0, 0.0])

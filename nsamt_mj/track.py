@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from controllers.sequencer import parse_enum
 from controllers.tracking import ShiftActuatorTracker, TrackingLaw
 from controllers.trajectory import SleeveTrajectory, plan_move
 from nsamt_mj import disturbance, geometry
@@ -82,7 +83,7 @@ def settling_time_s(time_s: np.ndarray, error_m: np.ndarray, t_end: float, band_
 def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.3,
                  observers: Callable[[ClosedLoop], Sequence[Observer]] | None = None) -> TrackingResult:
     """Track the neutral → engaged trajectory with ``law``; ``hold_s`` of holding afterwards for settling."""
-    law = TrackingLaw(law)
+    law = parse_enum(TrackingLaw, "law", law)
     model = compile_model(params)
     layout = geometry.axial_layout(params.teeth)
     loop = ClosedLoop(model, params, 1)

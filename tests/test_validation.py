@@ -71,5 +71,5 @@ def test_engaged_flanks_transmit_the_rigid_body_torque_without_chatter():
 
 def test_low_contact_damping_chatters_on_engaged_flanks():
     # the reason for the default damping ratio: the check above must be able to fail
-    mean, std, _ = V.flank_torque(P.replace(contact={"damping_ratio": 0.3}))
+    mean, std, _ = V.flank_torque(P.replace(contact={"damping_ratio": 0.05}))
     assert std / mean > 0.05

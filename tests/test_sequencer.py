@@ -1,0 +1,243 @@
+"""The full shift on the MuJoCo plant (ShiftSequencer through run_shift): active alignment engages without clash at
+every initial angle, faster than the conventional strategy, whose clashes follow the geometric predicate; the phases
+run in order; shifts the drive motor cannot synchronise in time are stretched or refused; the driveline invariants
+hold in the traces; bad input is rejected.
+
+Each strategy runs its 24 angles in one batch (one ``run_shift`` call), shared by the tests through module fixtures.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
+from nsamt_mj import geometry
+from nsamt_mj.errors import ParameterError
+from nsamt_mj.params import Params
+from nsamt_mj.shift import ShiftRun, run_shift
+
+P = Params()
+PITCH = geometry.pitch_rad(P.teeth)
+LAYOUT = geometry.axial_layout(P.teeth)
+N_ANGLES = 24
+ANGLES = -PITCH / 2 + (np.arange(N_ANGLES) + 0.5) * PITCH / N_ANGLES
+"""Initial relative angles sleeve − target ring, evenly over one tooth pitch (cell midpoints) [rad]."""
+TICK_S = P.simulation.control_period_s
+DT_S = P.simulation.timestep_s
+SETTLE_S = 0.005
+"""The initial state ties the rings rigidly to the rotor while the drive torque loads the old gear's flanks; the
+soft gear-mesh equality then deflects under that load in the first ~3 ms, which is not a shift effect."""
+
+
+@pytest.fixture(scope="module")
+def active() -> ShiftRun:
+    return run_shift(P, Strategy.ACTIVE, ANGLES)
+
+
+@pytest.fixture(scope="module")
+def conventional() -> ShiftRun:
+    return run_shift(P, Strategy.CONVENTIONAL, ANGLES)
+
+
+# ----------------------------------------------------------------------------------------------- active vs conventional
+
+
+def test_active_engages_every_angle_without_clash(active):
+    m = active.metrics
+    assert m.engaged.all(), m.failure_reason
+    assert not m.failed.any(), m.failure_reason
+    np.testing.assert_array_equal(m.clash_events, 0)
+    assert not m.predicted_clash.any()
+    assert np.all(m.shift_time_s <= 0.350), m.shift_time_s
+
+
+def test_active_aligned_speed_and_angle_when_the_tips_met(active):
+    m = active.metrics
+    assert np.all(np.abs(m.tips_delta_omega_rad_per_s) < 0.5), m.tips_delta_omega_rad_per_s
+    assert np.all(np.abs(np.degrees(m.tips_delta_theta_rad)) < 0.2), np.degrees(m.tips_delta_theta_rad)
+
+
+def test_active_beats_conventional_on_force_and_time(active, conventional):
+    a, c = active.metrics, conventional.metrics
+    median = float(np.median(c.peak_axial_force_n))
+    assert median > 100.0, "the conventional strategy must clash at most angles for the comparison to mean much"
+    assert np.all(a.peak_axial_force_n <= 0.05 * median), (a.peak_axial_force_n, median)
+    assert c.engaged.all()
+    assert np.all(a.shift_time_s <= c.shift_time_s), (a.shift_time_s, c.shift_time_s)
+
+
+def test_conventional_clashes_where_the_geometry_predicts(conventional):
+    m = conventional.metrics
+    clashed = m.clash_events > 0
+    np.testing.assert_array_equal(clashed, m.predicted_clash)
+    rate = clashed.mean()
+    expected = 1.0 - geometry.engagement_probability(P.teeth)
+    assert abs(rate - expected) <= 1 / N_ANGLES + 0.05, (rate, expected)
+    # Speed was synchronised below the threshold (only the angle is left to chance).
+    assert np.all(np.abs(m.tips_delta_omega_rad_per_s) < P.shift.conventional_speed_threshold_rad_per_s)
+    # Clash-free pushes have no engagement-window force; every clash is far above the threshold.
+    assert np.all(m.peak_axial_force_n[~clashed] < P.shift.clash_force_threshold_n)
+    assert np.all(m.peak_axial_force_n[clashed] > P.shift.clash_force_threshold_n)
+
+
+# --------------------------------------------------------------------------------------------------------------- phases
+
+
+def test_phases_in_order_with_plausible_durations(active):
+    starts = active.phase_start_s
+    ordered = starts[:, ShiftPhase.DRIVE:ShiftPhase.DONE + 1]
+    assert np.all(np.isfinite(ordered))
+    assert np.all(np.diff(ordered, axis=1) >= 0)
+    assert np.all(np.isnan(starts[:, ShiftPhase.FAILED]))
+    np.testing.assert_allclose(starts[:, ShiftPhase.DRIVE], 0.0)
+    np.testing.assert_allclose(starts[:, ShiftPhase.TORQUE_REDUCTION], P.shift.command_time_s, atol=TICK_S)
+    reduction = starts[:, ShiftPhase.DISENGAGE] - starts[:, ShiftPhase.TORQUE_REDUCTION]
+    np.testing.assert_allclose(reduction, P.shift.torque_ramp_time_s, atol=TICK_S + 1e-12)
+    disengage = starts[:, ShiftPhase.SYNCHRONIZE] - starts[:, ShiftPhase.DISENGAGE]
+    assert np.all((disengage > 0) & (disengage < 0.3))
+    # The shift ends with the recovered torque; DONE follows after the settling time.
+    recovered = P.shift.command_time_s + active.metrics.shift_time_s
+    np.testing.assert_allclose(starts[:, ShiftPhase.DONE] - recovered, P.shift.settle_time_s, atol=TICK_S + 1e-12)
+    assert np.all(starts[:, ShiftPhase.TORQUE_RECOVERY] <= recovered)
+
+
+def test_traced_phase_signal_rises_and_matches_the_phase_starts(active):
+    tr = active.trace
+    phase = tr["signal/phase"]
+    assert np.all(np.diff(phase) >= 0)
+    seen = np.unique(phase).astype(int)
+    # The run stops at the tick DONE is entered, so the last stepped phase is the torque recovery.
+    np.testing.assert_array_equal(seen, np.arange(ShiftPhase.DRIVE, ShiftPhase.TORQUE_RECOVERY + 1))
+    for p in seen:
+        first = int(np.argmax(phase == p))
+        # A tick's signal is held over its substeps, and the trace time is after each step.
+        assert tr["time_s"][first] - DT_S == pytest.approx(active.phase_start_s[0, p], abs=1e-9), ShiftPhase(p)
+
+
+def test_active_ends_at_full_depth_in_the_target_ring(active):
+    final = active.trace["sleeve_position_m"][-1]
+    assert LAYOUT.flanks_overlap_m < final <= LAYOUT.stop_m
+    assert active.trace["sleeve_position_m"][0] == pytest.approx(-LAYOUT.engaged_m, abs=1e-6)
+
+
+# ------------------------------------------------------------------------------------------------------------ downshift
+
+
+def test_downshift_active_engages_ring1_without_clash():
+    angles = np.array([-0.4, -0.1, 0.2, 0.45]) * PITCH
+    run = run_shift(P, "active", angles, direction="down")
+    assert run.direction is ShiftDirection.DOWN and run.direction.target_ring == 1
+    m = run.metrics
+    assert m.engaged.all() and not m.failed.any(), m.failure_reason
+    np.testing.assert_array_equal(m.clash_events, 0)
+    assert np.all(m.peak_axial_force_n < P.shift.clash_force_threshold_n)
+    assert np.all(m.shift_time_s <= 0.350)
+    assert np.all(np.abs(m.tips_delta_omega_rad_per_s) < 0.5)
+    assert np.all(np.abs(np.degrees(m.tips_delta_theta_rad)) < 0.2)
+    tr = run.trace
+    assert tr["sleeve_position_m"][0] == pytest.approx(LAYOUT.engaged_m, abs=1e-6)  # from gear 2 ...
+    assert -LAYOUT.stop_m <= tr["sleeve_position_m"][-1] < -LAYOUT.flanks_overlap_m  # ... into gear 1
+    # The recorder measures the target ring: its whole-run axial peak is ring 1's (flanks under load).
+    assert m.peak_loaded_axial_force_n[0] == max(tr["axial_force_ring1_n"].max(), 0.0)
+    assert np.all(np.diff(tr["signal/phase"]) >= 0)
+
+
+# ------------------------------------------------------------------------------------------ speed differences too large
+
+
+def test_large_speed_difference_stretches_the_plan(active):
+    """At 400 rad/s output speed Δω = 400·(1 − i_1/i_2) = −267 rad/s: the sleeve waits in neutral for the motor."""
+    params = P.replace(driveline={"output_speed_rad_per_s": 400.0})
+    run = run_shift(params, "active", ANGLES[:2])
+    m = run.metrics
+    for sim in range(2):
+        notes = [e.message for e in run.events if e.sim == sim]
+        assert any("stretched" in msg for msg in notes), notes
+    assert m.engaged.all() and not m.failed.any(), m.failure_reason
+    np.testing.assert_array_equal(m.clash_events, 0)
+    assert np.all(np.abs(m.tips_delta_omega_rad_per_s) < 0.5)
+    # Stretched = crossing neutral slower: a longer engagement than at the default speed, same angles.
+    assert np.all(m.engagement_time_s > active.metrics.engagement_time_s[:2])
+
+
+def test_unsynchronisable_shift_is_refused_in_gear():
+    params = P.replace(shift={"max_sync_time_s": 0.02})
+    run = run_shift(params, "active", ANGLES[:2])
+    m = run.metrics
+    assert m.failed.all() and not m.engaged.any()
+    assert all(r.startswith("refused") for r in m.failure_reason), m.failure_reason
+    assert all("> 20 ms" in r for r in m.failure_reason)
+    np.testing.assert_array_equal(m.clash_events, 0)
+    assert np.isnan(m.shift_time_s).all()
+    starts = run.phase_start_s
+    assert np.all(np.isnan(starts[:, ShiftPhase.DISENGAGE]))  # the sleeve never started to move
+    refused_at = P.shift.command_time_s + P.shift.torque_ramp_time_s
+    np.testing.assert_allclose(starts[:, ShiftPhase.FAILED], refused_at, atol=TICK_S)
+    tr = run.trace
+    # in gear: the sleeve moves only by the fork's deflection under the interference force (< 0.1 mm of 3.5 mm)
+    np.testing.assert_allclose(tr["sleeve_position_m"], -LAYOUT.engaged_m, rtol=0, atol=1e-4)
+    np.testing.assert_allclose(tr["signal/sleeve_reference_m"], -LAYOUT.engaged_m, rtol=0, atol=1e-6)
+    assert np.abs(tr["axial_force_ring2_n"]).max() == 0.0
+
+
+# ----------------------------------------------------------------------------------------------------------- invariants
+
+
+@pytest.mark.parametrize("strategy", ["active", "conventional"])
+def test_gear_mesh_angles_hold_to_a_fraction_of_the_engagement_window(strategy, request):
+    """θ_gr,k = θ_m/i_k: the (soft) equality's angle error stays below 5 % of the half window, so it cannot change
+    whether teeth clash."""
+    tr = request.getfixturevalue(strategy).trace
+    bound = 0.05 * geometry.engagement_half_window_rad(P.teeth)
+    for k, ratio in ((1, P.driveline.gear1_ratio), (2, P.driveline.gear2_ratio)):
+        err = tr[f"ring{k}_position_rad"] - tr["drive_motor_position_rad"] / ratio
+        assert np.abs(err).max() < bound, (k, np.abs(err).max(), bound)
+
+
+def test_gear_meshes_hold_the_speed_ratios_in_the_active_shift(active):
+    tr = active.trace
+    late = tr["time_s"] >= SETTLE_S
+    motor = tr["drive_motor_velocity_rad_per_s"]
+    for k, ratio in ((1, P.driveline.gear1_ratio), (2, P.driveline.gear2_ratio)):
+        np.testing.assert_allclose(tr[f"ring{k}_velocity_rad_per_s"][late], motor[late] / ratio, rtol=1e-3)
+
+
+@pytest.mark.parametrize("strategy", ["active", "conventional"])
+def test_energy_positive_and_drive_torque_within_its_limit(strategy, request):
+    run = request.getfixturevalue(strategy)
+    m, tr = run.metrics, run.trace
+    assert np.all(m.shift_energy_j > 0)
+    # The metric is ∫V·i dt of the shift motor: the same sum over the traced simulation's steps.
+    assert m.shift_energy_j[0] == pytest.approx(float(np.sum(tr["shift_voltage_v"] * tr["shift_current_a"]) * DT_S),
+                                                rel=1e-12)
+    limit = P.drive_motor.torque_limit_n_m * (1 + 1e-12)
+    assert np.abs(tr["drive_torque_demand_n_m"]).max() <= limit
+    assert np.abs(tr["signal/drive_torque_demand_n_m"]).max() <= limit
+    assert np.abs(tr["drive_torque_n_m"]).max() <= limit  # the first-order lag of bounded demands stays bounded
+    # The whole-run axial peak is the traced maximum of the target ring's force.
+    assert m.peak_loaded_axial_force_n[0] == max(tr["axial_force_ring2_n"].max(), 0.0)
+
+
+# ------------------------------------------------------------------------------------------------------------ bad input
+
+
+def test_bad_strategy_names_the_valid_values():
+    with pytest.raises(ParameterError, match=r"strategy = 'foo'.*'active', 'conventional'"):
+        run_shift(P, "foo", [0.0])
+    with pytest.raises(ParameterError, match=r"direction = 'sideways'.*'up', 'down'"):
+        run_shift(P, "active", [0.0], direction="sideways")
+
+
+@pytest.mark.parametrize("trace_sim", [2, -1])
+def test_trace_sim_out_of_range(trace_sim):
+    with pytest.raises(ParameterError, match=r"trace_sim = .*valid range \[0, 1\]"):
+        run_shift(P, "active", [0.0, 0.1], trace_sim=trace_sim)
+
+
+@pytest.mark.parametrize("angles", [[math.nan], [[0.0, 0.1]]])
+def test_bad_angles(angles):
+    with pytest.raises(ParameterError, match="initial_angle_rad"):
+        run_shift(P, "active", angles)
