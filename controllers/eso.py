@@ -189,7 +189,9 @@ class ExtendedStateObserver:
         """
         y = self._batch("y", y)
         u = self._batch("u", u)
-        z_pred = self._z @ self.phi.T + u[:, None] * self.gamma
+        # Row by row, not a matrix product: BLAS picks different kernels (and roundings) for one row and for many,
+        # and a clash amplifies a 1e-16 difference, so a simulation must not depend on the size of its batch.
+        z_pred = (self._z[:, None, :] * self.phi[None, :, :]).sum(axis=2) + u[:, None] * self.gamma
         self._z = z_pred + (y - z_pred[:, 0])[:, None] * self.gain
         return self.state
 

@@ -10,21 +10,43 @@ Rows:
 - ``shift_vs_replay``: wall time of one default shift through the closed loop vs MuJoCo alone replaying the same
   controls (ratio).
 - ``rerun_save_vs_off``: wall time of the default shift with Rerun saving every step to a file vs Rerun off (ratio).
+- ``batch_throughput``: physics steps per second of a batch of 64 active shifts (initial angles spread over a
+  pitch) through the closed loop on all CPUs vs one thread (ratio); for reference the same for MuJoCo alone,
+  open-loop ``mujoco.rollout`` of the shifts' initial states (flanks engaged) for 2000 steps.
+
+"The default shift" is the active 1→2 upshift from the default initial angle, as ``nsamt-mj shift`` runs it
+(``run_shift`` with the per-step trace of simulation 0; the model compile, ≈10 ms, is included).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
+import os
+import statistics
+import tempfile
 import time
 from collections.abc import Callable
+from pathlib import Path
 
 import mujoco
+import numpy as np
+from mujoco import rollout
 
-from nsamt_mj import geometry
+from controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
+from controllers.tracking import ShiftActuatorTracker, TrackingLaw
+from controllers.trajectory import plan_move
+from nsamt_mj import geometry, rerun_log
+from nsamt_mj.cli import DEFAULT_INITIAL_ANGLE_DEG
 from nsamt_mj.model import Index, compile_model
 from nsamt_mj.params import Params
+from nsamt_mj.shift import run_shift, shift_initial_state
 from nsamt_mj.state import make_state
+
+DEFAULT_ANGLE_RAD = math.radians(DEFAULT_INITIAL_ANGLE_DEG)
+OPEN_LOOP_STEPS = 2000
+"""Steps per simulation of the open-loop reference rollout in ``batch_throughput`` (40 ms, flanks engaged)."""
 
 
 def _time_steps(model: mujoco.MjModel, data: mujoco.MjData, n: int, before: Callable[[], None] | None = None
@@ -69,7 +91,148 @@ def bench_mj_step(n: int = 5000) -> dict[str, float]:
     return out
 
 
-BENCHES: dict[str, Callable[[], dict[str, float]]] = {"mj_step": bench_mj_step}
+def _time_ticks(nsim: int, nticks: int) -> float:
+    """µs per ``ShiftActuatorTracker.step`` (ESO update, trajectory sample, backstepping law) for nsim sims."""
+    p = Params()
+    dt = p.simulation.control_period_s
+    tracker = ShiftActuatorTracker(p, nsim, TrackingLaw.BACKSTEPPING)
+    tracker.reset(np.zeros(nsim))
+    stroke = geometry.axial_layout(p.teeth).engaged_m
+    traj = plan_move(np.zeros(nsim), np.full(nsim, stroke), limits=tracker.limits, start_time_s=np.full(nsim, 0.01))
+    tracker.follow(traj)
+    # Tick times cycle through the move, the measured angles follow the reference; both made before timing.
+    move_ticks = max(1, math.ceil(float(np.max(traj.end_time_s)) / dt))
+    times = [np.full(nsim, (k % move_ticks) * dt) for k in range(nticks)]
+    angles = [traj.sample(t)[:, 0] / p.shift_actuator.finger_length_m + 1e-4 for t in times]
+    for k in range(min(50, nticks)):  # warm up
+        tracker.step(times[k], angles[k])
+    t0 = time.perf_counter()
+    for k in range(nticks):
+        tracker.step(times[k], angles[k])
+    return (time.perf_counter() - t0) / nticks * 1e6
+
+
+def bench_control_tick() -> dict[str, float]:
+    """µs per control tick for 1 simulation, and per simulation for a batch of 1024."""
+    t1 = _time_ticks(1, 5000)
+    t1024 = _time_ticks(1024, 1000)
+    return {"control_tick_1sim_us": t1, "control_tick_1024sim_us": t1024,
+            "control_tick_1024sim_per_sim_us": t1024 / 1024}
+
+
+def _default_shift(**kw):
+    return run_shift(Params(), Strategy.ACTIVE, [DEFAULT_ANGLE_RAD], trace_sim=0, **kw)
+
+
+def bench_shift_vs_replay() -> dict[str, float]:
+    """One default shift through the closed loop vs ``mujoco.rollout.rollout`` replaying its per-step controls from
+    the same initial state (1 thread, no Python between steps); the replay's sleeve position must equal the
+    closed loop's at every step (the deviation row, 0 when bit-identical)."""
+    _default_shift()  # warm up (imports, ruckig, caches)
+    t0 = time.perf_counter()
+    run = _default_shift()
+    closed = time.perf_counter() - t0
+    tr = run.trace
+    p = Params()
+    model = compile_model(p)
+    idx = Index.of(model)
+    nstep = tr.nstep
+    ctrl = np.zeros((1, nstep, model.nu))
+    for act, col in (("shift_motor", "shift_voltage_v"), ("drive_motor", "drive_torque_demand_n_m"),
+                     ("road_load", "road_load_n_m"), ("sleeve_disturbance", "sleeve_disturbance_n")):
+        ctrl[0, :, idx.ctrl[act]] = tr[col]
+    data = mujoco.MjData(model)
+    shift_initial_state(p, ShiftDirection.UP, np.array([DEFAULT_ANGLE_RAD]), model).load(model, data)
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    state0 = np.empty((1, mujoco.mj_stateSize(model, spec)))
+    mujoco.mj_getState(model, data, state0[0], spec)
+    rollout.rollout(model, data, state0, ctrl[:, :100])  # warm up
+    t0 = time.perf_counter()
+    state, _ = rollout.rollout(model, data, state0, ctrl)
+    replay = time.perf_counter() - t0
+    # qpos follows time in the full-physics state: the replay must retrace the closed loop's sleeve exactly.
+    sleeve = state[0, :, 1 + idx.qpos["sleeve"]]
+    return {"shift_closed_loop_s": closed, "shift_replay_rollout_s": replay,
+            "shift_closed_loop_over_replay": closed / replay, "shift_physics_steps": float(nstep),
+            "shift_replay_max_sleeve_deviation_m": float(np.max(np.abs(sleeve - tr["sleeve_position_m"])))}
+
+
+def bench_rerun_save_vs_off(reps: int = 5) -> dict[str, float]:
+    """The default shift with a RerunObserver saving to a temporary .rrd vs Rerun off, interleaved, medians."""
+    _default_shift()  # warm up
+    off, on = [], []
+    sizes = []
+    steps = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        for k in range(reps):
+            t0 = time.perf_counter()
+            steps = _default_shift().trace.nstep
+            off.append(time.perf_counter() - t0)
+
+            path = Path(tmp) / f"shift_{k}.rrd"
+            args = argparse.Namespace(rerun="save", rerun_file=path, rerun_url=None)
+            t0 = time.perf_counter()
+            rec = rerun_log.start_recording(args, "nsamt_mj_bench", "default shift")
+            observers: list[rerun_log.RerunObserver] = []
+
+            def make(loop, rec=rec, observers=observers):
+                observers.append(rerun_log.RerunObserver(loop, 0, recording=rec, phase_names=ShiftPhase))
+                return observers
+
+            _default_shift(observers=make)
+            for obs in observers:
+                obs.close()
+            rerun_log.stop_recording(rec, args)
+            on.append(time.perf_counter() - t0)
+            sizes.append(path.stat().st_size)
+    t_off, t_on = statistics.median(off), statistics.median(on)
+    return {"rerun_off_s": t_off, "rerun_save_s": t_on, "rerun_save_over_off": t_on / t_off,
+            "rerun_save_us_per_step": (t_on - t_off) / steps * 1e6, "rerun_file_mb": statistics.median(sizes) / 1e6}
+
+
+def bench_batch_throughput(nsim: int = 64) -> dict[str, float]:
+    """Physics steps per second of nsim active shifts (angles spread over a pitch) on all CPUs vs one thread."""
+    p = Params()
+    pitch = geometry.pitch_rad(p.teeth)
+    angles = geometry.ALIGNED_RELATIVE_ANGLE_RAD - pitch / 2 + pitch * np.arange(nsim) / nsim
+    ncpu = os.cpu_count() or 1
+    out: dict[str, float] = {"batch_nsim": float(nsim), "batch_ncpu": float(ncpu)}
+    rates = {}
+    for label, nthread in (("all_cpus", ncpu), ("1thread", 1)):
+        t0 = time.perf_counter()
+        run = run_shift(p, Strategy.ACTIVE, angles, trace_sim=None, nthread=nthread)
+        wall = time.perf_counter() - t0
+        steps = float(np.sum(np.rint(run.run.end_time_s / p.simulation.timestep_s)))
+        rates[label] = steps / wall
+        out[f"batch_{label}_steps_per_s"] = rates[label]
+        out[f"batch_{label}_s"] = wall
+    out["batch_physics_steps"] = steps
+    out["batch_all_cpus_over_1thread"] = rates["all_cpus"] / rates["1thread"]
+    # MuJoCo alone for reference: open-loop rollouts of the same initial states (engaged in gear 1, drive torque
+    # on the flanks, controls held at zero), which is the scaling the closed loop could at best reach.
+    model = compile_model(p)
+    initial = shift_initial_state(p, ShiftDirection.UP, angles, model)
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    data = mujoco.MjData(model)
+    states = np.empty((nsim, mujoco.mj_stateSize(model, spec)))
+    for i in range(nsim):
+        initial.load(model, data, i)
+        mujoco.mj_getState(model, data, states[i], spec)
+    control = np.zeros((1, 1, model.nu))
+    open_rates = {}
+    for label, nthread in (("all_cpus", ncpu), ("1thread", 1)):
+        datas = [mujoco.MjData(model) for _ in range(nthread)]
+        t0 = time.perf_counter()
+        rollout.rollout(model, datas, states, control, nstep=OPEN_LOOP_STEPS)
+        open_rates[label] = nsim * OPEN_LOOP_STEPS / (time.perf_counter() - t0)
+        out[f"batch_open_loop_rollout_{label}_steps_per_s"] = open_rates[label]
+    out["batch_open_loop_rollout_all_cpus_over_1thread"] = open_rates["all_cpus"] / open_rates["1thread"]
+    return out
+
+
+BENCHES: dict[str, Callable[[], dict[str, float]]] = {
+    "mj_step": bench_mj_step, "control_tick": bench_control_tick, "shift_vs_replay": bench_shift_vs_replay,
+    "rerun_save_vs_off": bench_rerun_save_vs_off, "batch_throughput": bench_batch_throughput}
 
 
 def main(argv: list[str] | None = None) -> int:

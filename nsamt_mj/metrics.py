@@ -12,6 +12,8 @@ Definitions (the README repeats them):
   stayed below the threshold for 2 ms, so one clash that chatters counts once;
 - shift actuator electrical energy [J]: ∫ V·i dt, the energy the driver supplies to the shift motor (negative
   while the motor brakes regeneratively);
+- engagement (time and whether it happened): from the true sleeve position crossing neutral to it reaching the
+  engaged point — the sequencer decides on the shift-shaft sensor, which runs ahead when the fork winds up;
 - tracking RMS error [mm]: RMS of L·θ_s − x_ref over the steps where a sleeve trajectory is being tracked, and
   the same with the true sleeve position (including the fork's deflection).
 """
@@ -43,6 +45,10 @@ class ContactMetrics:
     tracking_rms_mm: np.ndarray
     tracking_rms_true_mm: np.ndarray
     tracking_max_mm: np.ndarray
+    neutral_s: np.ndarray
+    """first time the true sleeve position crosses neutral towards the target ring [s]."""
+    engaged_s: np.ndarray
+    """first time the true sleeve position reaches the engaged point (flanks carrying torque) [s]."""
 
 
 class ContactMetricsRecorder:
@@ -62,6 +68,8 @@ class ContactMetricsRecorder:
         self.flanks_overlap_m = layout.flanks_overlap_m
         self.engaged_m = layout.engaged_m if engaged_m is None else engaged_m
         self._peak_loaded = np.zeros(n)
+        self._neutral = np.full(n, np.nan)
+        self._engaged = np.full(n, np.nan)
         self.finger_m = params.shift_actuator.finger_length_m
         self.threshold = clash_threshold_n
         self.dt = loop.model.opt.timestep
@@ -87,6 +95,11 @@ class ContactMetricsRecorder:
         x = record.qpos[:, :, idx.qpos["sleeve"]]
         xi = self.sign * x
         engaging = (xi >= 0.0) & (xi < self.engaged_m)
+        # The truth, not the shift-shaft sensor: with the teeth butting, the fork winds up and L·θ_s runs ahead.
+        for crossed, store in (((xi >= 0.0) & act[:, None], self._neutral),
+                               ((xi >= self.engaged_m) & act[:, None], self._engaged)):
+            new = crossed.any(axis=1) & np.isnan(store)
+            store[new] = record.time_s[crossed[new].argmax(axis=1)]
         self._peak_f = np.maximum(self._peak_f, np.maximum(np.where(engaging, axial, 0.0).max(axis=1), 0.0))
         self._peak_loaded = np.maximum(self._peak_loaded, np.maximum(axial.max(axis=1), 0.0))
         self._peak_t = np.maximum(self._peak_t, np.abs(torque).max(axis=1))
@@ -126,4 +139,4 @@ class ContactMetricsRecorder:
         rms_true = np.where(self._count > 0, np.sqrt(self._sq_true / cnt) * 1e3, np.nan)
         return ContactMetrics(self._peak_f.copy(), self._peak_loaded.copy(), self._peak_t.copy(),
                               self._events.copy(), self._first.copy(), self._energy.copy(), rms, rms_true,
-                              self._max * 1e3)
+                              self._max * 1e3, self._neutral.copy(), self._engaged.copy())

@@ -55,7 +55,7 @@ class ShiftMetrics:
     shift_time_s: np.ndarray
     """command → torque recovered (NaN if the shift did not finish)."""
     engagement_time_s: np.ndarray
-    """sleeve crossing neutral → flanks carrying torque."""
+    """true sleeve position crossing neutral → reaching the engaged point (flanks carrying torque)."""
     peak_axial_force_n: np.ndarray
     """during the engagement: neutral → flanks carrying torque (the paper's axial impact force)."""
     peak_loaded_axial_force_n: np.ndarray
@@ -156,10 +156,10 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
             reasons[i] = f"not finished within {duration_s} s (phase {ShiftPhase(int(seq.phase[i])).name})"
     metrics = ShiftMetrics(
         initial_angle_rad=angles, shift_time_s=done_t - params.shift.command_time_s,
-        engagement_time_s=times.engaged_s - times.neutral_s, peak_axial_force_n=cm.peak_axial_force_n,
+        engagement_time_s=cm.engaged_s - cm.neutral_s, peak_axial_force_n=cm.peak_axial_force_n,
         peak_loaded_axial_force_n=cm.peak_loaded_axial_force_n,
         peak_circumferential_torque_n_m=cm.peak_circumferential_torque_n_m, clash_events=cm.clash_events,
-        engaged=~np.isnan(times.engaged_s), failed=result.failed | (seq.phase == ShiftPhase.FAILED),
+        engaged=~np.isnan(cm.engaged_s), failed=result.failed | (seq.phase == ShiftPhase.FAILED),
         failure_reason=reasons, tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
         shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=times.tips_delta_omega_rad_per_s,
         tips_delta_theta_rad=times.tips_delta_theta_rad,

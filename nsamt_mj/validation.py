@@ -435,7 +435,7 @@ def check_flanks(params: Params) -> list[Check]:
                             "gear 1, 100 N·m drive torque, 20 N·m road load"),
             Check("engaged flanks: torque ripple std/mean (relative)", 0.0, std / abs(mean), 0.01,
                   std / abs(mean) <= 0.01, f"contact damping ratio ζ = {params.contact.damping_ratio}; contact "
-                                           f"chatter below ζ ≈ 0.1 (experiments/contact_damping_ripple.py)")]
+                                           f"chatter below ζ = 0.5 at this dt (experiments/contact_damping_ripple.py)")]
 
 
 CHECKS: dict[str, Callable[[Params], Check | list[Check]]] = {

@@ -134,7 +134,7 @@ def test_tracks_with_the_eso_in_the_loop_under_constant_load() -> None:
                                  (60 - 360 * s + 360 * s**2) / move_s**3 * (s < 1)])
         u, _ = backstepping_voltage(np.tile(ref, (nsim, 1)), z[:, :3], z[:, 3], MODEL, GAINS, 12.0)
     np.testing.assert_allclose(plant.state[:, 0], target, atol=1e-9)
-    np.testing.assert_allclose(eso.state[:, 3], d, rtol=1e-6)
+    np.testing.assert_allclose(eso.state[:, 3], d, rtol=1e-6, atol=1e-6)  # d ≈ 27·F/20 N [rad/s³]
 
 
 def test_saturates_to_the_voltage_limit() -> None:

@@ -241,3 +241,13 @@ def test_trace_sim_out_of_range(trace_sim):
 def test_bad_angles(angles):
     with pytest.raises(ParameterError, match="initial_angle_rad"):
         run_shift(P, "active", angles)
+
+
+def test_a_simulation_does_not_depend_on_its_batch():
+    # The same shift alone and inside a batch of three is bit-identical (the clash amplifies any rounding).
+    angle = ANGLES[20]
+    alone = run_shift(P, "conventional", [angle], trace_sim=None).metrics
+    batch = run_shift(P, "conventional", [ANGLES[3], angle, ANGLES[11]], trace_sim=None).metrics
+    assert alone.peak_axial_force_n[0] == batch.peak_axial_force_n[1]
+    assert alone.shift_time_s[0] == batch.shift_time_s[1]
+    assert alone.shift_energy_j[0] == batch.shift_energy_j[1]
