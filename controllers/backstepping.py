@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from controllers.nominal import NominalModel
+from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import ParameterError
 
 
@@ -49,13 +50,6 @@ class BacksteppingGains:
                 raise ParameterError(f"BacksteppingGains.{name} = {value!r} is invalid; valid range (0, inf)")
 
 
-def _batch(name: str, value: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
-    if arr.shape != shape:
-        raise ParameterError(f"{name} has shape {arr.shape}; expected {shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ParameterError(f"{name} has non-finite entries; valid: finite values")
-    return arr
 
 
 def backstepping_voltage(reference: np.ndarray, state: np.ndarray, disturbance: np.ndarray, model: NominalModel,
@@ -80,9 +74,9 @@ def backstepping_voltage(reference: np.ndarray, state: np.ndarray, disturbance: 
     if ref.ndim != 2 or ref.shape[1] != 4:
         raise ParameterError(f"reference has shape {ref.shape}; expected (nsim, 4)")
     nsim = ref.shape[0]
-    ref = _batch("reference", ref, (nsim, 4))
-    x = _batch("state", state, (nsim, 3))
-    d = _batch("disturbance", disturbance, (nsim,))
+    ref = batch_array("reference", ref, (nsim, 4))
+    x = batch_array("state", state, (nsim, 3))
+    d = batch_array("disturbance", disturbance, (nsim,))
     l1, l2, l3 = gains.lambda1_per_s, gains.lambda2_per_s, gains.lambda3_per_s
     e = ref[:, 0] - x[:, 0]
     e_dot = ref[:, 1] - x[:, 1]

@@ -35,6 +35,7 @@ import math
 import numpy as np
 
 from controllers.nominal import NominalModel, check_dt, zoh
+from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import ParameterError
 
 # Observability is decided on singular values of the state-scaled observability matrix (below); a relative floor of
@@ -178,7 +179,7 @@ class ExtendedStateObserver:
 
     def reset(self, theta0: np.ndarray) -> None:
         """Estimate [θ0, 0, 0, 0] at the reset tick; theta0 (nsim,) [rad]: the actuator is assumed at rest."""
-        theta0 = self._batch("theta0", theta0)
+        theta0 = batch_array("theta0", theta0, (self.nsim,))
         self._z = np.zeros((self.nsim, 4))
         self._z[:, 0] = theta0
 
@@ -187,18 +188,11 @@ class ExtendedStateObserver:
 
         Returns the corrected estimate z (nsim, 4).
         """
-        y = self._batch("y", y)
-        u = self._batch("u", u)
+        y = batch_array("y", y, (self.nsim,))
+        u = batch_array("u", u, (self.nsim,))
         # Row by row, not a matrix product: BLAS picks different kernels (and roundings) for one row and for many,
         # and a clash amplifies a 1e-16 difference, so a simulation must not depend on the size of its batch.
         z_pred = (self._z[:, None, :] * self.phi[None, :, :]).sum(axis=2) + u[:, None] * self.gamma
         self._z = z_pred + (y - z_pred[:, 0])[:, None] * self.gain
         return self.state
 
-    def _batch(self, name: str, value: np.ndarray) -> np.ndarray:
-        arr = np.asarray(value, dtype=float)
-        if arr.shape != (self.nsim,):
-            raise ParameterError(f"{name} has shape {arr.shape}; expected ({self.nsim},)")
-        if not np.all(np.isfinite(arr)):
-            raise ParameterError(f"{name} has non-finite entries; valid: finite values")
-        return arr

@@ -38,6 +38,7 @@ from typing import NamedTuple
 import numpy as np
 import scipy.linalg
 
+from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import ShiftActuatorParams
 
@@ -186,13 +187,6 @@ def zoh(a_matrix: np.ndarray, b_matrix: np.ndarray, dt: float) -> tuple[np.ndarr
     return ex[:n, :n], ex[:n, n:]
 
 
-def _as_batch(name: str, value: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
-    if arr.shape != shape:
-        raise ParameterError(f"{name} has shape {arr.shape}; expected {shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ParameterError(f"{name} has non-finite entries; valid: finite values")
-    return arr
 
 
 class NominalPlant:
@@ -206,7 +200,7 @@ class NominalPlant:
         x0 = np.asarray(x0, dtype=float)
         if x0.ndim != 2 or x0.shape[1] != 3:
             raise ParameterError(f"x0 has shape {x0.shape}; expected (nsim, 3)")
-        self._x = _as_batch("x0", x0, x0.shape).copy()
+        self._x = batch_array("x0", x0, x0.shape).copy()
         ss = model.state_space()
         self._phi, gamma = zoh(ss.A, np.stack([ss.B, ss.E], axis=1), dt)
         self._gamma_u, self._gamma_d = gamma[:, 0], gamma[:, 1]
@@ -220,8 +214,8 @@ class NominalPlant:
     def step(self, u_v: np.ndarray, d_rad_per_s3: np.ndarray) -> np.ndarray:
         """Advance one period with u (nsim,) [V] and d (nsim,) [rad/s³] held; returns the new state (nsim, 3)."""
         nsim = self._x.shape[0]
-        u = _as_batch("u_v", u_v, (nsim,))
-        d = _as_batch("d_rad_per_s3", d_rad_per_s3, (nsim,))
+        u = batch_array("u_v", u_v, (nsim,))
+        d = batch_array("d_rad_per_s3", d_rad_per_s3, (nsim,))
         self._x = self._x @ self._phi.T + u[:, None] * self._gamma_u + d[:, None] * self._gamma_d
         return self.state
 
@@ -243,7 +237,7 @@ def simulate(model: NominalModel, x0: np.ndarray, u_v: np.ndarray, d_rad_per_s3:
     u = np.asarray(u_v, dtype=float)
     if u.ndim != 2:
         raise ParameterError(f"u_v has shape {u.shape}; expected (nsim, nstep)")
-    d = _as_batch("d_rad_per_s3", d_rad_per_s3, u.shape)
+    d = batch_array("d_rad_per_s3", d_rad_per_s3, u.shape)
     plant = NominalPlant(model, dt, x0)
     out = [plant.state]
     for k in range(u.shape[1]):

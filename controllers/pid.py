@@ -34,6 +34,7 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from controllers.nominal import NominalModel, check_dt
+from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import ControlParams
 
@@ -164,14 +165,14 @@ class PIDController:
     def reset(self, y0: np.ndarray) -> None:
         """Zero integrator and derivative; y0 (nsim,) [rad] is the previous measurement (no kick on the first
         tick)."""
-        self._y_prev = self._batch("y0", y0).copy()
+        self._y_prev = batch_array("y0", y0, (self.nsim,)).copy()
         self._integral = np.zeros(self.nsim)
         self._derivative = np.zeros(self.nsim)
 
     def update(self, reference: np.ndarray, y: np.ndarray) -> np.ndarray:
         """One tick: reference (nsim,) and measured shaft angle y (nsim,) [rad] -> voltage u (nsim,) within ±V."""
-        r = self._batch("reference", reference)
-        y = self._batch("y", y)
+        r = batch_array("reference", reference, (self.nsim,))
+        y = batch_array("y", y, (self.nsim,))
         g, dt = self.gains, self.dt
         err = r - y
         tf = g.derivative_filter_s
@@ -184,10 +185,3 @@ class PIDController:
         self._integral = np.where(winding_up, self._integral, self._integral + dt * g.ki_v_per_rad_s * err)
         return u
 
-    def _batch(self, name: str, value: np.ndarray) -> np.ndarray:
-        arr = np.asarray(value, dtype=float)
-        if arr.shape != (self.nsim,):
-            raise ParameterError(f"{name} has shape {arr.shape}; expected ({self.nsim},)")
-        if not np.all(np.isfinite(arr)):
-            raise ParameterError(f"{name} has non-finite entries; valid: finite values")
-        return arr

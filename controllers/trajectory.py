@@ -25,6 +25,7 @@ import numpy as np
 from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
 
 from controllers.nominal import NominalModel
+from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 
 # Planning tolerance on times [s]: ruckig solves its profiles to ~1e-12 s; a microsecond is far below the 1 ms tick.
@@ -100,10 +101,10 @@ class SleeveTrajectory:
         if dur.ndim != 2 or dur.shape[1] < 1:
             raise ParameterError(f"durations_s has shape {dur.shape}; expected (nsim, nseg) with nseg ≥ 1")
         nsim, nseg = dur.shape
-        t0 = _finite("start_time_s", start_time_s, (nsim,))
-        s0 = _finite("start_state", start_state, (nsim, 3))
-        dur = _finite("durations_s", dur, (nsim, nseg))
-        jerk = _finite("jerks_m_per_s3", jerks_m_per_s3, (nsim, nseg))
+        t0 = batch_array("start_time_s", start_time_s, (nsim,), copy=True)
+        s0 = batch_array("start_state", start_state, (nsim, 3), copy=True)
+        dur = batch_array("durations_s", dur, (nsim, nseg), copy=True)
+        jerk = batch_array("jerks_m_per_s3", jerks_m_per_s3, (nsim, nseg), copy=True)
         if np.any(dur < 0):
             raise ParameterError("durations_s has negative entries; valid range [0, inf)")
         states = np.empty((nsim, nseg + 1, 3))
@@ -160,7 +161,7 @@ class SleeveTrajectory:
 
     def sample(self, t: np.ndarray) -> np.ndarray:
         """[x, ẋ, ẍ, x'''] (nsim, 4) [m, m/s, m/s², m/s³] of each trajectory at its own time t (nsim,) [s]."""
-        t = _finite("t", t, (self.nsim,))
+        t = batch_array("t", t, (self.nsim,), copy=True)
         tau = t - self._t0
         rows = np.arange(self.nsim)
         # The active segment is the first one ending after tau; zero-length segments are skipped by construction.
@@ -178,13 +179,6 @@ class SleeveTrajectory:
         return out
 
 
-def _finite(name: str, value: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
-    arr = np.array(value, dtype=float)
-    if arr.shape != shape:
-        raise ParameterError(f"{name} has shape {arr.shape}; expected {shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ParameterError(f"{name} has non-finite entries; valid: finite values")
-    return arr
 
 
 def _broadcast(**arrays: np.ndarray | float) -> tuple[np.ndarray, ...]:

@@ -72,11 +72,47 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return 0 if all(c.passed for c in checks) else 1
 
 
+def add_shift_options(p: argparse.ArgumentParser, out_dir: Path) -> None:
+    """The options of ``nsamt-mj shift`` (also used by experiments/shift_active_vs_conventional.py)."""
+    from nsamt_mj.rerun_log import add_rerun_args
+
+    _add_config(p)
+    p.add_argument("--strategy", choices=("active", "conventional", "both"), default="both")
+    p.add_argument("--shift", choices=("up", "down"), default="up", help="up: 1→2, down: 2→1")
+    p.add_argument("--initial-angle-deg", type=float, default=DEFAULT_INITIAL_ANGLE_DEG,
+                   help="relative angle sleeve − target ring at the start, 0 = aligned "
+                        f"(default {DEFAULT_INITIAL_ANGLE_DEG}°: a clash for the conventional strategy)")
+    p.add_argument("--law", choices=("backstepping", "pid"), default="backstepping",
+                   help="shift-actuator tracking law")
+    p.add_argument("--out", type=Path, default=out_dir, help=f"output folder (default {out_dir})")
+    p.add_argument("--json", action="store_true", help="print the metrics as JSON")
+    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    add_rerun_args(p, out_dir / "shift.rrd")
+
+
+def add_track_options(p: argparse.ArgumentParser, out_dir: Path) -> None:
+    """The options of ``nsamt-mj track`` (also used by experiments/tracking_backstepping_vs_pid.py)."""
+    from nsamt_mj.rerun_log import add_rerun_args
+
+    _add_config(p)
+    p.add_argument("--out", type=Path, default=out_dir, help=f"output folder (default {out_dir})")
+    p.add_argument("--json", action="store_true", help="print the metrics as JSON")
+    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    add_rerun_args(p, out_dir / "track.rrd")
+
+
+def _follow_out(args: argparse.Namespace, name: str) -> None:
+    """A recording without --rerun-file goes with the other results into --out."""
+    if args.rerun_file is None:
+        args.rerun_default_save = args.out / name
+
+
 def cmd_shift(args: argparse.Namespace) -> int:
     import math
 
     from nsamt_mj.jobs import shift_job, shift_table
 
+    _follow_out(args, f"shift_{args.shift}.rrd")
     p = params_mod.load(args.config)
     strategies = ["active", "conventional"] if args.strategy == "both" else [args.strategy]
     result = shift_job(p, strategies=strategies, direction=args.shift,
@@ -97,6 +133,7 @@ def cmd_shift(args: argparse.Namespace) -> int:
 def cmd_track(args: argparse.Namespace) -> int:
     from nsamt_mj.jobs import track_job, track_table
 
+    _follow_out(args, "track.rrd")
     p = params_mod.load(args.config)
     result = track_job(p, out_dir=args.out, rerun_args=args, figures_on=not args.no_figures)
     if args.json:
@@ -133,29 +170,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--only", nargs="*", default=None, help="run only these checks")
     p.set_defaults(func=cmd_validate)
 
-    from nsamt_mj.rerun_log import add_rerun_args
-
     p = sub.add_parser("shift", help="the full shift, active alignment vs the conventional strategy (main job)")
-    _add_config(p)
-    p.add_argument("--strategy", choices=("active", "conventional", "both"), default="both")
-    p.add_argument("--shift", choices=("up", "down"), default="up", help="up: 1→2, down: 2→1")
-    p.add_argument("--initial-angle-deg", type=float, default=DEFAULT_INITIAL_ANGLE_DEG,
-                   help="relative angle sleeve − target ring at the start, 0 = aligned "
-                        f"(default {DEFAULT_INITIAL_ANGLE_DEG}°: a clash for the conventional strategy)")
-    p.add_argument("--law", choices=("backstepping", "pid"), default="backstepping",
-                   help="shift-actuator tracking law")
-    p.add_argument("--out", type=Path, default=DEFAULT_OUT / "shift", help="output folder")
-    p.add_argument("--json", action="store_true", help="print the metrics as JSON")
-    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
-    add_rerun_args(p, DEFAULT_OUT / "shift" / "shift.rrd")
+    add_shift_options(p, DEFAULT_OUT / "shift")
     p.set_defaults(func=cmd_shift)
 
     p = sub.add_parser("track", help="sleeve trajectory tracking: ESO + backstepping vs PID (Fig. 12)")
-    _add_config(p)
-    p.add_argument("--out", type=Path, default=DEFAULT_OUT / "track", help="output folder")
-    p.add_argument("--json", action="store_true", help="print the metrics as JSON")
-    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
-    add_rerun_args(p, DEFAULT_OUT / "track" / "track.rrd")
+    add_track_options(p, DEFAULT_OUT / "track")
     p.set_defaults(func=cmd_track)
     return parser
 

@@ -265,7 +265,8 @@ class ContactParams(_Group):
         5.0e7, "K, physical contact stiffness of one tooth contact, calibrated on the sleeve's axial impact "
                "(tooth bending + contact + sleeve compliance of small dog teeth: 1e7-1e8 N/m)")
     damping_ratio: float = _p(
-        0.5, "ζ of the calibrated axial impact contact: restitution exp(-πζ/sqrt(1-ζ²)) = 0.16, oil-damped steel; "
+        0.5, "ζ of the calibrated axial impact contact: restitution 0.30 (a spring-damper separating at zero force), "
+             "oil-damped steel; "
              "below 0.5 engaged flanks can fall into a contact-chatter limit cycle at dt = 2e-5 s, depending on how "
              "they land (experiments/contact_damping_ripple.py)", 0.0, 2.0)
     friction_coefficient: float = _nonneg(0.1, "μ, lubricated hardened steel on steel")

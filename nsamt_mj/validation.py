@@ -142,10 +142,47 @@ def check_impact(params: Params) -> list[Check]:
                               f"v·√(K·m) = {0.05 * math.sqrt(k * m):.1f} N")]
     z = params.contact.damping_ratio
     if 0.0 < z < 1.0:
+        # With damping the linear damper's force jumps at the touch, so its peak depends on where within a step the
+        # touch falls (up to ω·dt/2ζ); the restitution, the damping's integral effect, does not.
         checks.append(_relative_check(
-            f"tip impact peak axial force, ζ = {z:g} [N]", impact_reference(params), impact_peak_force(params), 0.10,
-            f"linear spring-damper contact: v·√(K·m)·f(ζ), f({z:g}) = {kelvin_voigt_peak_factor(z):.4f}"))
+            f"tip impact restitution, ζ = {z:g}", kelvin_voigt_restitution(z), impact_restitution(params), 0.10,
+            "linear spring-damper contact separating when its force returns to zero"))
     return checks
+
+
+def kelvin_voigt_restitution(damping_ratio: float) -> float:
+    """Exit/entry speed of a linear spring-damper contact that separates when its force returns to zero (ζ < 1).
+
+    Less damped than the textbook exp(−πζ/√(1−ζ²)), which assumes separation at zero penetration.
+    """
+    z = damping_ratio
+    wd = math.sqrt(1 - z * z)
+    t = np.linspace(0.0, 1.2 * math.pi / wd, 400_001)  # ω = 1
+    x = np.exp(-z * t) * np.sin(wd * t) / wd
+    v = np.exp(-z * t) * (np.cos(wd * t) - z / wd * np.sin(wd * t))
+    end = int(np.argmax((x + 2 * z * v < 0) & (t > 0)))
+    return float(-v[end])
+
+
+def impact_restitution(params: Params, speed_m_per_s: float = 0.05) -> float:
+    """Simulated exit/entry speed of the sleeve in the head-on tip-land impact of :func:`impact_peak_force`."""
+    model = compile_model(params)
+    data = mujoco.MjData(model)
+    layout = geometry.axial_layout(params.teeth)
+    vel = Index.of(model).qvel["sleeve"]
+    make_state(model, params, sleeve_position_m=layout.tips_meet_m - 0.02e-3, output_speed_rad_per_s=0.0,
+               motor_speed_rad_per_s=0.0, relative_angle_ring2_rad=geometry.pitch_rad(params.teeth) / 2,
+               sleeve_speed_m_per_s=speed_m_per_s).load(model, data)
+    entry, before = None, float(data.qvel[vel])
+    for _ in range(int(0.01 / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+        force = sleeve_ring_contact_forces(model, data, 2)[0]
+        if entry is None and force > 0.0:
+            entry = before
+        elif entry is not None and force <= 0.0:
+            return -float(data.qvel[vel]) / entry
+        before = float(data.qvel[vel])
+    return float("nan")
 
 
 def check_timestep_convergence(params: Params) -> Check:

@@ -16,7 +16,7 @@ def test_kelvin_voigt_factor_limits():
     assert 0.85 < V.kelvin_voigt_peak_factor(0.1) < 1.0
 
 
-@pytest.mark.parametrize("zeta", [0.02, 0.1, 0.3, 0.7])
+@pytest.mark.parametrize("zeta", [0.02, 0.1, 0.3])
 def test_tip_impact_peak_matches_linear_contact(zeta):
     p = P.replace(contact={"damping_ratio": zeta})
     sim = V.impact_peak_force(p)
@@ -73,3 +73,14 @@ def test_low_contact_damping_chatters_on_engaged_flanks():
     # the reason for the default damping ratio: the check above must be able to fail
     mean, std, _ = V.flank_torque(P.replace(contact={"damping_ratio": 0.05}))
     assert std / mean > 0.05
+
+
+@pytest.mark.parametrize("zeta", [0.1, 0.3, 0.5, 0.7])
+def test_tip_impact_restitution_matches_linear_contact(zeta):
+    p = P.replace(contact={"damping_ratio": zeta})
+    assert V.impact_restitution(p) == pytest.approx(V.kelvin_voigt_restitution(zeta), rel=0.08)
+
+
+def test_restitution_reference_limits():
+    assert V.kelvin_voigt_restitution(1e-4) == pytest.approx(1.0, abs=1e-3)
+    assert V.kelvin_voigt_restitution(0.5) < V.kelvin_voigt_restitution(0.3) < V.kelvin_voigt_restitution(0.1)
