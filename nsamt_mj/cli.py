@@ -147,6 +147,55 @@ def cmd_track(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_study(args: argparse.Namespace) -> int:
+    from nsamt_mj import study
+
+    p = params_mod.load(args.config)
+    strategies = ("active", "conventional") if args.strategy == "both" else (args.strategy,)
+    spec = study.StudySpec(samples=args.samples, seed=args.seed, strategies=strategies, direction=args.shift,
+                           output_speed_range_rad_per_s=tuple(args.speed_range),
+                           road_load_range_n_m=tuple(args.load_range), chunk_size=args.chunk_size)
+    close = None
+    if args.executor == "dask":
+        executor, close, name = study.dask_executor(args.scheduler)
+    else:
+        executor, name = study.local_executor, "local (all cores per batch)"
+    try:
+        result = study.run_study(p, spec, executor=executor, executor_name=name)
+    finally:
+        if close is not None:
+            close()
+    args.out.mkdir(parents=True, exist_ok=True)
+    result.write_parquet(args.out / "study.parquet")
+    summ = study.summary(result)
+    summ["wall_time_s"] = result.wall_time_s
+    summ["shifts_per_second"] = result.table.num_rows / result.wall_time_s
+    summ["executor"] = result.executor
+    (args.out / "study_summary.json").write_text(json.dumps(summ, indent=2))
+    if args.json:
+        print(json.dumps(summ, indent=2))
+    else:
+        rows = []
+        for s in strategies:
+            d = summ[s]
+            rows.append([s, d["samples"], d["failed"], d["engaged"], d["clashes"],
+                         _q(d["peak_axial_force_n"]), _q(d["shift_time_s"], 1e3),
+                         _q(d["peak_circumferential_torque_n_m"])])
+        print(_table(rows, ["strategy", "samples", "failed", "engaged", "clashes",
+                            "peak axial force [N] med/p95/max", "shift time [ms] med/p95/max",
+                            "peak circ. torque [N·m] med/p95/max"]))
+        for s in strategies:
+            for reason, count in summ[s]["failure_reasons"].items():
+                print(f"{s}: {count} × {reason}")
+        print(f"{result.table.num_rows} shifts in {result.wall_time_s:.1f} s ({summ['shifts_per_second']:.1f} /s) "
+              f"on {result.executor}; table: {args.out / 'study.parquet'}")
+    return 0
+
+
+def _q(d: dict, scale: float = 1.0) -> str:
+    return "/".join("—" if d[k] is None else f"{d[k] * scale:.0f}" for k in ("median", "p95", "max"))
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="nsamt-mj", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -177,6 +226,25 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("track", help="sleeve trajectory tracking: ESO + backstepping vs PID (Fig. 12)")
     add_track_options(p, DEFAULT_OUT / "track")
     p.set_defaults(func=cmd_track)
+
+    p = sub.add_parser("study", help="Monte Carlo shift study: random angle, speed difference and road load")
+    _add_config(p)
+    p.add_argument("--samples", type=int, default=64, help="shifts per strategy")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--strategy", choices=("active", "conventional", "both"), default="both")
+    p.add_argument("--shift", choices=("up", "down"), default="up")
+    p.add_argument("--speed-range", type=float, nargs=2, default=(60.0, 160.0), metavar=("LOW", "HIGH"),
+                   help="output shaft speed at the shift [rad/s]")
+    p.add_argument("--load-range", type=float, nargs=2, default=(0.0, 60.0), metavar=("LOW", "HIGH"),
+                   help="road load at the output shaft [N·m]")
+    p.add_argument("--chunk-size", type=int, default=64, help="samples per batch")
+    p.add_argument("--executor", choices=("local", "dask"), default="local",
+                   help="local: chunks one after the other, each batch on all cores; dask: chunks on a cluster")
+    p.add_argument("--scheduler", default=None,
+                   help="Dask scheduler address (tcp://host:8786); default: a local cluster of processes")
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT / "study", help="output folder")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.set_defaults(func=cmd_study)
     return parser
 
 

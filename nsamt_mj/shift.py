@@ -29,13 +29,17 @@ MAX_SHIFT_DURATION_S = 1.0
 
 
 def shift_initial_state(params: Params, direction: ShiftDirection, initial_angle_rad: np.ndarray,
-                        model=None) -> InitialState:
-    """Engaged in the old gear, flanks in contact under the drive torque, Δθ to the target ring as given (nsim,)."""
+                        model=None, *, output_speed_rad_per_s: np.ndarray | None = None) -> InitialState:
+    """Engaged in the old gear, flanks in contact under the drive torque, Δθ to the target ring as given (nsim,).
+
+    ``output_speed_rad_per_s`` (nsim,) varies the shift speed per simulation (default ``driveline``'s).
+    """
     model = model if model is not None else compile_model(params)
     layout = geometry.axial_layout(params.teeth)
     half = geometry.engagement_half_window_rad(params.teeth)
     s = direction.sign
-    w_out = params.driveline.output_speed_rad_per_s
+    w_out = params.driveline.output_speed_rad_per_s if output_speed_rad_per_s is None else np.asarray(
+        output_speed_rad_per_s, float)
     i_old = params.driveline.gear1_ratio if direction is ShiftDirection.UP else params.driveline.gear2_ratio
     # The driving ring is ahead of the sleeve by the backlash: θ_slv − θ_old = −half window (flanks touching).
     old_rel = -half * (1.0 - 1e-4)
@@ -118,10 +122,14 @@ class ShiftRun:
 def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Sequence[float] | np.ndarray, *,
               direction: ShiftDirection | str = ShiftDirection.UP, law: TrackingLaw | str = TrackingLaw.BACKSTEPPING,
               trace_sim: int | None = 0, observers: Callable[[ClosedLoop], Sequence[Observer]] | None = None,
-              nthread: int = 0, duration_s: float = MAX_SHIFT_DURATION_S) -> ShiftRun:
+              nthread: int = 0, duration_s: float = MAX_SHIFT_DURATION_S,
+              output_speed_rad_per_s: Sequence[float] | np.ndarray | None = None,
+              road_load_n_m: Sequence[float] | np.ndarray | None = None) -> ShiftRun:
     """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch.
 
     ``observers`` makes extra observers (e.g. a Rerun recorder) for the batch's closed loop.
+    ``output_speed_rad_per_s`` and ``road_load_n_m`` (nsim,) vary the shift speed (hence the speed difference the
+    drive motor must remove) and the road load per simulation; by default all use ``params.driveline``'s.
     """
     strategy = parse_enum(Strategy, "strategy", strategy)
     direction = parse_enum(ShiftDirection, "direction", direction)
@@ -134,8 +142,16 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
                              f"[0, {nsim - 1}]")
     model = compile_model(params)
     loop = ClosedLoop(model, params, nsim, nthread=nthread)
-    initial = shift_initial_state(params, direction, angles, model)
-    seq = ShiftSequencer(params, nsim, strategy, direction, law)
+    for name, values in (("output_speed_rad_per_s", output_speed_rad_per_s), ("road_load_n_m", road_load_n_m)):
+        if values is not None and np.shape(values) != (nsim,):
+            raise ParameterError(f"{name} has shape {np.shape(values)}; expected ({nsim},), one per initial angle")
+    if output_speed_rad_per_s is not None and np.any(np.asarray(output_speed_rad_per_s) <= 0):
+        raise ParameterError(f"output_speed_rad_per_s = {output_speed_rad_per_s!r}; valid range (0, inf)")
+    if road_load_n_m is not None and np.any(np.asarray(road_load_n_m) < 0):
+        raise ParameterError(f"road_load_n_m = {road_load_n_m!r}; valid range [0, inf)")
+    initial = shift_initial_state(params, direction, angles, model, output_speed_rad_per_s=output_speed_rad_per_s)
+    seq = ShiftSequencer(params, nsim, strategy, direction, law,
+                         road_load_n_m=None if road_load_n_m is None else np.asarray(road_load_n_m, float))
     contact = ContactMetricsRecorder(loop, params, direction.target_ring,
                                      clash_threshold_n=params.shift.clash_force_threshold_n,
                                      engaged_m=seq.xi_engaged)
