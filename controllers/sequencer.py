@@ -32,6 +32,7 @@ from controllers.shift_plan import EngagementPlanner
 from controllers.tracking import ShiftActuatorTracker, TrackingLaw, merge_trajectories
 from controllers.trajectory import SleeveTrajectory, plan_move
 from nsamt_mj import disturbance, geometry
+from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.sim import Commands, Measurements
@@ -163,13 +164,17 @@ class ShiftSequencer:
       strategy: active alignment or the conventional speed-threshold strategy.
       direction: up (1→2) or down (2→1).
       law: tracking law of the shift actuator.
+      road_load_n_m: per-simulation road load at the output shaft (nsim,) [N·m]; None: ``driveline.road_load_n_m``.
     """
 
     def __init__(self, params: Params, nsim: int, strategy: Strategy | str = Strategy.ACTIVE,
                  direction: ShiftDirection | str = ShiftDirection.UP,
-                 law: TrackingLaw | str = TrackingLaw.BACKSTEPPING) -> None:
+                 law: TrackingLaw | str = TrackingLaw.BACKSTEPPING, *,
+                 road_load_n_m: np.ndarray | None = None) -> None:
         self.params = params
         self.nsim = nsim
+        load = params.driveline.road_load_n_m if road_load_n_m is None else road_load_n_m
+        self.road_load_n_m = batch_array("road_load_n_m", np.broadcast_to(load, (nsim,)), (nsim,))
         self.strategy = parse_enum(Strategy, "strategy", strategy)
         self.direction = parse_enum(ShiftDirection, "direction", direction)
         t = params.teeth
@@ -245,7 +250,7 @@ class ShiftSequencer:
         omega_gr = meas.motor_speed_rad_per_s / self.i_new
         d_omega = meas.output_speed_rad_per_s - omega_gr
         d_theta = meas.output_angle_rad - meas.motor_angle_rad / self.i_new
-        road = -p.driveline.road_load_n_m * np.sign(meas.output_speed_rad_per_s)
+        road = -self.road_load_n_m * np.sign(meas.output_speed_rad_per_s)
         d_f = road / self.j_out  # Eq. 20's Δf: the sleeve decelerates under the road load
         ph = self.phase
 
