@@ -47,10 +47,10 @@ import pyarrow.parquet as pq
 from controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
 from nsamt_mj import geometry, rerun_log
 from nsamt_mj import params as params_mod
-from nsamt_mj.jobs import table
 from nsamt_mj.params import Params
 from nsamt_mj.rerun_log import add_rerun_args
 from nsamt_mj.shift import ShiftRun, run_shift
+from nsamt_mj.tables import table
 
 DEFAULT_OUT = Path(__file__).resolve().parent.parent / "out" / "alignment"
 DEFAULT_ANGLES = 200

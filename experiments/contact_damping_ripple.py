@@ -35,11 +35,11 @@ import numpy as np
 
 from nsamt_mj import geometry
 from nsamt_mj import params as params_mod
-from nsamt_mj.jobs import table
 from nsamt_mj.model import Index, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.sim import contact_wrench
 from nsamt_mj.state import make_state
+from nsamt_mj.tables import table
 
 DEFAULT_OUT = Path(__file__).resolve().parent.parent / "out" / "contact"
 DAMPING_RATIOS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.65, 0.7, 0.8, 0.9, 1.0)

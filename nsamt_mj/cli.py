@@ -10,6 +10,7 @@ from pathlib import Path
 
 from nsamt_mj import params as params_mod
 from nsamt_mj.errors import NsamtError
+from nsamt_mj.tables import table
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_ASSETS = REPO_ROOT / "assets"
@@ -20,14 +21,6 @@ DEFAULT_INITIAL_ANGLE_DEG = 5.0
 def _add_config(p: argparse.ArgumentParser) -> None:
     p.add_argument("--config", type=Path, default=None,
                    help="partial TOML file overriding the defaults (see `nsamt-mj config dump`)")
-
-
-def _table(rows: list[list[str]], header: list[str]) -> str:
-    widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
-    line = "  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True))
-    out = [line, "  ".join("-" * w for w in widths)]
-    out += ["  ".join(str(c).ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
-    return "\n".join(out)
 
 
 def cmd_config(args: argparse.Namespace) -> int:
@@ -65,7 +58,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     else:
         rows = [[c.name, f"{c.reference:.6g}", f"{c.simulated:.6g}", f"{c.tolerance:g}",
                  "PASS" if c.passed else "FAIL"] for c in checks]
-        print(_table(rows, ["check", "reference", "simulated", "tolerance", "pass"]))
+        print(table(rows, ["check", "reference", "simulated", "tolerance", "pass"]))
         for c in checks:
             if c.detail:
                 print(f"  {c.name}: {c.detail}")
@@ -181,7 +174,7 @@ def cmd_study(args: argparse.Namespace) -> int:
             rows.append([s, d["samples"], d["failed"], d["engaged"], d["clashes"],
                          _q(d["peak_axial_force_n"]), _q(d["shift_time_s"], 1e3),
                          _q(d["peak_circumferential_torque_n_m"])])
-        print(_table(rows, ["strategy", "samples", "failed", "engaged", "clashes",
+        print(table(rows, ["strategy", "samples", "failed", "engaged", "clashes",
                             "peak axial force [N] med/p95/max", "shift time [ms] med/p95/max",
                             "peak circ. torque [N·m] med/p95/max"]))
         for s in strategies:

@@ -17,16 +17,8 @@ from nsamt_mj import figures, rerun_log
 from nsamt_mj.params import Params, dumps
 from nsamt_mj.shift import ShiftRun, run_shift
 from nsamt_mj.sim import ClosedLoop
+from nsamt_mj.tables import table
 from nsamt_mj.track import TrackingResult, run_tracking
-
-
-def table(rows: list[list[str]], header: list[str]) -> str:
-    """A plain aligned text table."""
-    widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
-    out = ["  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)),
-           "  ".join("-" * w for w in widths)]
-    out += ["  ".join(str(c).ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
-    return "\n".join(out)
 
 
 def _fmt(x: float | None, scale: float = 1.0, digits: int = 1) -> str:
