@@ -128,6 +128,7 @@ class ClosedLoop:
         self._out = {"qpos": np.zeros((n, s, model.nq)), "qvel": np.zeros((n, s, model.nv)),
                      "act": np.zeros((n, s, model.na)), "ctrl": np.zeros((n, s, model.nu)),
                      "sensordata": np.zeros((n, s, model.nsensordata))}
+        self._subset_out: dict[int, dict[str, np.ndarray]] = {}
 
     def measurements(self, time_s: float, qpos: np.ndarray, qvel: np.ndarray, act: np.ndarray) -> Measurements:
         """Sensor readings from the state rows (nsim, nq/nv/na)."""
@@ -183,8 +184,7 @@ class ClosedLoop:
             ctrl[:, idx.ctrl["road_load"]] = cmd.road_load_n_m
             ctrl[:, idx.ctrl["sleeve_disturbance"]] = cmd.sleeve_disturbance_n
             ids = np.flatnonzero(active)
-            out = self._out if len(ids) == self.nsim else {
-                k: np.zeros((len(ids), *v.shape[1:])) for k, v in self._out.items()}
+            out = self._out if len(ids) == self.nsim else self._subset_buffers(len(ids))
             try:
                 rec = b.rollout(self.substeps, record=_RECORD, ids=ids, out=out)
             except mjbatch.SimulationError as exc:
@@ -216,6 +216,12 @@ class ClosedLoop:
             for obs in observers:
                 obs.on_tick(record)
         return RunResult(self.nsim, nticks * period, steps, failed, reasons, end_time)
+
+    def _subset_buffers(self, n: int) -> dict[str, np.ndarray]:
+        """Record buffers for a call on n < nsim simulations, allocated once per size (the hot path)."""
+        if n not in self._subset_out:
+            self._subset_out[n] = {k: np.zeros((n, *v.shape[1:])) for k, v in self._out.items()}
+        return self._subset_out[n]
 
     def _expand(self, rec: dict, ids: np.ndarray) -> dict[str, np.ndarray]:
         """Records of a subset of simulations placed into the full (nsim, ...) buffers."""
