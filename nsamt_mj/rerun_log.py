@@ -84,7 +84,8 @@ class Series:
 SERIES: tuple[Series, ...] = (
     Series("actuator/sleeve_position_m", (("sleeve_position_m", "x_slv", _ACTUAL_COLOR),
                                           ("signal/sleeve_reference_m", "x_ref", _REFERENCE_COLOR)), "m"),
-    Series("actuator/tracking_error_m", (("tracking_error_m", "x_slv − x_ref", _ACTUAL_COLOR),), "m"),
+    Series("actuator/tracking_error_m", (("tracking_error_m", "L·θ_s − x_ref", _ACTUAL_COLOR),
+                                         ("tracking_error_true_m", "x_slv − x_ref", _REFERENCE_COLOR)), "m"),
     Series("actuator/shift_voltage_v", (("shift_voltage_v", "u", _ACTUAL_COLOR),), "V"),
     Series("actuator/shift_current_a", (("shift_current_a", "i", _ACTUAL_COLOR),), "A"),
     Series("sync/delta_omega_rad_per_s", (("signal/delta_omega_rad_per_s", "Δω", _ACTUAL_COLOR),), "rad/s"),
@@ -406,7 +407,12 @@ class ColumnLogger:
 
         derived = dict(columns)
         if "signal/sleeve_reference_m" in columns:
-            derived["tracking_error_m"] = columns["sleeve_position_m"] - columns["signal/sleeve_reference_m"]
+            # As the paper measures it, on the controlled output (the shift-shaft sensor), and the true one beside
+            # it, which includes the fork's deflection.
+            ref = columns["signal/sleeve_reference_m"]
+            if "sleeve_travel_sensor_m" in columns:
+                derived["tracking_error_m"] = columns["sleeve_travel_sensor_m"] - ref
+            derived["tracking_error_true_m"] = columns["sleeve_position_m"] - ref
         for s in SERIES:
             present = [m for m in s.members if m[0] in derived]
             if not present:
@@ -494,7 +500,8 @@ class RerunObserver:
         self._buffer = TraceRecorder(self.loop, self.sim)
         self._ticks = 0
         if chunks:
-            cols = trace_columns(chunks, self.loop.index, step0=self.steps_sent)
+            cols = trace_columns(chunks, self.loop.index, step0=self.steps_sent,
+                                 finger_length_m=self.loop.params.shift_actuator.finger_length_m)
             self.steps_sent += self.logger.send(cols)
 
     def close(self) -> None:

@@ -303,13 +303,17 @@ class TraceRecorder:
 
     def trace(self) -> Trace:
         """All recorded steps as named columns."""
-        return Trace(trace_columns(self._chunks, self.loop.index, step0=0))
+        return Trace(trace_columns(self._chunks, self.loop.index, step0=0,
+                                   finger_length_m=self.loop.params.shift_actuator.finger_length_m))
 
 
-def trace_columns(chunks: Sequence[dict[str, np.ndarray]], index: Index, *, step0: int = 0) -> dict[str, np.ndarray]:
+def trace_columns(chunks: Sequence[dict[str, np.ndarray]], index: Index, *, step0: int = 0,
+                  finger_length_m: float | None = None) -> dict[str, np.ndarray]:
     """Named per-step columns (SI units in the names) from raw per-tick records of one simulation.
 
-    ``step0`` is the number of physics steps before the first chunk (the step counter starts at 1).
+    ``step0`` is the number of physics steps before the first chunk (the step counter starts at 1). With
+    ``finger_length_m`` the column ``sleeve_travel_sensor_m`` = L·θ_s is added: the sleeve position as the
+    shift-shaft angle sensor sees it.
     """
     if not chunks:
         return {"time_s": np.zeros(0), "step": np.zeros(0, int)}
@@ -334,6 +338,8 @@ def trace_columns(chunks: Sequence[dict[str, np.ndarray]], index: Index, *, step
         cols[f"contact_found_ring{ring}"] = found
         cols[f"contact_pos_ring{ring}_m"] = pos
         cols[f"contact_force_ring{ring}_n"] = force
+    if finger_length_m is not None:
+        cols["sleeve_travel_sensor_m"] = finger_length_m * cols["shift_shaft_position_rad"]
     if "fork_deflection" in idx.sensor:
         cols["fork_deflection_m"] = raw["sensordata"][:, idx.sensor["fork_deflection"]][:, 0]
     for k, v in raw.items():

@@ -188,8 +188,9 @@ def test_logged_signals_and_phase_changes(single):
     position = _lists(tables["/plots/actuator/sleeve_position_m"], "Scalars:scalars", 2)
     np.testing.assert_array_equal(position[:, 0], trace["sleeve_position_m"])
     np.testing.assert_array_equal(position[:, 1], trace["signal/sleeve_reference_m"])
-    error = _lists(tables["/plots/actuator/tracking_error_m"], "Scalars:scalars", 1)[:, 0]
-    np.testing.assert_array_equal(error, trace["sleeve_position_m"] - trace["signal/sleeve_reference_m"])
+    error = _lists(tables["/plots/actuator/tracking_error_m"], "Scalars:scalars", 2)
+    np.testing.assert_array_equal(error[:, 0], trace["sleeve_travel_sensor_m"] - trace["signal/sleeve_reference_m"])
+    np.testing.assert_array_equal(error[:, 1], trace["sleeve_position_m"] - trace["signal/sleeve_reference_m"])
     drive = _lists(tables["/plots/sync/drive_torque_n_m"], "Scalars:scalars", 2)
     np.testing.assert_array_equal(drive[:, 1], trace["drive_torque_n_m"])
     delta_theta = _lists(tables["/plots/sync/delta_theta_rad"], "Scalars:scalars", 1)[:, 0]
