@@ -47,6 +47,7 @@ import pyarrow.parquet as pq
 from controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
 from nsamt_mj import geometry, rerun_log
 from nsamt_mj import params as params_mod
+from nsamt_mj.figures import save
 from nsamt_mj.params import Params
 from nsamt_mj.rerun_log import add_rerun_args
 from nsamt_mj.shift import ShiftRun, run_shift
@@ -193,10 +194,7 @@ def figure(runs: dict[str, ShiftRun], params: Params, path: Path, direction: Shi
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def record_worst(params: Params, run: ShiftRun, direction: ShiftDirection, args: argparse.Namespace) -> dict:

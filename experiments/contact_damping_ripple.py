@@ -35,6 +35,7 @@ import numpy as np
 
 from nsamt_mj import geometry
 from nsamt_mj import params as params_mod
+from nsamt_mj.figures import save
 from nsamt_mj.model import Index, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.sim import contact_wrench
@@ -122,10 +123,7 @@ def figure(rows: list[dict], default_zeta: float, path: Path) -> Path:
            xlabel="contact damping ratio ζ", ylabel="std / |mean| of ring-1 contact torque [%]")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def main(argv: list[str] | None = None) -> int:

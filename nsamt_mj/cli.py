@@ -100,6 +100,14 @@ def _follow_out(args: argparse.Namespace, name: str) -> None:
         args.rerun_default_save = args.out / name
 
 
+def _print_outputs(result: dict, figures_glob: str) -> None:
+    """Where a job's Rerun recordings and figures went."""
+    for path in result.get("recordings", []):
+        print(f"rerun recording: {path}  (open with: rerun {path})")
+    if result.get("figures"):
+        print(f"figures: {figures_glob}")
+
+
 def cmd_shift(args: argparse.Namespace) -> int:
     import math
 
@@ -115,10 +123,7 @@ def cmd_shift(args: argparse.Namespace) -> int:
         print(json.dumps({k: result[k] for k in strategies}, indent=2))
     else:
         print(shift_table(result))
-        for path in result.get("recordings", []):
-            print(f"rerun recording: {path}  (open with: rerun {path})")
-        if result.get("figures"):
-            print(f"figures: {args.out}/fig11_{args.shift}_*.png")
+        _print_outputs(result, f"{args.out}/fig11_{args.shift}_*.png")
     ok = all(result[k]["engaged"] for k in strategies)
     return 0 if ok else 1
 
@@ -133,10 +138,7 @@ def cmd_track(args: argparse.Namespace) -> int:
         print(json.dumps({k: result[k] for k in ("backstepping", "pid", "eso_disturbance_correlation")}, indent=2))
     else:
         print(track_table(result))
-        for path in result.get("recordings", []):
-            print(f"rerun recording: {path}  (open with: rerun {path})")
-        if result.get("figures"):
-            print(f"figures: {args.out}/fig12_*.png")
+        _print_outputs(result, f"{args.out}/fig12_*.png")
     return 0
 
 

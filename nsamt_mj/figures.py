@@ -22,7 +22,8 @@ from nsamt_mj.sim import Trace
 _COLORS = {"active": "tab:green", "conventional": "tab:red", "backstepping": "tab:blue", "pid": "tab:orange"}
 
 
-def _save(fig: plt.Figure, path: Path) -> Path:
+def save(fig: plt.Figure, path: Path) -> Path:
+    """Lay out, write as a 130 dpi PNG, close; returns the path."""
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
@@ -100,11 +101,11 @@ def shift_panels(traces: Mapping[str, Trace], out_dir: Path, *, target_ring: int
     for key, draw in drawers.items():
         fig, ax = plt.subplots(figsize=(7, 3.6))
         draw(ax)
-        panels.append(_save(fig, out_dir / f"{prefix}_{key}.png"))
+        panels.append(save(fig, out_dir / f"{prefix}_{key}.png"))
     fig, axes = plt.subplots(3, 2, figsize=(13, 11))
     for ax, draw in zip(axes.flat, drawers.values(), strict=True):
         draw(ax)
-    panels.append(_save(fig, out_dir / f"{prefix}_overview.png"))
+    panels.append(save(fig, out_dir / f"{prefix}_overview.png"))
     return panels
 
 
@@ -146,11 +147,11 @@ def tracking_panels(traces: Mapping[str, Trace], out_dir: Path, *, finger_length
         draw(ax)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-        paths.append(_save(fig, out_dir / f"{prefix}_{key}.png"))
+        paths.append(save(fig, out_dir / f"{prefix}_{key}.png"))
     fig, axes = plt.subplots(2, 2, figsize=(13, 7.5))
     for ax, draw in zip(axes.flat, drawers.values(), strict=True):
         draw(ax)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    paths.append(_save(fig, out_dir / f"{prefix}_overview.png"))
+    paths.append(save(fig, out_dir / f"{prefix}_overview.png"))
     return paths
