@@ -33,8 +33,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from nsamt_mj.controllers.nominal import NominalModel, check_dt, zoh
 
-from controllers.nominal import NominalModel, check_dt, zoh
 from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import ParameterError
 

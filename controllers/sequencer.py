@@ -7,8 +7,8 @@ Phases (:class:`ShiftPhase`) of a 1→2 upshift (and mirrored, a 2→1 downshift
 3. DISENGAGE — the sleeve leaves the old ring; the drive motor stays torque-free until the sleeve's tips are past
    the old ring's tips (plus a margin);
 4. SYNCHRONIZE — the drive motor removes the speed difference to the target ring: *active*: speed and angle
-   (time-optimal dual target, :class:`~controllers.alignment.AlignmentController`), timed to the sleeve's arrival
-   at B; *conventional*: speed only, with a proportional speed loop, while the sleeve waits in neutral;
+   (time-optimal dual target, :class:`~nsamt_mj.controllers.alignment.AlignmentController`), timed to the
+   sleeve's arrival at B; *conventional*: speed only, with a proportional speed loop, while the sleeve waits in neutral;
 5. ENGAGE — from the tips meeting (active) or from |Δω| < threshold (conventional) to the flanks overlapping
    enough to carry torque; active: the motor holds Δω = 0 and the angle, then, once the full-width flanks overlap,
    takes up the backlash (turns the ring gently onto the driving flank); conventional: the motor is released
@@ -26,16 +26,16 @@ import enum
 from dataclasses import dataclass, field
 
 import numpy as np
+from nsamt_mj.controllers.alignment import AlignmentController
+from nsamt_mj.controllers.shift_plan import EngagementPlanner
+from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw, merge_trajectories
+from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
 
-from controllers.alignment import AlignmentController
-from controllers.shift_plan import EngagementPlanner
-from controllers.tracking import ShiftActuatorTracker, TrackingLaw, merge_trajectories
-from controllers.trajectory import SleeveTrajectory, plan_move
 from nsamt_mj import disturbance, geometry
 from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
+from nsamt_mj.interfaces import Commands, Measurements
 from nsamt_mj.params import Params
-from nsamt_mj.sim import Commands, Measurements
 
 TAKEUP_TIME_S = 0.025
 """Planned duration of the backlash take-up after the flanks overlap [s]."""

@@ -12,9 +12,9 @@ from nsamt_mj import params as params_mod
 from nsamt_mj.errors import NsamtError
 from nsamt_mj.tables import table
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_ASSETS = REPO_ROOT / "assets"
-DEFAULT_OUT = REPO_ROOT / "out"
+# Relative to the working directory: an installed command writes where the user runs it, never into site-packages.
+DEFAULT_ASSETS = Path("assets")
+DEFAULT_OUT = Path("out")
 DEFAULT_INITIAL_ANGLE_DEG = 5.0
 
 

@@ -16,7 +16,7 @@ matplotlib.use("Agg")  # files only: works without a display
 import matplotlib.pyplot as plt
 import numpy as np
 
-from controllers.sequencer import ShiftPhase
+from nsamt_mj.controllers.sequencer import ShiftPhase
 from nsamt_mj.sim import Trace
 
 _COLORS = {"active": "tab:green", "conventional": "tab:red", "backstepping": "tab:blue", "pid": "tab:orange"}

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from controllers.sequencer import ShiftDirection, ShiftPhase, Strategy, parse_enum
-from controllers.tracking import TrackingLaw
 from nsamt_mj import figures, rerun_log
+from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy, parse_enum
+from nsamt_mj.controllers.tracking import TrackingLaw
 from nsamt_mj.params import Params, dumps
 from nsamt_mj.shift import ShiftRun, run_shift
 from nsamt_mj.sim import ClosedLoop

@@ -25,8 +25,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj import geometry
+from nsamt_mj.interfaces import TickRecord
 from nsamt_mj.params import Params
-from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, TickRecord, contact_wrench, reference_between_ticks
+from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, contact_wrench, reference_between_ticks
 
 CLASH_QUIET_S = 0.002
 """Time below the clash threshold that ends a clash episode [s]."""

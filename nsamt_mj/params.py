@@ -317,7 +317,8 @@ class ControlParams(_Group):
                "8 Hz default disturbance, ω_o·dt = 0.7 < 1 at 1 kHz")
     pid_kp_v_per_rad: float = _nonneg(
         31.0, "PID proportional gain on the shift-shaft angle [V/rad]. All four PID defaults are "
-              "controllers.pid.tune_pid on the nominal model of the default actuator and sleeve (loop shaping: gain "
+              "nsamt_mj.controllers.pid.tune_pid on the nominal model of the default actuator and sleeve "
+              "(loop shaping: gain "
               "crossover 15 rad/s, phase margin 45°, T_i = 4·T_d, T_f = T_d/10, the 1 ms hold delay included), "
               "rounded")
     pid_ki_v_per_rad_s: float = _nonneg(102.0, "PID integral gain [V/(rad·s)] (tune_pid, see pid_kp_v_per_rad)")

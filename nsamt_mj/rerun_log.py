@@ -49,8 +49,9 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from nsamt_mj.errors import ParameterError
+from nsamt_mj.interfaces import TickRecord
 from nsamt_mj.model import JOINTS
-from nsamt_mj.sim import ClosedLoop, TickRecord, Trace, TraceRecorder, trace_columns
+from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder, trace_columns
 
 BODIES = JOINTS
 """Bodies whose pose is logged per step; each carries the joint of the same name."""

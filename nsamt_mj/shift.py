@@ -2,7 +2,7 @@
 
 :func:`run_shift` builds the model, the initial state (engaged in the old gear with the drive torque on the flanks,
 the vehicle coasting at the shift speed, a given relative angle to the target ring), runs the
-:class:`~controllers.sequencer.ShiftSequencer` in the batch closed loop and returns per-simulation metrics
+:class:`~nsamt_mj.controllers.sequencer.ShiftSequencer` in the batch closed loop and returns per-simulation metrics
 (:class:`ShiftMetrics`), the sequencer's event times and, for one chosen simulation, the per-step trace.
 """
 
@@ -14,14 +14,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from controllers.sequencer import ShiftDirection, ShiftEvent, ShiftPhase, ShiftSequencer, Strategy, parse_enum
-from controllers.tracking import TrackingLaw
 from nsamt_mj import geometry
+from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftEvent, ShiftPhase, ShiftSequencer, Strategy, parse_enum
+from nsamt_mj.controllers.tracking import TrackingLaw
 from nsamt_mj.errors import ParameterError
+from nsamt_mj.interfaces import Observer, RunResult
 from nsamt_mj.metrics import ContactMetricsRecorder
 from nsamt_mj.model import compile_model
 from nsamt_mj.params import Params
-from nsamt_mj.sim import ClosedLoop, Observer, RunResult, Trace, TraceRecorder
+from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import InitialState, make_state
 
 MAX_SHIFT_DURATION_S = 1.0

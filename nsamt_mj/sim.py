@@ -14,90 +14,19 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
-from typing import Protocol
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 from mujoco import batch as mjbatch
 
 from nsamt_mj.errors import ParameterError
+from nsamt_mj.interfaces import Controller, Measurements, Observer, RunResult, TickRecord
 from nsamt_mj.model import JOINTS, Index
 from nsamt_mj.params import Params
 from nsamt_mj.state import InitialState
 
 _RECORD = ("qpos", "qvel", "act", "ctrl", "sensordata")
-
-
-@dataclass
-class Measurements:
-    """What the controllers may read at a tick, each (nsim,). Angles [rad], speeds [rad/s].
-
-    ``shift_shaft_angle_rad`` is the shift actuator's angle sensor; ``motor_*`` the drive motor's resolver;
-    ``output_*`` the output shaft (= sleeve) angle and speed sensor. The truth fields (sleeve position and the
-    rings' angles) are for metrics and the sequencer's bookkeeping of the geometry, not for feedback.
-    """
-
-    time_s: np.ndarray
-    shift_shaft_angle_rad: np.ndarray
-    shift_shaft_speed_rad_per_s: np.ndarray
-    motor_angle_rad: np.ndarray
-    motor_speed_rad_per_s: np.ndarray
-    output_angle_rad: np.ndarray
-    output_speed_rad_per_s: np.ndarray
-    shift_motor_current_a: np.ndarray
-    drive_torque_n_m: np.ndarray
-    sleeve_position_m: np.ndarray
-
-
-@dataclass
-class Commands:
-    """Controls for the next tick, each (nsim,), and named per-simulation signals for logging."""
-
-    shift_voltage_v: np.ndarray
-    drive_torque_demand_n_m: np.ndarray
-    road_load_n_m: np.ndarray
-    sleeve_disturbance_n: np.ndarray
-    signals: dict[str, np.ndarray] = field(default_factory=dict)
-
-
-class Controller(Protocol):
-    """Anything with ``step(meas) -> Commands`` and a ``done`` mask (nsim,) that ends a simulation early."""
-
-    def step(self, meas: Measurements) -> Commands: ...
-
-    @property
-    def done(self) -> np.ndarray: ...
-
-
-@dataclass
-class TickRecord:
-    """The per-step records of one tick for all simulations: arrays (nsim, substeps, ...)."""
-
-    time_s: np.ndarray  # (substeps,) times after each step, shared by all simulations
-    qpos: np.ndarray
-    qvel: np.ndarray
-    act: np.ndarray
-    ctrl: np.ndarray
-    sensordata: np.ndarray
-    commands: Commands
-    active: np.ndarray  # (nsim,) simulations that stepped in this tick
-
-
-class Observer(Protocol):
-    def on_tick(self, record: TickRecord) -> None: ...
-
-
-@dataclass
-class RunResult:
-    """Outcome of a batch run."""
-
-    nsim: int
-    duration_s: float
-    steps: int
-    failed: np.ndarray  # (nsim,) bool
-    failure_reason: list[str]
-    end_time_s: np.ndarray  # (nsim,) when each simulation stopped (done, failed or the end)
 
 
 def _warning_names() -> list[str]:

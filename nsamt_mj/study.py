@@ -19,9 +19,9 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import pyarrow as pa
 
-from controllers.sequencer import ShiftDirection, Strategy, parse_enum
 from nsamt_mj import geometry
 from nsamt_mj import params as params_mod
+from nsamt_mj.controllers.sequencer import ShiftDirection, Strategy, parse_enum
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.shift import run_shift

@@ -10,13 +10,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from controllers.sequencer import parse_enum
-from controllers.tracking import ShiftActuatorTracker, TrackingLaw
-from controllers.trajectory import SleeveTrajectory, plan_move
 from nsamt_mj import disturbance, geometry
+from nsamt_mj.controllers.sequencer import parse_enum
+from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
+from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
+from nsamt_mj.interfaces import Commands, Measurements, Observer
 from nsamt_mj.model import compile_model
 from nsamt_mj.params import Params
-from nsamt_mj.sim import ClosedLoop, Commands, Measurements, Observer, Trace, TraceRecorder
+from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import make_state
 
 SETTLING_BAND_M = 0.05e-3

@@ -29,6 +29,7 @@ from mujoco import batch as mjbatch
 from nsamt_mj import geometry
 from nsamt_mj.model import Index, compile_model
 from nsamt_mj.params import Params
+from nsamt_mj.resources import assets_dir
 from nsamt_mj.state import make_state
 
 
@@ -308,7 +309,7 @@ def actuator_step_response(params: Params, voltage_v: float = 4.0, duration_s: f
 
     The sleeve starts engaged in ring 1 at the aligned angle and travels towards ring 2 without touching a tooth.
     """
-    from controllers.nominal import NominalModel
+    from nsamt_mj.controllers.nominal import NominalModel
 
     model = compile_model(params)
     data = mujoco.MjData(model)
@@ -441,7 +442,7 @@ def flank_torque(params: Params, drive_torque_n_m: float = 100.0, duration_s: fl
     Reference, rigid bodies: α = (T_m·i_1 − T_load)/(J_out + J_in·i_1²), τ_flank = J_out·α + T_load, with J_in the
     rotor and both idler gears reflected to the rotor and J_out the vehicle plus the sleeve.
     """
-    from controllers.sequencer import input_inertia_kg_m2, output_inertia_kg_m2
+    from nsamt_mj.controllers.sequencer import input_inertia_kg_m2, output_inertia_kg_m2
 
     model = compile_model(params)
     data = mujoco.MjData(model)
@@ -481,7 +482,7 @@ CHECKS: dict[str, Callable[[Params], Check | list[Check]]] = {
     "clash_sweep": check_clash_sweep,
     "actuator": check_actuator,
     "timestep": check_timestep_convergence,
-    "round_trip": lambda p: check_round_trip(p, Path(__file__).resolve().parent.parent / "assets"),
+    "round_trip": lambda p: check_round_trip(p, assets_dir()),
     "warnings": check_warnings,
     "flanks": check_flanks,
 }

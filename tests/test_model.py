@@ -1,7 +1,6 @@
 """The compiled MuJoCo model: structure, collision filtering, fields equal to parameters, committed assets."""
 
 import itertools
-from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -10,10 +9,11 @@ import pytest
 from nsamt_mj import geometry as G
 from nsamt_mj.model import MODEL_XML, compile_model, mesh_assets, write_assets
 from nsamt_mj.params import Params
+from nsamt_mj.resources import assets_dir
 from nsamt_mj.state import make_state
 from nsamt_mj.validation import round_trip_errors
 
-ASSETS = Path(__file__).resolve().parent.parent / "assets"
+ASSETS = assets_dir()
 
 
 @pytest.fixture(scope="module")

@@ -21,9 +21,10 @@ import rerun as rr
 from nsamt_mj import geometry
 from nsamt_mj import rerun_log as rl
 from nsamt_mj.errors import ParameterError
+from nsamt_mj.interfaces import Commands, RunResult
 from nsamt_mj.model import JOINTS, compile_model
 from nsamt_mj.params import Params
-from nsamt_mj.sim import ClosedLoop, Commands, RunResult, Trace, TraceRecorder
+from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import make_state
 
 P = Params()

@@ -5,9 +5,10 @@ import pytest
 
 from nsamt_mj import geometry
 from nsamt_mj.errors import ParameterError
+from nsamt_mj.interfaces import Commands
 from nsamt_mj.model import compile_model
 from nsamt_mj.params import Params
-from nsamt_mj.sim import ClosedLoop, Commands, TraceRecorder
+from nsamt_mj.sim import ClosedLoop, TraceRecorder
 from nsamt_mj.state import make_state
 
 P = Params()
