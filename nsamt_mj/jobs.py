@@ -88,7 +88,7 @@ def shift_table(result: dict) -> str:
         ["peak axial tooth force incl. friction under load [N]",
          *(_fmt(result[n]["peak_loaded_axial_force_n"]) for n in names)],
         ["peak circumferential tooth torque [N·m]",
-         *(_fmt(result[n]["peak_circumferential_torque_nm"], 1, 2) for n in names)],
+         *(_fmt(result[n]["peak_circumferential_torque_n_m"], 1, 2) for n in names)],
         ["clash events", *(str(result[n]["clash_events"]) for n in names)],
         ["engaged", *("yes" if result[n]["engaged"] else "NO" for n in names)],
         ["Δω when the tips meet [rad/s]", *(_fmt(result[n]["tips_delta_omega_rad_per_s"], 1, 3) for n in names)],

@@ -84,7 +84,7 @@ class ShiftMetrics:
         return {"shift_time_s": _num(self.shift_time_s[i]), "engagement_time_s": _num(self.engagement_time_s[i]),
                 "peak_axial_force_n": _num(self.peak_axial_force_n[i]),
                 "peak_loaded_axial_force_n": _num(self.peak_loaded_axial_force_n[i]),
-                "peak_circumferential_torque_nm": _num(self.peak_circumferential_torque_n_m[i]),
+                "peak_circumferential_torque_n_m": _num(self.peak_circumferential_torque_n_m[i]),
                 "clash_events": int(self.clash_events[i]), "engaged": bool(self.engaged[i]),
                 "tracking_rms_mm": _num(self.tracking_rms_mm[i]),
                 "shift_energy_j": _num(self.shift_energy_j[i]),

@@ -22,7 +22,7 @@ from nsamt_mj.params import Params
 from nsamt_mj.shift import run_shift
 
 P = Params()
-SHIFT_KEYS = {"shift_time_s", "engagement_time_s", "peak_axial_force_n", "peak_circumferential_torque_nm",
+SHIFT_KEYS = {"shift_time_s", "engagement_time_s", "peak_axial_force_n", "peak_circumferential_torque_n_m",
               "clash_events", "engaged", "tracking_rms_mm"}
 TRACK_KEYS = {"rms_error_mm", "max_error_mm", "settling_time_ms", "max_abs_voltage_v"}
 
