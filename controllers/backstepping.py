@@ -29,9 +29,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from nsamt_mj.controllers.nominal import NominalModel
 
 from nsamt_mj.checks import batch_array
+from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.errors import ParameterError
 
 

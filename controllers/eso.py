@@ -33,9 +33,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from nsamt_mj.controllers.nominal import NominalModel, check_dt, zoh
 
 from nsamt_mj.checks import batch_array
+from nsamt_mj.controllers.nominal import NominalModel, check_dt, zoh
 from nsamt_mj.errors import ParameterError
 
 # Observability is decided on singular values of the state-scaled observability matrix (below); a relative floor of

@@ -31,10 +31,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from nsamt_mj.controllers.nominal import NominalModel, check_dt
 from scipy.optimize import brentq, minimize_scalar
 
 from nsamt_mj.checks import batch_array
+from nsamt_mj.controllers.nominal import NominalModel, check_dt
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import ControlParams
 

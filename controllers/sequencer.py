@@ -26,13 +26,13 @@ import enum
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from nsamt_mj import disturbance, geometry
+from nsamt_mj.checks import batch_array
 from nsamt_mj.controllers.alignment import AlignmentController
 from nsamt_mj.controllers.shift_plan import EngagementPlanner
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw, merge_trajectories
 from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
-
-from nsamt_mj import disturbance, geometry
-from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.interfaces import Commands, Measurements
 from nsamt_mj.params import Params

@@ -21,8 +21,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveLimits, SleeveTrajectory, reachable_velocity
 
+from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveLimits, SleeveTrajectory, reachable_velocity
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 
 _MIN_CROSSING_SPEED_M_PER_S = 1e-4

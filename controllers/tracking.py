@@ -11,13 +11,13 @@ import enum
 import functools
 
 import numpy as np
+
+from nsamt_mj import geometry
 from nsamt_mj.controllers.backstepping import BacksteppingGains, backstepping_voltage
 from nsamt_mj.controllers.eso import ExtendedStateObserver
 from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.controllers.pid import PIDController, PIDGains
 from nsamt_mj.controllers.trajectory import SleeveLimits, SleeveTrajectory, trackable_limits
-
-from nsamt_mj import geometry
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 

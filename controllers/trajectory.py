@@ -22,10 +22,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from nsamt_mj.controllers.nominal import NominalModel
 from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
 
 from nsamt_mj.checks import batch_array
+from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 
 # Planning tolerance on times [s]: ruckig solves its profiles to ~1e-12 s; a microsecond is far below the 1 ms tick.

@@ -43,10 +43,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
-from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
 
 from nsamt_mj import geometry, rerun_log
 from nsamt_mj import params as params_mod
+from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
 from nsamt_mj.figures import save
 from nsamt_mj.params import Params
 from nsamt_mj.rerun_log import add_rerun_args

@@ -33,12 +33,12 @@ from pathlib import Path
 import mujoco
 import numpy as np
 from mujoco import rollout
-from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
-from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
-from nsamt_mj.controllers.trajectory import plan_move
 
 from nsamt_mj import geometry, rerun_log
 from nsamt_mj.cli import DEFAULT_INITIAL_ANGLE_DEG
+from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
+from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
+from nsamt_mj.controllers.trajectory import plan_move
 from nsamt_mj.model import Index, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.shift import run_shift, shift_initial_state

@@ -10,6 +10,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.optimize import OptimizeResult, linprog
+
 from nsamt_mj.controllers.alignment import (
     AlignmentController,
     AlignmentMode,
@@ -24,8 +26,6 @@ from nsamt_mj.controllers.alignment import (
     profile_state,
     wrap_angle,
 )
-from scipy.optimize import OptimizeResult, linprog
-
 from nsamt_mj.errors import NsamtError, ParameterError
 
 PITCH = 2 * math.pi / 24  # N = 24 teeth: 15°

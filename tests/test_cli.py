@@ -13,10 +13,10 @@ import numpy as np
 import pyarrow as pa
 import pytest
 import rerun as rr
-from nsamt_mj.controllers.sequencer import ShiftSequencer
 
 from nsamt_mj import params as params_mod
 from nsamt_mj.cli import DEFAULT_INITIAL_ANGLE_DEG, main
+from nsamt_mj.controllers.sequencer import ShiftSequencer
 from nsamt_mj.model import MODEL_XML, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.shift import run_shift

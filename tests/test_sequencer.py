@@ -12,9 +12,9 @@ import math
 
 import numpy as np
 import pytest
-from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
 
 from nsamt_mj import geometry
+from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.shift import ShiftRun, run_shift

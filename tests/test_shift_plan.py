@@ -12,11 +12,11 @@ import re
 
 import numpy as np
 import pytest
+
+from nsamt_mj import geometry
 from nsamt_mj.controllers.shift_plan import EngagementPlanner
 from nsamt_mj.controllers.tracking import sleeve_limits
 from nsamt_mj.controllers.trajectory import SleeveTrajectory, reachable_velocity
-
-from nsamt_mj import geometry
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.params import Params
 

@@ -9,8 +9,8 @@ import math
 
 import numpy as np
 import pytest
-from nsamt_mj.controllers.tracking import TrackingLaw
 
+from nsamt_mj.controllers.tracking import TrackingLaw
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.track import SETTLING_BAND_M, TrackingResult, run_tracking, settling_time_s

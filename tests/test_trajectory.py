@@ -6,6 +6,8 @@ import re
 
 import numpy as np
 import pytest
+from ruckig import InputParameter, Ruckig, Trajectory
+
 from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.controllers.trajectory import (
     SleeveLimits,
@@ -16,8 +18,6 @@ from nsamt_mj.controllers.trajectory import (
     plan_through,
     reachable_velocity,
 )
-from ruckig import InputParameter, Ruckig, Trajectory
-
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.params import ShiftActuatorParams
 
