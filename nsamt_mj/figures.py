@@ -1,11 +1,12 @@
 """Figures as PNG files (matplotlib, no display needed): the paper's Fig. 11 (shift) and Fig. 12 (tracking) panels.
 
-Every function takes per-step traces (:class:`~nsamt_mj.sim.Trace`) and writes files into ``out_dir``; it returns
-the paths written.
+Every function takes per-step traces (:class:`~nsamt_mj.sim.Trace`; for Fig. 11 the shift runs that hold them) and
+writes files into ``out_dir``; it returns the paths written.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -16,7 +17,11 @@ matplotlib.use("Agg")  # files only: works without a display
 import matplotlib.pyplot as plt
 import numpy as np
 
+from nsamt_mj import geometry
 from nsamt_mj.controllers.sequencer import ShiftPhase
+from nsamt_mj.errors import ParameterError
+from nsamt_mj.params import Params
+from nsamt_mj.shift import ShiftRun
 from nsamt_mj.sim import Trace
 
 _COLORS = {"active": "tab:green", "conventional": "tab:red", "backstepping": "tab:blue", "pid": "tab:orange"}
@@ -34,67 +39,140 @@ def _ms(trace: Trace) -> np.ndarray:
     return trace["time_s"] * 1e3
 
 
-def shift_panels(traces: Mapping[str, Trace], out_dir: Path, *, target_ring: int, old_ring: int,
-                 finger_length_m: float, prefix: str = "fig11") -> list[Path]:
-    """Fig. 11 (a)-(f) for the strategies in ``traces`` (name → trace), one PNG per panel and one overview."""
+def _strategy_zorder(name: str) -> float:
+    """The active strategy is drawn above the conventional one (its lines are the result; the other the baseline)."""
+    return 3.0 if name == "active" else 2.0
+
+
+def _break_wraps(angle: np.ndarray, pitch_rad: float) -> np.ndarray:
+    """``angle`` with NaN where a wrapped angle jumps by more than half a pitch (no vertical lines at the wrap)."""
+    out = angle.astype(float).copy()
+    jump = np.abs(np.diff(out, prepend=out[:1])) > 0.5 * pitch_rad
+    out[jump] = np.nan
+    return out
+
+
+def engagement_window_s(run: ShiftRun) -> tuple[float, float]:
+    """(neutral, engaged) times [s] of the traced simulation: the true sleeve position crossing neutral towards the
+    target ring, and that plus the metrics' engagement time (the metrics' own definition; NaN if not reached)."""
+    tr, i = run.trace, run.trace_sim
+    x = tr["sleeve_position_m"]
+    xi = run.direction.sign * x
+    crossed = np.flatnonzero(xi >= 0.0)
+    t_neutral = float(tr["time_s"][crossed[0]]) if crossed.size else math.nan
+    return t_neutral, t_neutral + float(run.metrics.engagement_time_s[i])
+
+
+def final_state(run: ShiftRun) -> tuple[ShiftPhase, float]:
+    """(last phase the traced simulation entered, when [s]): DONE/FAILED are entered on the tick the run ends, so
+    the trace itself never shows them."""
+    starts = run.phase_start_s[run.trace_sim]
+    reached = [p for p in ShiftPhase if np.isfinite(starts[p])]
+    last = max(reached, key=lambda p: (starts[p], p.value))
+    return last, float(starts[last])
+
+
+SLIP_VISIBLE_S = 0.02
+"""Δθ is drawn only where the teeth slip by less than one pitch in this time [s], |Δω| < pitch / 20 ms: faster, the
+wrapped angle aliases into a hatch (one wrap every ~4 ms at the start of an upshift) and says nothing."""
+
+
+def shift_panels(runs: Mapping[str, ShiftRun], out_dir: Path, *, params: Params, prefix: str = "fig11") -> list[Path]:
+    """Fig. 11 (a)-(f) of the traced simulation of each run (strategy name → run), one PNG per panel and one
+    overview."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    names = list(traces)
+    names = list(runs)
+    for name, run in runs.items():
+        if run.trace is None:
+            raise ParameterError(f"run {name!r} has no trace; run it with trace_sim set to draw Fig. 11")
+    first = next(iter(runs.values()))
+    target, old = first.direction.target_ring, first.direction.old_ring
+    pitch = geometry.pitch_rad(params.teeth)
+    slip_max = pitch / SLIP_VISIBLE_S
+    finger = params.shift_actuator.finger_length_m
     panels = []
 
-    def each(ax: plt.Axes, fn) -> None:
+    def each(ax: plt.Axes, fn, **legend) -> None:
         for name in names:
-            fn(ax, name, traces[name], _COLORS.get(name, None))
+            fn(ax, name, runs[name].trace, _COLORS.get(name, None), _strategy_zorder(name))
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, **legend)
 
     def a(ax: plt.Axes) -> None:
-        def f(ax, name, tr, c):
-            ax.plot(_ms(tr), tr["output_shaft_velocity_rad_per_s"], color=c, label=f"sleeve ({name})")
-            ax.plot(_ms(tr), tr[f"ring{target_ring}_velocity_rad_per_s"], color=c, ls="--",
-                    label=f"ring {target_ring} ({name})")
-            ax.plot(_ms(tr), tr[f"ring{old_ring}_velocity_rad_per_s"], color=c, ls=":", label=f"ring {old_ring}")
+        def f(ax, name, tr, c, z):
+            t = _ms(tr)
+            ax.plot(t, tr["output_shaft_velocity_rad_per_s"], color=c, zorder=z,
+                    label=f"{name}: sleeve (output shaft)")
+            ax.plot(t, tr[f"ring{target}_velocity_rad_per_s"], color=c, ls="--", zorder=z,
+                    label=f"{name}: ring {target} (target gear)")
+            ax.plot(t, tr[f"ring{old}_velocity_rad_per_s"], color=c, ls=":", zorder=z,
+                    label=f"{name}: ring {old} (old gear)")
         each(ax, f)
         ax.set(title="(a) gear speeds", xlabel="t [ms]", ylabel="ω [rad/s]")
 
     def b(ax: plt.Axes) -> None:
         ax2 = ax.twinx()
         for name in names:
-            tr, c = traces[name], _COLORS.get(name)
-            ax.plot(_ms(tr), tr["signal/delta_omega_rad_per_s"], color=c, label=f"Δω ({name})")
-            ax2.plot(_ms(tr), np.degrees(tr["signal/delta_theta_rad"]), color=c, ls=":", lw=0.8,
-                     label=f"Δθ ({name})")
-        ax.set(title="(b) speed and angle difference to the target ring", xlabel="t [ms]", ylabel="Δω [rad/s]")
-        ax2.set_ylabel("Δθ wrapped [°] (dotted)")
+            tr, c, z = runs[name].trace, _COLORS.get(name), _strategy_zorder(name)
+            d_omega = tr["signal/delta_omega_rad_per_s"]
+            d_theta = np.where(np.abs(d_omega) < slip_max, tr["signal/delta_theta_rad"], np.nan)
+            ax.plot(_ms(tr), d_omega, color=c, zorder=z, label=f"{name}: Δω")
+            ax2.plot(_ms(tr), np.degrees(_break_wraps(d_theta, pitch)), color=c, ls=":", lw=1.2, zorder=z,
+                     label=f"{name}: Δθ (dotted), where |Δω| < {slip_max:.0f} rad/s")
+        ax.set(title=f"(b) speed and angle difference to ring {target}", xlabel="t [ms]", ylabel="Δω [rad/s]")
+        ax2.set_ylabel("Δθ wrapped to ±p/2 [°], 0 = aligned")
+        half_deg = math.degrees(pitch / 2) * 1.05
+        ax2.set_ylim(-half_deg, half_deg)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="lower right")
+        h1, l1 = ax.get_legend_handles_labels()
+        h2, l2 = ax2.get_legend_handles_labels()
+        ax2.legend(h1 + h2, l1 + l2, fontsize=7, loc="upper left")  # on the twin: drawn above its lines
 
     def c(ax: plt.Axes) -> None:
-        def f(ax, name, tr, col):
-            ax.step(_ms(tr), tr["signal/phase"], where="post", color=col, label=name)
-        each(ax, f)
+        def f(ax, name, tr, col, z):
+            phase, t_end = final_state(runs[name])
+            t, ph = _ms(tr), tr["signal/phase"]
+            # The final phase is entered on the tick the run ends; draw it to the end of the trace.
+            ax.step(np.append(t, 1e3 * t_end), np.append(ph, phase.value), where="post", color=col, zorder=z,
+                    label=f"{name}: ends {phase.name.lower()} at {1e3 * t_end:.0f} ms")
+            ax.plot([1e3 * t_end], [phase.value], "o", color=col, zorder=z)
+        each(ax, f, loc="upper left")
         ax.set_yticks([p.value for p in ShiftPhase], [p.name.lower() for p in ShiftPhase], fontsize=7)
-        ax.set(title="(c) gear state / shift phase", xlabel="t [ms]")
+        ax.set(title="(c) gear state / shift phase", xlabel="t [ms]", ylabel="phase (gear state)")
 
     def d(ax: plt.Axes) -> None:
-        def f(ax, name, tr, col):
-            ax.plot(_ms(tr), tr[f"axial_force_ring{target_ring}_n"], color=col, label=name)
-        each(ax, f)
-        ax.set(title=f"(d) axial tooth force, ring {target_ring} on the sleeve", xlabel="t [ms]", ylabel="F [N]")
+        def f(ax, name, tr, col, z):
+            t0, t1 = engagement_window_s(runs[name])
+            t = tr["time_s"]
+            force = tr[f"axial_force_ring{target}_n"]
+            inside = (t >= t0) & (t <= t1)
+            peak = max(float(force[inside].max()), 0.0) + 0.0 if inside.any() else math.nan  # + 0.0: no "-0"
+            if np.isfinite(t1):
+                ax.axvspan(1e3 * t0, 1e3 * t1, color=col, alpha=0.12, zorder=0,
+                           label=f"{name}: neutral → engaged (peak {peak:.0f} N)")
+            ax.plot(1e3 * t, force, color=col, lw=0.9, zorder=z, label=f"{name}: axial force")
+        each(ax, f, loc="center left")
+        ax.set(title=f"(d) axial tooth force, ring {target} on the sleeve", xlabel="t [ms]", ylabel="F [N]")
 
     def e(ax: plt.Axes) -> None:
-        def f(ax, name, tr, col):
-            ax.plot(_ms(tr), tr["drive_torque_demand_n_m"], color=col, ls="--", label=f"demanded ({name})")
-            ax.plot(_ms(tr), tr["drive_torque_n_m"], color=col, label=f"actual ({name})")
+        def f(ax, name, tr, col, z):
+            ax.plot(_ms(tr), tr["drive_torque_demand_n_m"], color=col, ls="--", zorder=z,
+                    label=f"{name}: demanded")
+            ax.plot(_ms(tr), tr["drive_torque_n_m"], color=col, zorder=z, label=f"{name}: actual")
         each(ax, f)
         ax.set(title="(e) drive motor torque", xlabel="t [ms]", ylabel="T_m [N·m]")
 
     def g(ax: plt.Axes) -> None:
-        def f(ax, name, tr, col):
-            ax.plot(_ms(tr), tr["signal/sleeve_reference_m"] * 1e3, color=col, ls="--", label=f"planned ({name})")
-            ax.plot(_ms(tr), tr["shift_shaft_position_rad"] * finger_length_m * 1e3, color=col,
-                    label=f"L·θ_s ({name})")
-        each(ax, f)
-        ax.set(title="(f) planned and actual sleeve trajectory", xlabel="t [ms]", ylabel="x_slv [mm]")
+        def f(ax, name, tr, col, z):
+            t = _ms(tr)
+            ax.plot(t, tr["signal/sleeve_reference_m"] * 1e3, color=col, ls="--", zorder=z,
+                    label=f"{name}: plan x_ref")
+            ax.plot(t, tr["shift_shaft_position_rad"] * finger * 1e3, color=col, lw=1.6, alpha=0.6, zorder=z,
+                    label=f"{name}: L·θ_s (shift-shaft sensor)")
+            ax.plot(t, tr["sleeve_position_m"] * 1e3, color="k" if name == "active" else col, ls=":", lw=1.0,
+                    zorder=z + 0.5, label=f"{name}: x_slv (true sleeve, incl. fork deflection)")
+        each(ax, f, loc="best")
+        ax.set(title="(f) planned, measured and true sleeve position", xlabel="t [ms]", ylabel="x [mm]")
 
     drawers = {"a_gear_speeds": a, "b_speed_angle_difference": b, "c_phase": c, "d_axial_force": d,
                "e_drive_torque": e, "f_sleeve_trajectory": g}

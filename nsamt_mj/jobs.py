@@ -67,10 +67,7 @@ def shift_job(params: Params, *, strategies: Sequence[Strategy | str], direction
         result[name]["phase_start_ms"] = {p.name.lower(): _fmt(float(run.phase_start_s[0, p]), 1e3, 1)
                                           for p in ShiftPhase if np.isfinite(run.phase_start_s[0, p])}
     if figures_on:
-        paths = figures.shift_panels({k: r.trace for k, r in runs.items()}, out_dir,
-                                     target_ring=direction.target_ring, old_ring=direction.old_ring,
-                                     finger_length_m=params.shift_actuator.finger_length_m,
-                                     prefix=f"fig11_{direction.value}")
+        paths = figures.shift_panels(runs, out_dir, params=params, prefix=f"fig11_{direction.value}")
         result["figures"] = [str(p) for p in paths]
     result["recordings"] = [str(p) for p in getattr(rerun_args, "rerun_saved", [])] if rerun_args else []
     (out_dir / f"shift_{direction.value}_metrics.json").write_text(json.dumps(result, indent=2))
