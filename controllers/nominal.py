@@ -39,6 +39,7 @@ import numpy as np
 import scipy.linalg
 
 from nsamt_mj.checks import batch_array
+from nsamt_mj.driveline import shift_shaft_inertia_kg_m2
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import ShiftActuatorParams
 
@@ -109,7 +110,7 @@ class NominalModel:
         k = p.motor_constant  # the one constant dcmotor uses for torque and back-EMF
         r_a = p.resistance_ohm * r_scale
         l_a = p.inductance_h
-        j_eq = p.rotor_inertia_kg_m2 * j_scale * i_s**2 + m * length**2
+        j_eq = shift_shaft_inertia_kg_m2(p, m, rotor_inertia_scale=j_scale)
         b_eq = p.damping_n_m_s_per_rad * i_s**2
         return cls(a_per_s2=-(r_a * b_eq + k**2 * i_s**2) / (l_a * j_eq),
                    b_per_s=-(r_a / l_a + b_eq / j_eq),

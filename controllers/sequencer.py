@@ -33,6 +33,7 @@ from nsamt_mj.controllers.alignment import AlignmentController
 from nsamt_mj.controllers.shift_plan import EngagementPlanner
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw, merge_trajectories
 from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
+from nsamt_mj.driveline import ShiftDirection, gear_ratios, input_inertia_kg_m2, output_inertia_kg_m2, sleeve_travel_m
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.interfaces import Commands, Measurements
 from nsamt_mj.params import Params
@@ -73,28 +74,6 @@ class Strategy(enum.Enum):
     """speed only, below a threshold, then the sleeve is pushed in without angle control (Fig. 2)."""
 
 
-class ShiftDirection(enum.Enum):
-    """Which shift."""
-
-    UP = "up"
-    """1→2: sleeve from ring 1 to ring 2."""
-    DOWN = "down"
-    """2→1: sleeve from ring 2 to ring 1."""
-
-    @property
-    def old_ring(self) -> int:
-        return 1 if self is ShiftDirection.UP else 2
-
-    @property
-    def target_ring(self) -> int:
-        return 2 if self is ShiftDirection.UP else 1
-
-    @property
-    def sign(self) -> float:
-        """s: +1 when the sleeve moves towards +z (ring 2)."""
-        return 1.0 if self is ShiftDirection.UP else -1.0
-
-
 def parse_enum(kind: type[enum.Enum], name: str, value: object) -> enum.Enum:
     """``kind(value)`` or a ParameterError naming the argument and the valid values."""
     try:
@@ -102,26 +81,6 @@ def parse_enum(kind: type[enum.Enum], name: str, value: object) -> enum.Enum:
     except ValueError:
         valid = ", ".join(repr(m.value) for m in kind)
         raise ParameterError(f"{name} = {value!r} is invalid; valid: {valid}") from None
-
-
-def ratios(params: Params, direction: ShiftDirection) -> tuple[float, float]:
-    """(i_old, i_new) gear ratios of the shift."""
-    dl = params.driveline
-    return (dl.gear1_ratio, dl.gear2_ratio) if direction is ShiftDirection.UP else (dl.gear2_ratio, dl.gear1_ratio)
-
-
-def input_inertia_kg_m2(params: Params) -> float:
-    """J_in seen by the drive motor in neutral: rotor plus both idler gears reflected to the rotor [kg·m²]."""
-    dl = params.driveline
-    return (params.drive_motor.rotor_inertia_kg_m2 + dl.ring_inertia_kg_m2 / dl.gear1_ratio**2
-            + dl.ring_inertia_kg_m2 / dl.gear2_ratio**2)
-
-
-def output_inertia_kg_m2(params: Params) -> float:
-    """Inertia turning with the sleeve: vehicle at the output shaft plus the sleeve itself [kg·m²]."""
-    t = params.teeth
-    sleeve = 0.5 * params.sleeve.mass_kg * (t.inner_radius_m**2 + (t.outer_radius_m + 0.012) ** 2)
-    return params.driveline.output_inertia_kg_m2 + sleeve
 
 
 @dataclass
@@ -182,7 +141,7 @@ class ShiftSequencer:
         self.layout = geometry.axial_layout(t)
         self.pitch = geometry.pitch_rad(t)
         self.dt = params.simulation.control_period_s
-        self.i_old, self.i_new = ratios(params, self.direction)
+        self.i_old, self.i_new = gear_ratios(params.driveline, self.direction)
         self.j_in = input_inertia_kg_m2(params)
         self.j_out = output_inertia_kg_m2(params)
         self.accel_gain = 1.0 / (self.i_new * self.j_in)
@@ -246,7 +205,7 @@ class ShiftSequencer:
             self.tracker.reset(meas.shift_shaft_angle_rad, float(t[0]))
             self._started = True
             self.times.phase_start_s[:, ShiftPhase.DRIVE] = t
-        xi = s * p.shift_actuator.finger_length_m * meas.shift_shaft_angle_rad  # measured, directed
+        xi = s * sleeve_travel_m(p.shift_actuator, meas.shift_shaft_angle_rad)  # measured, directed
         omega_gr = meas.motor_speed_rad_per_s / self.i_new
         d_omega = meas.output_speed_rad_per_s - omega_gr
         d_theta = meas.output_angle_rad - meas.motor_angle_rad / self.i_new

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from nsamt_mj.driveline import shift_shaft_inertia_kg_m2
 from nsamt_mj.params import DisturbanceParams, Params
 
 
@@ -27,7 +28,7 @@ def lumped_disturbance_rad_per_s3(time_s: np.ndarray, params: Params) -> np.ndar
     """The injected force as the nominal model's d: the force on the sleeve is a load F_L = −F_d, so
     d = −L(R_a F_L + L_a F_L')/(L_a J_eq) = L(R_a F_d + L_a F_d')/(L_a J_eq) (DESIGN.md §1.1) [rad/s³]."""
     sa = params.shift_actuator
-    j_eq = sa.rotor_inertia_kg_m2 * sa.reduction_ratio**2 + params.sleeve.mass_kg * sa.finger_length_m**2
+    j_eq = shift_shaft_inertia_kg_m2(sa, params.sleeve.mass_kg)
     f = sleeve_force_n(time_s, params.disturbance)
     fd = sleeve_force_rate_n_per_s(time_s, params.disturbance)
     return sa.finger_length_m * (sa.resistance_ohm * f + sa.inductance_h * fd) / (sa.inductance_h * j_eq)

@@ -15,8 +15,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj import geometry
-from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftEvent, ShiftPhase, ShiftSequencer, Strategy, parse_enum
+from nsamt_mj.controllers.sequencer import ShiftEvent, ShiftPhase, ShiftSequencer, Strategy, parse_enum
 from nsamt_mj.controllers.tracking import TrackingLaw
+from nsamt_mj.driveline import ShiftDirection, gear_ratios
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Observer, RunResult
 from nsamt_mj.metrics import ContactMetricsRecorder
@@ -41,7 +42,7 @@ def shift_initial_state(params: Params, direction: ShiftDirection, initial_angle
     s = direction.sign
     w_out = params.driveline.output_speed_rad_per_s if output_speed_rad_per_s is None else np.asarray(
         output_speed_rad_per_s, float)
-    i_old = params.driveline.gear1_ratio if direction is ShiftDirection.UP else params.driveline.gear2_ratio
+    i_old, _ = gear_ratios(params.driveline, direction)
     # The driving ring is ahead of the sleeve by the backlash: θ_slv − θ_old = −half window (flanks touching).
     old_rel = -half * (1.0 - 1e-4)
     angles = np.asarray(initial_angle_rad, float)
