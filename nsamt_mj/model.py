@@ -30,7 +30,7 @@ import mujoco
 import numpy as np
 import trimesh
 
-from nsamt_mj import geometry
+from nsamt_mj import driveline, geometry
 from nsamt_mj.params import Params
 
 SLEEVE_TOOTH_MESH = "sleeve_tooth.stl"
@@ -151,7 +151,7 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     sleeve = shaft.add_body(name="sleeve")
     sleeve.mass = sl.mass_kg
     sleeve.ipos = [0.0, 0.0, 0.0]
-    sleeve.inertia = _ring_inertia(sl.mass_kg, r_i, r_o + 0.012)
+    sleeve.inertia = _ring_inertia(sl.mass_kg, r_i, driveline.sleeve_outer_radius_m(t))
     sleeve.explicitinertial = True
     sleeve.add_joint(name="sleeve", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
                      range=[-layout.stop_m, layout.stop_m], frictionloss=sl.hub_friction_n,
