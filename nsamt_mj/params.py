@@ -253,6 +253,12 @@ class DriveMotorParams(_Group):
         0.002, "first-order lag of delivered vs demanded torque: current loop + inverter, 1-3 ms [s]")
     drive_torque_n_m: float = _nonneg(
         40.0, "motor torque in gear 1 before the shift; reduced to zero in the torque-reduction phase [N·m]")
+    true_torque_lag_scale: float = _p(
+        1.0, "the plant's torque lag / torque_time_constant_s: the real inverter's lag differs from the nominal one "
+             "the planners assume (temperature, DC-link voltage, flux weakening) [-]", 0.0, 20.0, lo_open=True)
+    true_torque_gain: float = _p(
+        1.0, "the plant's delivered / demanded torque: torque-constant error of the real motor (magnet temperature, "
+             "±5-10 % over the range); the inverter's delivered-torque estimate does not see it [-]", 0.2, 2.0)
 
 
 @dataclass(frozen=True)
@@ -372,6 +378,74 @@ class ShiftParams(_Group):
 
 
 @dataclass(frozen=True)
+class SensorParams(_Group):
+    """What the controllers read: sensor models between MuJoCo's exact state and the TCU (``nsamt_mj.sensors``).
+
+    The drive motor's resolver and delivered-torque estimate come from the inverter over CAN; the tone wheel on the
+    output shaft and the shift-shaft angle sensor are the TCU's own inputs. Every sample carries the time it
+    describes. ``mode = "ideal"`` gives the controllers the exact state at the tick instead (for comparison).
+    """
+
+    _group_name: typing.ClassVar[str] = "sensors"
+
+    mode: str = _p("realistic", "realistic: the models below; ideal: the exact state at the tick, no delay",
+                   choices=("realistic", "ideal"))
+    seed: int = _p(0, "seed of every sensor's noise and of the tone wheel's pitch errors; each simulation's streams "
+                      "depend only on it and the simulation's id", 0, 2**31 - 1)
+    resolver_bits_per_electrical_rev: int = _p(
+        12, "resolution of the resolver-to-digital converter per electrical revolution: 10/12/14/16 bit "
+            "(Analog Devices AD2S1210 data sheet); 12 bit is the usual setting for traction motors", 4, 16)
+    resolver_pole_pairs: int = _p(
+        4, "resolver pole pairs (electrical revolutions per mechanical one); matches the motor's, 4 on common "
+           "EV PMSMs", 1, 16)
+    resolver_noise_electrical_rad: float = _nonneg(
+        4.0e-4, "rms angle noise of the converted resolver angle [electrical rad]: about half the AD2S1210's "
+                "±2.5 arcmin (7.3e-4 rad) accuracy band")
+    resolver_latency_s: float = _p(
+        1.0e-4, "age of the resolver angle when the inverter sends it: sampled at the 10 kHz PWM rate and "
+                "converted one period before the message [s]", 0.0, 0.01)
+    tone_wheel_tooth_count: int = _p(
+        60, "teeth of the output shaft's tone wheel (Hall sensor, one edge per tooth); park-lock and tone "
+            "wheels of transmissions have 30-60", 4, 500)
+    tone_wheel_timer_resolution_s: float = _p(
+        1.0e-6, "resolution of the TCU's input-capture timer that timestamps the edges (1 MHz) [s]; 0 = exact",
+        0.0, 1.0e-3)
+    tone_wheel_pitch_error_rad: float = _nonneg(
+        1.0e-4, "rms error of each tooth edge's angle on the wheel (a fixed pattern per wheel): 0.1 % of a "
+                "60-tooth pitch, sintered tone wheels [rad]")
+    tone_wheel_latency_s: float = _p(
+        0.0, "edges reach the TCU this long after they happen (their timestamps are exact): the output-to-motor "
+             "sample skew of the robustness study [s]", 0.0, 0.01)
+    shift_angle_bits_per_rev: int = _p(
+        14, "resolution of the shift shaft's magnetic angle sensor per revolution (GMR/AMR angle sensors "
+            "give 12-15 bit) [bit]", 8, 24)
+    shift_angle_noise_rad: float = _nonneg(5.0e-5, "rms noise of the shift-shaft angle [rad] (0.003°)")
+    torque_estimate_noise_n_m: float = _nonneg(
+        1.0, "rms noise of the inverter's delivered-torque estimate (from the measured currents) [N·m]")
+    can_delay_ticks: int = _p(
+        1, "whole control ticks a message from the inverter (resolver angle, delivered torque) takes to reach "
+           "the TCU: one 1 ms CAN cycle", 0, 20)
+    local_delay_ticks: int = _p(
+        0, "whole control ticks of delay on the TCU's own inputs (tone wheel, shift-shaft angle)", 0, 20)
+
+
+@dataclass(frozen=True)
+class EnvironmentParams(_Group):
+    """What acts on the plant that no controller commands or knows (``nsamt_mj.environment``): the road load's
+    variation on top of ``driveline.road_load_n_m``. The sleeve's interference force is ``disturbance``."""
+
+    _group_name: typing.ClassVar[str] = "environment"
+
+    road_load_step_n_m: float = _p(
+        0.0, "unannounced step of the road load at road_load_step_time_s (a kerb, a gradient, a trailer) [N·m]",
+        -1000.0, 1000.0)
+    road_load_step_time_s: float = _nonneg(
+        0.06, "time of the road-load step [s]; the default falls into the synchronisation of a default shift")
+    road_load_ripple_n_m: float = _nonneg(0.0, "amplitude of a sinusoidal road-load variation (rough road) [N·m]")
+    road_load_ripple_frequency_hz: float = _nonneg(12.0, "frequency of the road-load variation [Hz]")
+
+
+@dataclass(frozen=True)
 class Params:
     """The complete parameter set; ``Params()`` is the documented default configuration."""
 
@@ -385,6 +459,8 @@ class Params:
     control: ControlParams = field(default_factory=ControlParams)
     disturbance: DisturbanceParams = field(default_factory=DisturbanceParams)
     shift: ShiftParams = field(default_factory=ShiftParams)
+    sensors: SensorParams = field(default_factory=SensorParams)
+    environment: EnvironmentParams = field(default_factory=EnvironmentParams)
 
     def __post_init__(self) -> None:
         # The contact must be resolved in time: at least 20 steps per period of the calibrated impact.
@@ -411,7 +487,7 @@ _GROUP_TYPES = {
     "shift_actuator": ShiftActuatorParams, "sleeve": SleeveParams, "teeth": TeethParams,
     "driveline": DrivelineParams, "drive_motor": DriveMotorParams, "contact": ContactParams,
     "simulation": SimulationParams, "control": ControlParams, "disturbance": DisturbanceParams,
-    "shift": ShiftParams,
+    "shift": ShiftParams, "sensors": SensorParams, "environment": EnvironmentParams,
 }
 
 
