@@ -32,6 +32,7 @@ import trimesh
 
 from nsamt_mj import driveline, geometry
 from nsamt_mj.params import Params
+from nsamt_mj.sensors import CONTACT_POINTS, NET_CONTACT
 
 SLEEVE_TOOTH_MESH = "sleeve_tooth.stl"
 RING_TOOTH_MESH = "ring_tooth.stl"
@@ -247,16 +248,15 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     if not sl.fork_rigid:
         sensor("fork_deflection", mujoco.mjtSensor.mjSENS_TENDONPOS, mujoco.mjtObj.mjOBJ_TENDON, "fork")
     # Net contact wrench sleeve <- ring (world frame), and the largest individual contacts for display.
-    found, force, torque, pos, normal, tangent = 1, 2, 4, 16, 32, 64
     for k_ring in (1, 2):
         spec.add_sensor(name=f"contact_ring{k_ring}", type=mujoco.mjtSensor.mjSENS_CONTACT,
                         objtype=mujoco.mjtObj.mjOBJ_BODY, objname=f"ring{k_ring}",
                         reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
-                        intprm=[found | force | torque | pos, 3, 1])
+                        intprm=[NET_CONTACT.dataspec, 3, 1])
         spec.add_sensor(name=f"contacts_ring{k_ring}", type=mujoco.mjtSensor.mjSENS_CONTACT,
                         objtype=mujoco.mjtObj.mjOBJ_BODY, objname=f"ring{k_ring}",
                         reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
-                        intprm=[found | force | pos | normal | tangent, 2, CONTACT_SLOTS])
+                        intprm=[CONTACT_POINTS.dataspec, 2, CONTACT_SLOTS])
     return spec
 
 
