@@ -15,11 +15,13 @@ import numpy as np
 
 @dataclass
 class Measurements:
-    """What the controllers may read at a tick, each (nsim,). Angles [rad], speeds [rad/s].
+    """What the controllers may read at a tick, each (nsim,): the model's sensors (``nsamt_mj.sensors``), nothing
+    else. Angles [rad], speeds [rad/s].
 
-    ``shift_shaft_angle_rad`` is the shift actuator's angle sensor; ``motor_*`` the drive motor's resolver;
-    ``output_*`` the output shaft (= sleeve) angle and speed sensor. The truth fields (sleeve position and the
-    rings' angles) are for metrics and the sequencer's bookkeeping of the geometry, not for feedback.
+    ``shift_shaft_*`` is the shift actuator's angle sensor; ``motor_*`` the drive motor's resolver; ``output_*``
+    the output shaft (= sleeve) angle and speed sensor; ``shift_motor_current_a`` the shift motor's current and
+    ``drive_torque_n_m`` the drive motor's delivered torque. The truth a TCU cannot see (the sleeve's axial
+    position, the rings' angles) is only in :class:`TickRecord`, for metrics.
     """
 
     time_s: np.ndarray
@@ -31,7 +33,6 @@ class Measurements:
     output_speed_rad_per_s: np.ndarray
     shift_motor_current_a: np.ndarray
     drive_torque_n_m: np.ndarray
-    sleeve_position_m: np.ndarray
 
 
 @dataclass
@@ -56,7 +57,14 @@ class Controller(Protocol):
 
 @dataclass
 class TickRecord:
-    """The per-step records of one tick for all simulations: arrays (nsim, substeps, ...)."""
+    """The per-step records of one tick for all simulations: arrays (nsim, substeps, ...); the plant's truth, for
+    observers (metrics, traces, Rerun), never for controllers.
+
+    ``qpos``, ``qvel``, ``act``, ``ctrl`` are the state after each step. ``sensordata``, ``xpos`` (nsim, substeps,
+    nbody, 3) [m] and ``xquat`` (…, nbody, 4) (w, x, y, z) are MuJoCo's derived fields of each step, computed at the
+    state the step started from (as ``Batch.rollout`` records them): the contact forces that acted during the step,
+    and the body poses they acted at.
+    """
 
     time_s: np.ndarray  # (substeps,) times after each step, shared by all simulations
     qpos: np.ndarray
@@ -64,6 +72,8 @@ class TickRecord:
     act: np.ndarray
     ctrl: np.ndarray
     sensordata: np.ndarray
+    xpos: np.ndarray
+    xquat: np.ndarray
     commands: Commands
     active: np.ndarray  # (nsim,) simulations that stepped in this tick
 

@@ -66,7 +66,9 @@ CONTACT_POINTS = ContactRow(("found", "force", "pos", "normal", "tangent"))
 JOINT_POSITION = "{joint}_pos"
 JOINT_VELOCITY = "{joint}_vel"
 SHIFT_MOTOR_FORCE = "shift_motor_force"
-"""Actuator force of the shift motor: K·i [N·m] at the motor (before the reduction)."""
+"""Actuator force of the shift motor: K·i [N·m] at the motor (before the reduction). MuJoCo has no sensor of an
+actuator's activation (the current); dcmotor integrates the current before it computes the force (``actearly``), so
+force/K is the current at the end of the coming physics step under the held voltage, one step (20 µs) ahead."""
 DRIVE_MOTOR_TORQUE = "drive_motor_torque"
 """Delivered drive-motor torque [N·m]."""
 

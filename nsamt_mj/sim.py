@@ -20,13 +20,15 @@ import mujoco
 import numpy as np
 from mujoco import batch as mjbatch
 
+from nsamt_mj import sensors
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Controller, Measurements, Observer, RunResult, TickRecord
 from nsamt_mj.model import JOINTS, Index
 from nsamt_mj.params import Params
+from nsamt_mj.sensors import CONTACT_POINTS, NET_CONTACT
 from nsamt_mj.state import InitialState
 
-_RECORD = ("qpos", "qvel", "act", "ctrl", "sensordata")
+_RECORD = ("qpos", "qvel", "act", "ctrl", "sensordata", "xpos", "xquat")
 
 
 def _warning_names() -> list[str]:
@@ -56,25 +58,16 @@ class ClosedLoop:
         n, s = nsim, self.substeps
         self._out = {"qpos": np.zeros((n, s, model.nq)), "qvel": np.zeros((n, s, model.nv)),
                      "act": np.zeros((n, s, model.na)), "ctrl": np.zeros((n, s, model.nu)),
-                     "sensordata": np.zeros((n, s, model.nsensordata))}
+                     "sensordata": np.zeros((n, s, model.nsensordata)), "xpos": np.zeros((n, s, model.nbody, 3)),
+                     "xquat": np.zeros((n, s, model.nbody, 4))}
         self._subset_out: dict[int, dict[str, np.ndarray]] = {}
+        # Live view, refreshed by every batch call on a simulation (the forward after each tick's rollout).
+        self._sensordata = self.batch.bind("sensordata")
 
-    def measurements(self, time_s: float, qpos: np.ndarray, qvel: np.ndarray, act: np.ndarray) -> Measurements:
-        """Sensor readings from the state rows (nsim, nq/nv/na)."""
-        i = self.index
-        t = np.full(self.nsim, time_s)
-        return Measurements(
-            time_s=t,
-            shift_shaft_angle_rad=qpos[:, i.qpos["shift_shaft"]].copy(),
-            shift_shaft_speed_rad_per_s=qvel[:, i.qvel["shift_shaft"]].copy(),
-            motor_angle_rad=qpos[:, i.qpos["drive_motor"]].copy(),
-            motor_speed_rad_per_s=qvel[:, i.qvel["drive_motor"]].copy(),
-            output_angle_rad=qpos[:, i.qpos["output_shaft"]].copy(),
-            output_speed_rad_per_s=qvel[:, i.qvel["output_shaft"]].copy(),
-            shift_motor_current_a=act[:, i.act["shift_motor"]].copy(),
-            drive_torque_n_m=act[:, i.act["drive_motor"]].copy(),
-            sleeve_position_m=qpos[:, i.qpos["sleeve"]].copy(),
-        )
+    def measurements(self, time_s: float) -> Measurements:
+        """The sensors of every simulation at its current state (as of its last forward)."""
+        return sensors.measurements(time_s, self._sensordata, self.index.sensor,
+                                    motor_constant=self.params.shift_actuator.motor_constant)
 
     def run(self, controller: Controller, initial: InitialState, duration_s: float,
             observers: Sequence[Observer] = ()) -> RunResult:
@@ -96,12 +89,11 @@ class ClosedLoop:
         failed = np.zeros(self.nsim, bool)
         reasons = [""] * self.nsim
         end_time = np.full(self.nsim, nticks * period)
-        qpos, qvel, act = b.qpos.copy(), b.qvel.copy(), b.act.copy()
         steps = 0
         warn_before = b.warning[:, :, 1].copy()
         for k in range(nticks):
             t0 = k * period
-            meas = self.measurements(t0, qpos, qvel, act)
+            meas = self.measurements(t0)
             cmd = controller.step(meas)
             active = ~(failed | controller.done)
             end_time[~active & (end_time > t0)] = t0
@@ -137,10 +129,17 @@ class ClosedLoop:
                 failed[i] = True
                 reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
             full = self._expand(rec, ids)
-            qpos[ids], qvel[ids], act[ids] = full["qpos"][ids, -1], full["qvel"][ids, -1], full["act"][ids, -1]
+            # The sensors at the state after the tick (rollout's derived fields are one step behind it); mj_forward
+            # changes no state, so the next step is the same with or without it.
+            try:
+                b.forward(ids[~failed[ids]])
+            except mjbatch.SimulationError as exc:
+                for i in exc.ids:
+                    failed[i] = True
+                    reasons[i] = reasons[i] or f"MuJoCo error at t = {t0 + period:.6f} s: {b.error(int(i))}"
             times = t0 + dt * np.arange(1, self.substeps + 1)
             record = TickRecord(times, full["qpos"], full["qvel"], full["act"], full["ctrl"], full["sensordata"],
-                                cmd, active & ~failed)
+                                full["xpos"], full["xquat"], cmd, active & ~failed)
             steps += self.substeps
             for obs in observers:
                 obs.on_tick(record)
@@ -185,7 +184,7 @@ def contact_wrench(sensordata: np.ndarray, index: Index, ring: int) -> tuple[np.
     (compressive); the torque is about the shaft axis, on the sleeve.
     """
     s = sensordata[..., index.sensor[f"contact_ring{ring}"]]
-    force, torque, pos = s[..., 1:4], s[..., 4:7], s[..., 7:10]
+    force, torque, pos = (NET_CONTACT.field(s, f) for f in ("force", "torque", "pos"))
     axial = force[..., 2] if ring == 1 else -force[..., 2]
     torque_axis = pos[..., 0] * force[..., 1] - pos[..., 1] * force[..., 0] + torque[..., 2]
     return axial, torque_axis
@@ -194,10 +193,9 @@ def contact_wrench(sensordata: np.ndarray, index: Index, ring: int) -> tuple[np.
 def contact_points(sensordata: np.ndarray, index: Index, ring: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The largest individual contacts of ``ring`` on the sleeve: (found (..., K) bool, pos (..., K, 3) [m],
     force on the sleeve (..., K, 3) [N], world frame)."""
-    s = sensordata[..., index.sensor[f"contacts_ring{ring}"]]
-    s = s.reshape(*s.shape[:-1], -1, 13)
-    found = s[..., 0] > 0
-    f, pos, normal, tangent = s[..., 1:4], s[..., 4:7], s[..., 7:10], s[..., 10:13]
+    s = CONTACT_POINTS.slots(sensordata[..., index.sensor[f"contacts_ring{ring}"]])
+    found = CONTACT_POINTS.field(s, "found")[..., 0] > 0
+    f, pos, normal, tangent = (CONTACT_POINTS.field(s, n) for n in ("force", "pos", "normal", "tangent"))
     bitangent = np.cross(normal, tangent)
     force = f[..., 0:1] * normal + f[..., 1:2] * tangent + f[..., 2:3] * bitangent
     return found, pos, force
@@ -221,7 +219,8 @@ class TraceRecorder:
         chunk = {"time_s": record.time_s.copy(), "tick_start_s": np.full(n, tick_start),
                  "qpos": record.qpos[s].copy(), "qvel": record.qvel[s].copy(),
                  "act": record.act[s].copy(), "ctrl": record.ctrl[s].copy(),
-                 "sensordata": record.sensordata[s].copy()}
+                 "sensordata": record.sensordata[s].copy(), "xpos": record.xpos[s].copy(),
+                 "xquat": record.xquat[s].copy()}
         for name, values in record.commands.signals.items():
             chunk[f"signal/{name}"] = np.repeat(np.asarray(values)[s:s + 1], n, axis=0)
         self._chunks.append(chunk)
@@ -269,6 +268,10 @@ def trace_columns(chunks: Sequence[dict[str, np.ndarray]], index: Index, *, step
         cols[f"contact_force_ring{ring}_n"] = force
     if finger_length_m is not None:
         cols["sleeve_travel_sensor_m"] = finger_length_m * cols["shift_shaft_position_rad"]
+    if "xpos" in raw:
+        # MuJoCo's body poses, at the state each step started from (as the contact sensors): (nstep, nbody, ...).
+        cols["body_position_m"] = raw["xpos"]
+        cols["body_quaternion_wxyz"] = raw["xquat"]
     if "fork_deflection" in idx.sensor:
         cols["fork_deflection_m"] = raw["sensordata"][:, idx.sensor["fork_deflection"]][:, 0]
     for k, v in raw.items():

@@ -55,3 +55,56 @@ def test_bad_inputs_are_rejected():
         ClosedLoop(MODEL, P, 0)
     with pytest.raises(ParameterError, match="valid range"):
         TraceRecorder(loop, 2)
+
+
+class Log(Push):
+    """Push, keeping every tick's measurements."""
+
+    def __init__(self, nsim: int) -> None:
+        super().__init__(nsim, bad=-1, t_bad=np.inf)
+        self.meas = []
+
+    def step(self, meas):
+        self.meas.append(meas)
+        return super().step(meas)
+
+
+def test_the_controller_reads_the_sensors_at_the_state_after_each_tick():
+    """Measurements come from sensordata (not qpos), and equal the state the tick ended in; no truth field."""
+    loop = ClosedLoop(MODEL, P, 2)
+    init = make_state(MODEL, P, sleeve_position_m=0.0, output_speed_rad_per_s=[50.0, 80.0],
+                      motor_speed_rad_per_s=[100.0, 120.0], drive_torque_n_m=[10.0, -5.0], nsim=2)
+    ctrl, tracer = Log(2), TraceRecorder(loop, 1)
+    loop.run(ctrl, init, 0.005, [tracer])
+    idx = loop.index
+    for meas, chunk in zip(ctrl.meas[1:], tracer.raw_chunks(), strict=False):  # tick k's last step → tick k+1
+        qpos, qvel, act = chunk["qpos"][-1], chunk["qvel"][-1], chunk["act"][-1]
+        assert meas.shift_shaft_angle_rad[1] == qpos[idx.qpos["shift_shaft"]]
+        assert meas.shift_shaft_speed_rad_per_s[1] == qvel[idx.qvel["shift_shaft"]]
+        assert meas.motor_angle_rad[1] == qpos[idx.qpos["drive_motor"]]
+        assert meas.motor_speed_rad_per_s[1] == qvel[idx.qvel["drive_motor"]]
+        assert meas.output_angle_rad[1] == qpos[idx.qpos["output_shaft"]]
+        assert meas.output_speed_rad_per_s[1] == qvel[idx.qvel["output_shaft"]]
+        assert meas.drive_torque_n_m[1] == act[idx.act["drive_motor"]]
+        # dcmotor's force uses the current one physics step ahead (actearly): the sensor leads by that step.
+        assert meas.shift_motor_current_a[1] == pytest.approx(act[idx.act["shift_motor"]], rel=0.05)
+    assert not hasattr(ctrl.meas[0], "sleeve_position_m")
+
+
+def test_recorded_body_poses_are_mujocos_at_the_start_of_each_step():
+    import mujoco
+
+    loop = ClosedLoop(MODEL, P, 1)
+    init = make_state(MODEL, P, sleeve_position_m=-0.5e-3, output_speed_rad_per_s=30.0,
+                      motor_speed_rad_per_s=60.0, relative_angle_ring2_rad=0.1)
+    tracer = TraceRecorder(loop, 0)
+    loop.run(Push(1, bad=-1, t_bad=np.inf), init, 0.002, [tracer])
+    raw = tracer.raw_chunks()
+    qpos = np.concatenate([c["qpos"] for c in raw])
+    tr = tracer.trace()
+    data = mujoco.MjData(MODEL)
+    for k in (1, 37, len(qpos) - 1):
+        data.qpos[:] = qpos[k - 1]
+        mujoco.mj_kinematics(MODEL, data)
+        np.testing.assert_allclose(tr["body_position_m"][k], data.xpos, atol=1e-15)
+        np.testing.assert_allclose(tr["body_quaternion_wxyz"][k], data.xquat, atol=1e-15)
