@@ -7,7 +7,7 @@ writes files into ``out_dir``; it returns the paths written.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import matplotlib
@@ -232,4 +232,112 @@ def tracking_panels(traces: Mapping[str, Trace], out_dir: Path, *, finger_length
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     paths.append(save(fig, out_dir / f"{prefix}_overview.png"))
+    return paths
+
+
+def _column(table, name: str) -> np.ndarray:
+    """A table column as a float array, nulls as NaN (bools as 0/1)."""
+    return np.array([np.nan if v is None else float(v) for v in table[name].to_pylist()])
+
+
+def _rate_with_counts(hit: np.ndarray, groups: np.ndarray, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    counts = np.array([np.sum(groups == k) for k in keys])
+    rate = np.array([hit[groups == k].mean() if c else np.nan for k, c in zip(keys, counts, strict=True)])
+    return rate, counts
+
+
+def study_figures(table, out_dir: Path, *, params: Params, direction: str, varied: Sequence[str] = (),
+                  prefix: str = "study") -> list[Path]:
+    """The figures of a Monte Carlo study table (:mod:`nsamt_mj.study`): peak axial force distributions per
+    strategy, the clash rate over (initial angle, Δω) as a shiftability map, engagement- and shift-time CDFs, and
+    for each varied parameter in ``varied`` the clash and not-engaged rates against it.
+
+    Δω is the speed difference the drive motor must remove at the shift, ω_out·(1 − i_old/i_new) [rad/s]; failed
+    rows are left out of the force, time and clash plots and counted in the not-engaged rate.
+    """
+    out_dir.mkdir(parents=True, exist_ok=True)
+    strategies = sorted(set(table["strategy"].to_pylist()))
+    i1, i2 = params.driveline.gear1_ratio, params.driveline.gear2_ratio
+    i_old, i_new = (i1, i2) if direction == "up" else (i2, i1)
+    by = {s: np.array([v == s for v in table["strategy"].to_pylist()]) for s in strategies}
+    failed = _column(table, "failed") > 0
+    clash = np.nan_to_num(_column(table, "clash_events")) > 0
+    engaged = _column(table, "engaged") > 0
+    paths = []
+
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    force = _column(table, "peak_axial_force_n")
+    finite = force[np.isfinite(force)]
+    bins = np.linspace(0.0, max(float(finite.max()) if finite.size else 1.0, 1.0), 31)
+    for s in strategies:
+        f = force[by[s] & ~failed & np.isfinite(force)]
+        ax.hist(f, bins=bins, histtype="step", lw=1.5, color=_COLORS.get(s), zorder=_strategy_zorder(s),
+                label=f"{s}: n = {f.size}, {np.sum(f == 0)} at 0 N, median {np.median(f) if f.size else np.nan:.0f} N")
+    ax.axvline(params.shift.clash_force_threshold_n, color="k", ls=":", lw=0.8, label="clash threshold")
+    ax.set(title="peak axial tooth force during the engagement (neutral → engaged)", xlabel="F [N]",
+           ylabel="shifts")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    paths.append(save(fig, out_dir / f"{prefix}_peak_axial_force.png"))
+
+    angle = np.degrees(_column(table, "initial_angle_rad"))
+    d_omega = _column(table, "output_speed_rad_per_s") * (1.0 - i_old / i_new)
+    fig, axes = plt.subplots(1, len(strategies), figsize=(5.5 * len(strategies), 4.2), squeeze=False)
+    nbin = int(np.clip(np.sqrt(np.sum(~failed) / max(len(strategies), 1) / 3), 2, 12))
+    a_edges = np.linspace(np.nanmin(angle), np.nanmax(angle) + 1e-9, nbin + 1)
+    w_edges = np.linspace(np.nanmin(d_omega), np.nanmax(d_omega) + 1e-9, nbin + 1)
+    for ax, s in zip(axes[0], strategies, strict=True):
+        m = by[s] & ~failed
+        n, _, _ = np.histogram2d(angle[m], d_omega[m], bins=(a_edges, w_edges))
+        k, _, _ = np.histogram2d(angle[m & clash], d_omega[m & clash], bins=(a_edges, w_edges))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            rate = np.where(n > 0, k / n, np.nan)
+        im = ax.pcolormesh(a_edges, w_edges, rate.T, vmin=0.0, vmax=1.0, cmap="RdYlGn_r")
+        ax.scatter(angle[m], d_omega[m], s=6, c=np.where(clash[m], "k", "w"), edgecolors="k", linewidths=0.3)
+        ax.set(title=f"{s}: clash rate (dots: shifts, black = clash)", xlabel="initial angle Δθ₀ [°]",
+               ylabel="Δω at the shift [rad/s]")
+    fig.colorbar(im, ax=axes[0].tolist(), label="clash rate")
+    fig.savefig(out_dir / f"{prefix}_shiftability_map.png", dpi=130)
+    plt.close(fig)
+    paths.append(out_dir / f"{prefix}_shiftability_map.png")
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
+    for ax, col, title in zip(axes, ("engagement_time_s", "shift_time_s"),
+                              ("engagement time (neutral → engaged)", "shift time (command → torque recovered)"),
+                              strict=True):
+        values = _column(table, col)
+        for s in strategies:
+            v = np.sort(values[by[s] & ~failed & np.isfinite(values)]) * 1e3
+            if v.size:
+                ax.step(v, np.arange(1, v.size + 1) / v.size, where="post", color=_COLORS.get(s),
+                        zorder=_strategy_zorder(s), label=f"{s} (n = {v.size}, median {np.median(v):.0f} ms)")
+        ax.set(title=f"CDF of the {title}", xlabel="t [ms]", ylabel="fraction of shifts", ylim=(0, 1.02))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="lower right")
+    paths.append(save(fig, out_dir / f"{prefix}_time_cdfs.png"))
+
+    for name in varied:
+        raw = table[name].to_pylist()
+        x = np.array(raw, dtype=float)
+        keys = np.unique(x)
+        if keys.size > 12:  # a continuous distribution: quantile bins
+            edges = np.unique(np.quantile(x, np.linspace(0, 1, 9)))
+            groups = np.clip(np.searchsorted(edges, x, side="right") - 1, 0, edges.size - 2)
+            centres = 0.5 * (edges[:-1] + edges[1:])
+            keys = np.arange(centres.size)
+        else:
+            groups, centres = x, keys
+        fig, ax = plt.subplots(figsize=(7, 3.6))
+        for s in strategies:
+            rate, counts = _rate_with_counts(clash[by[s] & ~failed], groups[by[s] & ~failed], keys)
+            miss, _ = _rate_with_counts(~engaged[by[s]], groups[by[s]], keys)
+            ax.plot(centres, rate, "o-", color=_COLORS.get(s), zorder=_strategy_zorder(s),
+                    label=f"{s}: clash rate ({int(counts.sum())} shifts)")
+            ax.plot(centres, miss, "s--", color=_COLORS.get(s), zorder=_strategy_zorder(s), alpha=0.7,
+                    label=f"{s}: not engaged (failed or blocked)")
+        ax.set(title=f"clash and not-engaged rate against {name}", xlabel=name, ylabel="fraction of shifts",
+               ylim=(-0.03, 1.03))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        paths.append(save(fig, out_dir / f"{prefix}_clash_vs_{name.replace('.', '_')}.png"))
     return paths

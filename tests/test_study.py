@@ -1,81 +1,233 @@
-"""Monte Carlo studies: reproducible from the seed, the same on any executor and chunking, failures recorded."""
+"""Monte Carlo studies: reproducible from the seed, the same on any executor, chunking and after an interruption,
+failures recorded as rows, bad specs refused before anything runs. Tiny studies: every shift costs ~1 s of CPU."""
 
+import io
 import json
+import time
 
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from nsamt_mj import geometry
+from nsamt_mj import geometry, shift
 from nsamt_mj import params as params_mod
 from nsamt_mj.cli import main
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
-from nsamt_mj.study import StudySpec, dask_executor, draw_samples, local_executor, run_chunk, run_study, summary
+from nsamt_mj.study import (
+    Distribution,
+    Progress,
+    SchedulerUnreachableError,
+    StudyInterrupted,
+    StudySpec,
+    dask_executor,
+    load_spec,
+    plan_study,
+    run_chunk,
+    run_study,
+    study_job,
+    summary,
+)
 
 P = Params()
-SPEC = StudySpec(samples=4, seed=7, strategies=("active",), chunk_size=4)
+SPEC = StudySpec(samples=3, seed=7, strategies=("active",), chunk_size=2)
+
+
+def _inputs(plan):
+    rows = {}
+    for c in plan.chunks:
+        for k, v in c.rows.items():
+            rows.setdefault(k, []).extend(v)
+    return {k: np.asarray(v) for k, v in rows.items()}
 
 
 def test_samples_are_reproducible_and_within_their_ranges():
-    a, b = draw_samples(SPEC, P), draw_samples(SPEC, P)
+    a, b = _inputs(plan_study(P, SPEC)), _inputs(plan_study(P, SPEC))
     for k in a:
         np.testing.assert_array_equal(a[k], b[k])
     pitch = geometry.pitch_rad(P.teeth)
     assert np.all(np.abs(a["initial_angle_rad"]) <= pitch / 2)
     lo, hi = SPEC.output_speed_range_rad_per_s
     assert np.all((a["output_speed_rad_per_s"] >= lo) & (a["output_speed_rad_per_s"] <= hi))
-    other = draw_samples(StudySpec(samples=4, seed=8), P)
+    other = _inputs(plan_study(P, StudySpec(samples=3, seed=8)))
     assert not np.array_equal(other["initial_angle_rad"], a["initial_angle_rad"])
 
 
+def test_distributions_and_grids_expand_as_documented():
+    spec = StudySpec(samples=2, seed=0, strategies=("conventional",), chunk_size=8, parameters={
+        "teeth.tooth_count": Distribution("grid", (18, 24)),
+        "contact.friction_coefficient": Distribution("list", (0.05, 0.1, 0.2)),
+        "shift_actuator.resistance_ohm": Distribution("normal", (P.shift_actuator.resistance_ohm, 0.0))},
+        inputs={"road_load_n_m": Distribution("fixed", (10.0,))})
+    plan = plan_study(P, spec)
+    rows = _inputs(plan)
+    assert rows["teeth.tooth_count"].tolist() == [18, 18, 24, 24]  # each grid point gets every sample
+    assert rows["contact.friction_coefficient"].tolist() == [0.05, 0.1, 0.2, 0.05]
+    assert np.all(rows["road_load_n_m"] == 10.0)
+    # the default angle is uniform over each sample's own pitch
+    assert np.all(np.abs(rows["initial_angle_rad"][:2]) <= np.pi / 18)
+    assert plan.models == 4 and len(plan.chunks) == 4  # (tooth count, friction) pairs are all different
+    again = StudySpec.from_dict(json.loads(json.dumps(spec.to_dict())))
+    assert again == spec
+
+
 @pytest.fixture(scope="module")
-def local():
-    return run_study(P, SPEC, executor=local_executor)
+def full(tmp_path_factory):
+    return run_study(P, SPEC, out_dir=tmp_path_factory.mktemp("full"))
 
 
-def test_active_shifts_of_a_study_engage_without_clash(local):
-    t = local.table.to_pydict()
-    assert t["engaged"] == [True] * 4 and t["failed"] == [False] * 4
+def test_active_shifts_of_a_study_engage_without_clash(full):
+    t = full.table.to_pydict()
+    assert t["engaged"] == [True] * 3 and t["failed"] == [False] * 3
     assert all(c == 0 for c in t["clash_events"])
-    s = summary(local)["active"]
-    assert s["samples"] == 4 and s["engaged"] == 4 and s["clashes"] == 0
+    s = summary(full)["active"]
+    assert s["samples"] == 3 and s["engaged"] == 3 and s["clashes"] == 0 and s["failed"] == 0
+    median = s["shift_time_s"]["median"]
+    assert median == pytest.approx(float(np.median(t["shift_time_s"])))
+    stored = pq.read_table(full.out_dir / "study.parquet")
+    assert stored.equals(full.table)
+    meta = stored.schema.metadata
+    assert json.loads(meta[b"nsamt_mj.spec"])["seed"] == 7
+    assert params_mod.from_dict(__import__("tomllib").loads(meta[b"nsamt_mj.params"].decode())) == P
+    assert meta[b"nsamt_mj.code_version"]
+    assert sorted(p.name for p in (full.out_dir / "chunks").iterdir()) == ["active-00000.parquet",
+                                                                           "active-00001.parquet"]
 
 
-def test_the_table_does_not_depend_on_chunking_or_executor(local):
+@pytest.mark.parametrize("kill", [KeyboardInterrupt, RuntimeError])
+def test_resume_after_an_interruption_gives_the_same_table(full, tmp_path, kill):
+    def dies_after_the_first_chunk(chunks):
+        for i, chunk in enumerate(chunks):
+            if i == 1:
+                raise kill("killed")
+            yield i, run_chunk(chunk)
+
+    with pytest.raises(StudyInterrupted, match=r"after 1 of 2 chunks.*--resume"):
+        run_study(P, SPEC, executor=dies_after_the_first_chunk, out_dir=tmp_path)
+    assert [p.name for p in (tmp_path / "chunks").iterdir()] == ["active-00000.parquet"]
+    assert not (tmp_path / "study.parquet").exists()
+    resumed = run_study(P, SPEC, out_dir=tmp_path, resume=True)
+    assert resumed.chunks_run == 1
+    assert resumed.table.equals(full.table)  # bit for bit
+    with pytest.raises(ParameterError, match="another spec"):
+        run_study(P, StudySpec(samples=3, seed=8, strategies=("active",), chunk_size=2), out_dir=tmp_path,
+                  resume=True)
+
+
+def test_the_table_does_not_depend_on_chunking_or_executor(full):
     # Every simulation is independent of its batch, so chunks of 1 on a Dask worker process give the same numbers.
-    spec = StudySpec(samples=4, seed=7, strategies=("active",), chunk_size=1)
+    spec = StudySpec(samples=3, seed=7, strategies=("active",), chunk_size=1)
     run, close, _ = dask_executor(None)
     try:
         remote = run_study(P, spec, executor=run, executor_name="dask")
     finally:
         close()
-    a, b = local.table.to_pydict(), remote.table.to_pydict()
-    for col in ("sample", "peak_axial_force_n", "shift_time_s", "shift_energy_j", "tips_delta_theta_rad"):
-        assert a[col] == b[col], col
+    assert remote.chunks == 3
+    assert remote.table.drop_columns(["chunk"]).equals(full.table.drop_columns(["chunk"]))
 
 
-def test_a_failing_chunk_is_recorded_and_the_others_finish():
+def test_an_unreachable_scheduler_is_a_named_error_after_a_short_timeout():
+    t0 = time.perf_counter()
+    with pytest.raises(SchedulerUnreachableError, match=r"tcp://127\.0\.0\.1:1"):
+        dask_executor("tcp://127.0.0.1:1", timeout_s=1.0)
+    assert time.perf_counter() - t0 < 8.0
+
+
+class _Diverging(shift.ShiftSequencer):
+    """Simulation 1 gets a NaN shift voltage from 30 ms on (MuJoCo reports it; the others run on)."""
+
+    def step(self, meas):
+        cmd = super().step(meas)
+        if self.nsim > 1 and meas.time_s[1] > 0.03:
+            cmd.shift_voltage_v = np.array(cmd.shift_voltage_v, float)
+            cmd.shift_voltage_v[1] = np.nan
+        return cmd
+
+
+def test_a_failing_chunk_and_a_diverging_simulation_are_recorded_and_the_others_finish(monkeypatch, tmp_path):
+    monkeypatch.setattr(shift, "ShiftSequencer", _Diverging)
     bad = params_mod.dumps(P).replace("tooth_count = 24", "tooth_count = 1")
 
-    def executor(tasks):
-        return [run_chunk(bad, *task[1:]) if k == 0 else run_chunk(*task) for k, task in enumerate(tasks)]
+    def executor(chunks):
+        for i, chunk in enumerate(chunks):
+            if i == 1:
+                chunk = type(chunk)(chunk.chunk_id, bad, chunk.strategy, chunk.direction, chunk.rows)
+            yield i, run_chunk(chunk)
 
-    spec = StudySpec(samples=2, seed=1, strategies=("active",), chunk_size=1)
-    t = run_study(P, spec, executor=executor).table.to_pydict()
-    assert t["failed"] == [True, False]
-    assert t["failure_reason"][0].startswith("chunk error: ParameterError") and "teeth.tooth_count" in \
-        t["failure_reason"][0]
-    assert t["failure_reason"][1] is None and t["engaged"][1] is True
+    result, summ = study_job(P, SPEC, out_dir=tmp_path, executor=executor, progress="off", figures_on=False)
+    t = result.table.to_pydict()
+    assert t["failed"] == [False, True, True]
+    assert t["engaged"][0] is True and t["failure_reason"][0] is None
+    assert "MuJoCo" in t["failure_reason"][1]
+    assert t["failure_reason"][2].startswith("chunk error: ParameterError") and "teeth.tooth_count" in \
+        t["failure_reason"][2]
+    assert summ["totals"]["failed"] == 2 and summ["totals"]["failed_chunks"] == 1
+    assert summ["active"]["failure_reasons"]["chunk error"] == 1
+    assert json.loads((tmp_path / "study_summary.json").read_text())["totals"]["failed"] == 2
+
+
+def test_a_geometry_sweep_builds_one_model_per_geometry(monkeypatch, tmp_path):
+    built = []
+    compile_model = shift.compile_model
+
+    def counting(params):
+        built.append(params.teeth.tooth_count)
+        return compile_model(params)
+
+    monkeypatch.setattr(shift, "compile_model", counting)
+    spec = StudySpec(samples=1, seed=3, strategies=("conventional",), chunk_size=8,
+                     parameters={"teeth.tooth_count": Distribution("grid", (20, 24))})
+    result, summ = study_job(P, spec, out_dir=tmp_path, progress="off")
+    assert sorted(built) == [20, 24]
+    assert result.table["teeth.tooth_count"].to_pylist() == [20, 24]
+    assert summ["totals"]["models"] == 2
+    names = {p.rsplit("/", 1)[-1] for p in summ["figures"]}
+    assert {"study_peak_axial_force.png", "study_shiftability_map.png", "study_time_cdfs.png",
+            "study_clash_vs_teeth_tooth_count.png"} <= names
+
+
+def _never_run(*args, **kwargs):
+    raise AssertionError("a refused spec must not simulate")
+
+
+@pytest.mark.parametrize(("text", "word"), [
+    ('[parameters]\n"teeth.no_such_field" = 1.0\n', "teeth.no_such_field"),
+    ('[parameters]\n"gears.tooth_count" = 1.0\n', "no group 'gears'"),
+    ('[inputs]\nwheel_speed = 1.0\n', "unknown input 'wheel_speed'"),
+    ('[parameters]\n"contact.friction_coefficient" = {dist = "beta", a = 1}\n', "unknown distribution 'beta'"),
+    ('[parameters]\n"contact.friction_coefficient" = {dist = "uniform", low = 0.1}\n', "missing: high"),
+    ('[parameters]\n"teeth.tooth_count" = {dist = "grid", values = [24, 1]}\n', "teeth.tooth_count"),
+    ('[parameters]\n"teeth.tooth_count" = {dist = "normal", mean = 24, std = 1}\n', "teeth.tooth_count"),
+    ("samples = 4\ncolour = 'red'\n", "unknown key"),
+    ("seed = -1\n", "seed"),
+])
+def test_a_bad_spec_is_refused_before_anything_runs(tmp_path, monkeypatch, text, word):
+    monkeypatch.setattr("nsamt_mj.study.run_shift", _never_run)
+    f = tmp_path / "spec.toml"
+    f.write_text(text)
+    with pytest.raises(ParameterError, match=word):
+        run_study(P, load_spec(f), out_dir=tmp_path / "out")
+    assert not (tmp_path / "out" / "chunks").exists() or not any((tmp_path / "out" / "chunks").iterdir())
 
 
 @pytest.mark.parametrize(("kw", "word"), [({"samples": 0}, "samples"), ({"chunk_size": 0}, "chunk_size"),
-                                          ({"strategies": ("foo",)}, "strategy"),
+                                          ({"seed": -1}, "seed"), ({"strategies": ("foo",)}, "strategy"),
                                           ({"output_speed_range_rad_per_s": (0.0, 10.0)}, "output_speed_range"),
                                           ({"road_load_range_n_m": (5.0, 1.0)}, "road_load_range")])
 def test_bad_specs_are_rejected(kw, word):
     with pytest.raises(ParameterError, match=word):
         StudySpec(**kw)
+
+
+def test_progress_lines_say_shifts_per_second_and_eta():
+    out = io.StringIO()
+    bar = Progress(10, mode="lines", stream=out, period_s=0.0)
+    bar.update(4)
+    bar.update(6)
+    bar.close()
+    lines = out.getvalue().splitlines()
+    assert lines[0].startswith("study: 4/10 shifts (40 %)") and "shifts/s" in lines[0] and "ETA" in lines[0]
+    assert lines[-1].startswith("study: 10/10")
 
 
 def test_study_command_writes_parquet_and_json(tmp_path, capsys):
