@@ -1,7 +1,7 @@
 """Shift quality over the initial relative angle: active alignment vs the conventional strategy.
 
     python experiments/alignment_sweep_angles.py [--config FILE] [--shift {up,down}] [--angles N] [--nthread K]
-        [--out DIR] [--json] [--rerun {save,spawn,serve,connect,off}] [--rerun-file PATH]
+        [--out DIR] [--json] [--save PATH | --stdout | --connect [--url URL] | --serve | --spawn | --headless]
 
 N initial relative angles sleeve − target ring (default 200), evenly over one tooth pitch starting half a pitch
 before the aligned angle, are shifted with each strategy, one batch of N simulations per strategy. The active
@@ -29,6 +29,7 @@ did and reproduces it, instead of alone.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import json
 import math
@@ -44,12 +45,14 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from nsamt_mj import geometry, rerun_log
+from nsamt_mj import geometry
 from nsamt_mj import params as params_mod
+from nsamt_mj.cli import guard
 from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
 from nsamt_mj.figures import save
+from nsamt_mj.outputs import check_out_dir
 from nsamt_mj.params import Params
-from nsamt_mj.rerun_log import add_rerun_args
+from nsamt_mj.rerun import Recordings, RerunObserver, add_rerun_args
 from nsamt_mj.shift import ShiftRun, run_shift
 from nsamt_mj.tables import table
 
@@ -197,17 +200,17 @@ def figure(runs: dict[str, ShiftRun], params: Params, path: Path, direction: Shi
     return save(fig, path)
 
 
-def record_worst(params: Params, run: ShiftRun, direction: ShiftDirection, args: argparse.Namespace) -> dict:
+def record_worst(params: Params, run: ShiftRun, direction: ShiftDirection, recordings: Recordings) -> dict:
     """Re-run the conventional shift with the highest peak axial force alone, recorded to Rerun."""
     m = run.metrics
     i = int(np.argmax(m.peak_axial_force_n))
     angle = float(m.initial_angle_rad[i])
-    rec = rerun_log.start_recording(args, "nsamt_mj", f"{direction.value}shift conventional, worst of the sweep "
-                                                      f"(initial angle {math.degrees(angle):.3f}°)")
-    observers: list[rerun_log.RerunObserver] = []
+    rec = recordings.start(f"{direction.value}shift conventional, worst of the sweep "
+                           f"(initial angle {math.degrees(angle):.3f}°)")
+    observers: list[RerunObserver] = []
 
     def make(loop):
-        observers.append(rerun_log.RerunObserver(loop, 0, recording=rec, phase_names=ShiftPhase))
+        observers.append(RerunObserver(loop, 0, recording=rec, phase_names=ShiftPhase))
         return observers
 
     # Two copies, not one: a batch of one rounds differently (module docstring) and would not reproduce the sweep.
@@ -215,14 +218,18 @@ def record_worst(params: Params, run: ShiftRun, direction: ShiftDirection, args:
                       observers=make if rec is not None else None)
     for obs in observers:
         obs.close()
-    rerun_log.stop_recording(rec, args)
     return {"sim": i, "initial_angle_rad": angle, "initial_angle_deg": math.degrees(angle),
             "peak_axial_force_n": float(m.peak_axial_force_n[i]),
             "rerun_peak_axial_force_n": float(again.metrics.peak_axial_force_n[0]),
-            "recordings": [str(p) for p in getattr(args, "rerun_saved", [])]}
+            "recordings": [str(p) for p in recordings.finish()]}
 
 
 def main(argv: list[str] | None = None) -> int:
+    with contextlib.ExitStack() as stack:
+        return guard(lambda: _main(argv, stack))
+
+
+def _main(argv: list[str] | None, stack: contextlib.ExitStack) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--config", type=Path, default=None, help="partial TOML file overriding the defaults")
     parser.add_argument("--shift", choices=("up", "down"), default="up", help="up: 1→2, down: 2→1")
@@ -231,12 +238,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--nthread", type=int, default=0, help="batch threads, 0 for all CPUs (default)")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
-    add_rerun_args(parser, DEFAULT_OUT / "sweep_<up|down>_worst_conventional.rrd")
+    add_rerun_args(parser, default_save="<--out>/sweep_<up|down>_worst_conventional.rrd")
     args = parser.parse_args(argv)
     if args.angles < 1:
         parser.error(f"--angles {args.angles} must be ≥ 1")
-    args.rerun_default_save = args.out / f"sweep_{args.shift}_worst_conventional.rrd"
     params = params_mod.load(args.config)
+    check_out_dir(args.out)
+    recordings = Recordings(args, default_save=args.out / f"sweep_{args.shift}_worst_conventional.rrd")
+    stack.callback(recordings.close)
+    stack.enter_context(recordings.text_out())
     direction = ShiftDirection(args.shift)
     angles = sweep_angles_rad(args.angles, params)
     args.out.mkdir(parents=True, exist_ok=True)
@@ -252,7 +262,7 @@ def main(argv: list[str] | None = None) -> int:
     stem = f"sweep_{direction.value}"
     pq.write_table(metrics_table(runs, direction), args.out / f"{stem}.parquet")
     summary = summarize(runs, params, wall)
-    summary["worst_conventional"] = record_worst(params, runs["conventional"], direction, args)
+    summary["worst_conventional"] = record_worst(params, runs["conventional"], direction, recordings)
     summary["figure"] = str(figure(runs, params, args.out / f"{stem}_peak_force.png", direction))
     summary["parquet"] = str(args.out / f"{stem}.parquet")
     (args.out / f"{stem}_summary.json").write_text(json.dumps(summary, indent=2))

@@ -34,13 +34,14 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from nsamt_mj import geometry, rerun_log
+from nsamt_mj import geometry
 from nsamt_mj.cli import DEFAULT_INITIAL_ANGLE_DEG
 from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
 from nsamt_mj.controllers.trajectory import plan_move
 from nsamt_mj.model import Index, compile_model
 from nsamt_mj.params import Params
+from nsamt_mj.rerun import Recordings, RerunObserver
 from nsamt_mj.shift import run_shift, shift_initial_state
 from nsamt_mj.state import make_state
 
@@ -170,19 +171,19 @@ def bench_rerun_save_vs_off(reps: int = 5) -> dict[str, float]:
             off.append(time.perf_counter() - t0)
 
             path = Path(tmp) / f"shift_{k}.rrd"
-            args = argparse.Namespace(rerun="save", rerun_file=path, rerun_url=None)
             t0 = time.perf_counter()
-            rec = rerun_log.start_recording(args, "nsamt_mj_bench", "default shift")
-            observers: list[rerun_log.RerunObserver] = []
+            recordings = Recordings.to_file(path, application_id="nsamt_mj_bench")
+            rec = recordings.start("default shift")
+            observers: list[RerunObserver] = []
 
             def make(loop, rec=rec, observers=observers):
-                observers.append(rerun_log.RerunObserver(loop, 0, recording=rec, phase_names=ShiftPhase))
+                observers.append(RerunObserver(loop, 0, recording=rec, phase_names=ShiftPhase))
                 return observers
 
             _default_shift(observers=make)
             for obs in observers:
                 obs.close()
-            rerun_log.stop_recording(rec, args)
+            recordings.finish()
             on.append(time.perf_counter() - t0)
             sizes.append(path.stat().st_size)
     t_off, t_on = statistics.median(off), statistics.median(on)

@@ -3,18 +3,19 @@ table, write JSON, figures and the Rerun recordings into an output folder."""
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
 
-from nsamt_mj import figures, rerun_log
+from nsamt_mj import figures
 from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy, parse_enum
 from nsamt_mj.controllers.tracking import TrackingLaw
+from nsamt_mj.outputs import check_out_dir, staging_dir, write_atomic
 from nsamt_mj.params import Params, dumps
+from nsamt_mj.rerun import Recordings, RerunObserver
 from nsamt_mj.shift import ShiftRun, run_shift
 from nsamt_mj.sim import ClosedLoop
 from nsamt_mj.tables import table
@@ -27,51 +28,64 @@ def _fmt(x: float | None, scale: float = 1.0, digits: int = 1) -> str:
     return f"{x * scale:.{digits}f}"
 
 
-def _recorder(args: argparse.Namespace | None, name: str, suffix: str, last: bool):
-    """(observer factory, finish) for one Rerun recording, or (None, no-op) when Rerun is off."""
-    rec = rerun_log.start_recording(args, "nsamt_mj", name, file_suffix=suffix) if args is not None else None
+def _observers(recordings: Recordings | None, name: str):
+    """(observer factory for :func:`~nsamt_mj.shift.run_shift`/:func:`~nsamt_mj.track.run_tracking`, close) of one
+    recording named ``name``, or (None, no-op) when nothing is recorded."""
+    rec = recordings.start(name) if recordings is not None else None
     if rec is None:
         return None, lambda: None
-    holder: list[rerun_log.RerunObserver] = []
+    holder: list[RerunObserver] = []
 
-    def make(loop: ClosedLoop) -> list[rerun_log.RerunObserver]:
-        obs = rerun_log.RerunObserver(loop, 0, recording=rec, phase_names=ShiftPhase)
+    def make(loop: ClosedLoop) -> list[RerunObserver]:
+        obs = RerunObserver(loop, 0, recording=rec, phase_names=ShiftPhase)
         holder.append(obs)
         return [obs]
 
-    def finish() -> None:
+    def close() -> None:
         for obs in holder:
             obs.close()
-        rerun_log.stop_recording(rec, args, last=last)
 
-    return make, finish
+    return make, close
+
+
+def _figures(out_dir: Path, draw: Callable[[Path], list[Path]]) -> list[str]:
+    """Draw into a staging folder and move the PNGs into ``out_dir`` whole (none half-written on Ctrl-C)."""
+    with staging_dir(out_dir) as tmp:
+        names = [p.name for p in draw(tmp)]
+    return [str(out_dir / n) for n in names]
+
+
+def _finish(recordings: Recordings | None) -> list[str]:
+    return [str(p) for p in recordings.finish()] if recordings is not None else []
 
 
 def shift_job(params: Params, *, strategies: Sequence[Strategy | str], direction: ShiftDirection | str,
               initial_angle_rad: float, out_dir: Path, law: TrackingLaw | str = TrackingLaw.BACKSTEPPING,
-              rerun_args: argparse.Namespace | None = None, figures_on: bool = True) -> dict:
-    """One shift per strategy from the same initial state; returns the JSON-able result (also written)."""
+              recordings: Recordings | None = None, figures_on: bool = True) -> dict:
+    """One shift per strategy from the same initial state; returns the JSON-able result (also written).
+
+    ``recordings`` gets one recording per strategy (named "upshift active", …) and is finished here.
+    """
     direction = parse_enum(ShiftDirection, "shift", direction)
     strategies = [parse_enum(Strategy, "strategy", s) for s in strategies]
-    out_dir.mkdir(parents=True, exist_ok=True)
+    check_out_dir(out_dir)
     runs: dict[str, ShiftRun] = {}
-    for k, strat in enumerate(strategies):
-        make, finish = _recorder(rerun_args, f"{direction.value}shift {strat.value}", f"_{strat.value}",
-                                 last=k == len(strategies) - 1)
+    for strat in strategies:
+        make, close = _observers(recordings, f"{direction.value}shift {strat.value}")
         runs[strat.value] = run_shift(params, strat, [initial_angle_rad], direction=direction, law=law,
                                       observers=make)
-        finish()
+        close()
     result = {name: run.metrics.summary(0) for name, run in runs.items()}
     for name, run in runs.items():
         result[name]["events"] = [f"{1e3 * e.time_s:.1f} ms: {e.message}" for e in run.events]
-        result[name]["phase_start_ms"] = {p.name.lower(): _fmt(float(run.phase_start_s[0, p]), 1e3, 1)
+        result[name]["phase_start_ms"] = {p.name.lower(): round(1e3 * float(run.phase_start_s[0, p]), 3)
                                           for p in ShiftPhase if np.isfinite(run.phase_start_s[0, p])}
     if figures_on:
-        paths = figures.shift_panels(runs, out_dir, params=params, prefix=f"fig11_{direction.value}")
-        result["figures"] = [str(p) for p in paths]
-    result["recordings"] = [str(p) for p in getattr(rerun_args, "rerun_saved", [])] if rerun_args else []
-    (out_dir / f"shift_{direction.value}_metrics.json").write_text(json.dumps(result, indent=2))
-    (out_dir / "params.toml").write_text(dumps(params))
+        result["figures"] = _figures(out_dir, lambda d: figures.shift_panels(
+            runs, d, params=params, prefix=f"fig11_{direction.value}"))
+    result["recordings"] = _finish(recordings)
+    write_atomic(out_dir / f"shift_{direction.value}_metrics.json", json.dumps(result, indent=2))
+    write_atomic(out_dir / "params.toml", dumps(params))
     return result
 
 
@@ -102,24 +116,26 @@ def shift_table(result: dict) -> str:
     return text
 
 
-def track_job(params: Params, *, out_dir: Path, rerun_args: argparse.Namespace | None = None,
+def track_job(params: Params, *, out_dir: Path, recordings: Recordings | None = None,
               figures_on: bool = True) -> dict:
-    """The tracking experiment with both laws; returns the JSON-able result (also written)."""
-    out_dir.mkdir(parents=True, exist_ok=True)
+    """The tracking experiment with both laws; returns the JSON-able result (also written).
+
+    ``recordings`` gets one recording per law (named "tracking backstepping", …) and is finished here.
+    """
+    check_out_dir(out_dir)
     results: dict[str, TrackingResult] = {}
-    laws = [TrackingLaw.BACKSTEPPING, TrackingLaw.PID]
-    for k, law in enumerate(laws):
-        make, finish = _recorder(rerun_args, f"tracking {law.value}", f"_{law.value}", last=k == len(laws) - 1)
+    for law in (TrackingLaw.BACKSTEPPING, TrackingLaw.PID):
+        make, close = _observers(recordings, f"tracking {law.value}")
         results[law.value] = run_tracking(params, law, observers=make)
-        finish()
+        close()
     out: dict = {name: {k: (v if math.isfinite(v) else None) for k, v in r.as_dict().items()}
                  for name, r in results.items()}
     out["eso_disturbance_correlation"] = results["backstepping"].eso_disturbance_correlation
     if figures_on:
-        out["figures"] = [str(p) for p in figures.tracking_panels(
-            {k: r.trace for k, r in results.items()}, out_dir, finger_length_m=params.shift_actuator.finger_length_m)]
-    out["recordings"] = [str(p) for p in getattr(rerun_args, "rerun_saved", [])] if rerun_args else []
-    (out_dir / "tracking_metrics.json").write_text(json.dumps(out, indent=2))
+        out["figures"] = _figures(out_dir, lambda d: figures.tracking_panels(
+            {k: r.trace for k, r in results.items()}, d, finger_length_m=params.shift_actuator.finger_length_m))
+    out["recordings"] = _finish(recordings)
+    write_atomic(out_dir / "tracking_metrics.json", json.dumps(out, indent=2))
     return out
 
 

@@ -77,7 +77,7 @@ def test_model_writes_a_loadable_mjcf(capsys, tmp_path):
 
 
 def test_shift_json(capsys, tmp_path):
-    code, out, _ = _run(capsys, "shift", "--json", "--rerun", "off", "--no-figures", "--strategy", "active",
+    code, out, _ = _run(capsys, "shift", "--json", "--headless", "--no-figures", "--strategy", "active",
                         "--out", str(tmp_path))
     assert code == 0
     result = json.loads(out)
@@ -95,7 +95,7 @@ def test_shift_json(capsys, tmp_path):
 
 
 def test_track_json(capsys, tmp_path):
-    code, out, _ = _run(capsys, "track", "--json", "--rerun", "off", "--no-figures", "--out", str(tmp_path))
+    code, out, _ = _run(capsys, "track", "--json", "--headless", "--no-figures", "--out", str(tmp_path))
     assert code == 0
     result = json.loads(out)
     assert set(result) == {"backstepping", "pid", "eso_disturbance_correlation"}
@@ -124,13 +124,12 @@ def _scalars(table: pa.Table, width: int) -> np.ndarray:
 
 
 def test_shift_recording_matches_the_metrics(capsys, tmp_path):
-    rrd = tmp_path / "x.rrd"
-    code, out, _ = _run(capsys, "shift", "--json", "--rerun", "save", "--rerun-file", str(rrd), "--no-figures",
+    saved = tmp_path / "x.rrd"
+    code, out, _ = _run(capsys, "shift", "--json", "--save", str(saved), "--no-figures",
                         "--strategy", "active", "--out", str(tmp_path))
     assert code == 0
     active = json.loads(out)["active"]
-    saved = tmp_path / "x_active.rrd"
-    assert saved.exists() and not rrd.exists()
+    assert saved.exists() and not (tmp_path / "shift_up.rrd").exists()
 
     # The same shift in-process (deterministic): the JSON is its summary, and it gives the physics step count.
     run = run_shift(P, "active", [math.radians(DEFAULT_INITIAL_ANGLE_DEG)], trace_sim=None)

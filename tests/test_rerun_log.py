@@ -18,12 +18,14 @@ import pyarrow as pa
 import pytest
 import rerun as rr
 
+import nsamt_mj.rerun as rl
 from nsamt_mj import geometry
-from nsamt_mj import rerun_log as rl
-from nsamt_mj.errors import ParameterError
+from nsamt_mj.errors import NsamtError, ParameterError
 from nsamt_mj.interfaces import Commands, RunResult
 from nsamt_mj.model import JOINTS, compile_model
 from nsamt_mj.params import Params
+from nsamt_mj.rerun import sinks
+from nsamt_mj.rerun.poses import joint_column
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import make_state
 
@@ -70,25 +72,19 @@ def _initial(model: mujoco.MjModel, speeds_m_per_s: list[float]):
                       sleeve_speed_m_per_s=np.asarray(speeds_m_per_s))
 
 
-def _args(path: Path) -> argparse.Namespace:
-    parser = argparse.ArgumentParser()
-    rl.add_rerun_args(parser, default_save=path)
-    return parser.parse_args([])
-
-
 def _record(model, tmp_path: Path, speeds: list[float], volts: list[float], sim: int, name: str
             ) -> tuple[Path, RunResult, Trace, Trace]:
     """Run once with a RerunObserver on ``sim`` saving to a file; return (file, result, trace of sim, trace of 0)."""
     path = tmp_path / f"{name}.rrd"
-    args = _args(path)
-    rec = rl.start_recording(args, "nsamt_mj_test", name)
+    recordings = rl.Recordings.to_file(path, application_id="nsamt_mj_test")
+    rec = recordings.start(name)
     loop = ClosedLoop(model, P, len(speeds))
     # Small blocks: several flushes and a partial one at close, so step numbers and phases must carry across blocks.
     obs = rl.RerunObserver(loop, sim, recording=rec, flush_every_ticks=7, phase_names=Phase)
     ref, ref0 = TraceRecorder(loop, sim), TraceRecorder(loop, 0)
     result = loop.run(ConstantPush(np.asarray(volts)), _initial(model, speeds), DURATION_S, [obs, ref, ref0])
     obs.close()
-    rl.stop_recording(rec, args)
+    assert recordings.finish() == [path]
     return path, result, ref.trace(), ref0.trace()
 
 
@@ -210,7 +206,7 @@ def test_logged_poses_place_the_meshes_where_mujoco_collides(single, model):
     k = result.steps - 1  # the last step, sleeve pressed on ring 2
     data = mujoco.MjData(model)
     for j in JOINTS:
-        data.qpos[model.joint(j).qposadr[0]] = trace[rl._joint_column(model, j)][k]
+        data.qpos[model.joint(j).qposadr[0]] = trace[joint_column(model, j)][k]
     mujoco.mj_kinematics(model, data)
     for body in ("sleeve", "ring2"):
         table = tables[f"/world/{body}"]
@@ -256,10 +252,11 @@ def test_bad_simulation_index(model, sim):
 def test_log_trace_sends_the_same_columns(single, model, tmp_path):
     path, result, trace, _ = single
     out = tmp_path / "trace.rrd"
-    rec = rl.start_recording(_args(out), "nsamt_mj_test", "from a trace")
+    recordings = rl.Recordings.to_file(out, application_id="nsamt_mj_test")
+    rec = recordings.start("from a trace")
     assert rl.log_trace(trace, model=model, recording=rec, phase_names={0: "push", 1: "clash"},
                         block_steps=1000) == result.steps
-    rl.stop_recording(rec, _args(out))
+    recordings.finish()
     got, _ = _read(out)
     observed, _ = _read(path)
     for entity in rl.PER_STEP_ENTITIES:
@@ -274,9 +271,9 @@ def test_log_trace_sends_the_same_columns(single, model, tmp_path):
     absent = {"signal/sleeve_reference_m", "signal/delta_omega_rad_per_s"}
     partial = Trace({k: v for k, v in trace.columns.items() if k not in absent})
     out = tmp_path / "partial.rrd"
-    rec = rl.start_recording(_args(out), "nsamt_mj_test", "partial trace")
-    rl.log_trace(partial, model=model, recording=rec)
-    rl.stop_recording(rec, _args(out))
+    recordings = rl.Recordings.to_file(out, application_id="nsamt_mj_test")
+    rl.log_trace(partial, model=model, recording=recordings.start("partial trace"))
+    recordings.finish()
     got, static = _read(out)
     assert "/plots/sync/delta_omega_rad_per_s" not in got and "/plots/actuator/tracking_error_m" not in got
     assert _lists(got["/plots/actuator/sleeve_position_m"], "Scalars:scalars", 1)[:, 0].max() == (
@@ -287,22 +284,62 @@ def test_log_trace_sends_the_same_columns(single, model, tmp_path):
         rl.log_trace(trace, model=model, recording=rr.RecordingStream("nsamt_mj_test"), block_steps=0)
 
 
-def test_command_line_flags(tmp_path):
+def _parse(argv: list[str]) -> argparse.Namespace:
     parser = argparse.ArgumentParser()
-    rl.add_rerun_args(parser, default_save=tmp_path / "default.rrd")
-    assert rl.rerun_mode(parser.parse_args([])) == "save"
-    assert rl.start_recording(parser.parse_args(["--rerun", "off"]), "nsamt_mj_test", "off") is None
-    args = parser.parse_args(["--rerun-file", str(tmp_path / "sub" / "x.rrd")])
-    rec = rl.start_recording(args, "nsamt_mj_test", "flags")
-    rl.stop_recording(rec, args)
-    assert (tmp_path / "sub" / "x.rrd").exists()
-    assert parser.parse_args(["--rerun", "connect", "--rerun-url", "rerun+http://h:1/proxy"]).rerun_url
+    rl.add_rerun_args(parser, default_save="<out>/x.rrd")
+    return parser.parse_args(argv)
 
-    bare = argparse.ArgumentParser()
-    rl.add_rerun_args(bare, default_save=None)
-    assert rl.rerun_mode(bare.parse_args([])) == "off"
-    assert rl.rerun_mode(bare.parse_args(["--rerun-file", "a.rrd"])) == "save"
-    with pytest.raises(ParameterError, match="--rerun save needs --rerun-file"):
-        rl.start_recording(bare.parse_args(["--rerun", "save"]), "nsamt_mj_test", "no file")
-    with pytest.raises(SystemExit):
-        bare.parse_args(["--rerun", "display"])
+
+@pytest.mark.parametrize(("argv", "sink"), [
+    ([], rl.Sink.SAVE), (["--headless"], rl.Sink.OFF), (["--save", "a.rrd"], rl.Sink.SAVE),
+    (["--headless", "--save", "a.rrd"], rl.Sink.SAVE), (["--stdout"], rl.Sink.STDOUT),
+    (["--connect"], rl.Sink.CONNECT), (["--url", "rerun+http://h:1/proxy"], rl.Sink.CONNECT),
+    (["--serve"], rl.Sink.SERVE), (["--spawn"], rl.Sink.SPAWN),
+])
+def test_rerun_flags_choose_the_sink(argv, sink):
+    """Rerun's own flags (rr.script_add_args) plus --spawn; no flag saves the command's default file."""
+    assert sinks.sink_of(_parse(argv), has_default=True) is sink
+    assert sinks.sink_of(_parse([]), has_default=False) is rl.Sink.OFF
+    with pytest.raises(ParameterError, match="--save and --stdout both chosen"):
+        sinks.sink_of(_parse(["--save", "a.rrd", "--stdout"]), has_default=True)
+
+
+def test_one_file_holds_one_recording_per_run(model, tmp_path):
+    """Two runs saved to one file: two recordings of the same application, distinct ids, each with its data."""
+    path = tmp_path / "both.rrd"
+    recordings = rl.Recordings(_parse(["--save", str(path)]))
+    sent = []
+    for name, speed in (("first", 0.1), ("second", 0.2)):
+        loop = ClosedLoop(model, P, 1)
+        obs = rl.RerunObserver(loop, 0, recording=recordings.start(name), phase_names=Phase)
+        ref = TraceRecorder(loop, 0)
+        loop.run(ConstantPush(np.array([12.0])), _initial(model, [speed]), 0.005, [obs, ref])
+        obs.close()
+        sent.append(ref.trace()["sleeve_position_m"])
+    assert not path.exists(), "the file is written whole, at the end"
+    assert recordings.finish() == [path]
+    reader = rr.chunk.RrdReader(path)
+    stores = reader.recordings()
+    assert [s.application_id for s in stores] == [rl.APPLICATION_ID] * 2
+    assert len({s.recording_id for s in stores}) == 2
+    got = []
+    for store in stores:
+        batches = [c.to_record_batch() for c in reader.store(store=store).stream()
+                   if c.entity_path == "/plots/actuator/sleeve_position_m" and not c.is_static]
+        table = pa.Table.from_batches(batches).sort_by("step")
+        got.append(_lists(table, "Scalars:scalars", 2)[:, 0])
+    assert sorted(g[-1] for g in got) == sorted(s[-1] for s in sent)
+    assert len(reader.blueprints()) == 2
+    assert not list(tmp_path.glob(".*")), "no temporary file left behind"
+
+
+def test_bad_save_paths_and_missing_viewer(tmp_path):
+    with pytest.raises(ParameterError, match="does not exist"):
+        rl.Recordings(_parse(["--save", str(tmp_path / "no" / "x.rrd")]))
+    with pytest.raises(ParameterError, match="is a folder"):
+        rl.Recordings(_parse(["--save", str(tmp_path)]))
+    with pytest.raises(ParameterError, match="not a Rerun URL"):
+        rl.Recordings(_parse(["--url", "http://h:1/"]))
+    with pytest.raises(NsamtError, match=r"no Rerun viewer at rerun\+http://127.0.0.1:1/proxy"):
+        rl.Recordings(_parse(["--url", "rerun+http://127.0.0.1:1/proxy"]), connect_timeout_s=0.5)
+    assert rl.Recordings(_parse(["--headless"]), default_save=tmp_path / "x.rrd").start("off") is None
