@@ -523,14 +523,31 @@ def from_dict(data: dict[str, Any]) -> Params:
 
 
 def load(path: str | Path | None) -> Params:
-    """Defaults overridden by a partial TOML file (``None``: the defaults)."""
+    """Defaults overridden by a partial TOML file (``None``: the defaults).
+
+    Raises:
+      ParameterError: the file is missing, a folder, unreadable, not UTF-8 text or not TOML, or a value in it is
+        unknown, of the wrong type or out of range; one line naming the file (and the key).
+    """
     if path is None:
         return Params()
     p = Path(path)
     try:
-        data = tomllib.loads(p.read_text())
+        raw = p.read_bytes()
     except FileNotFoundError:
         raise ParameterError(f"config file {str(p)!r} does not exist") from None
+    except IsADirectoryError:
+        raise ParameterError(f"config file {str(p)!r} is a folder; valid: a TOML file") from None
+    except OSError as exc:
+        raise ParameterError(f"config file {str(p)!r} cannot be read ({exc.strerror or type(exc).__name__})"
+                             ) from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ParameterError(f"config file {str(p)!r} is not UTF-8 text (byte {raw[exc.start]:#04x} at offset "
+                             f"{exc.start}); valid: a TOML file") from None
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ParameterError(f"config file {str(p)!r} is not valid TOML: {exc}") from None
     return from_dict(data)
