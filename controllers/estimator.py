@@ -1,0 +1,324 @@
+r"""The TCU's state estimate of both sides of the dog clutch, from timestamped sensor samples.
+
+Two independent Kalman filters per simulation, each on the state :math:`x = (\theta, \omega, a)`:
+
+- **drive-motor side** (resolver angle): :math:`\dot\omega_m = T_m / J_{in} + a_m`, the torque :math:`T_m` a
+  known input (the inverter's delivered-torque reports, carried forward between reports through the nominal lag
+  from the demands the TCU has sent), :math:`a_m` the lumped acceleration nobody models (torque error, drag);
+- **output side** (tone-wheel edges: the tooth's angle at the edge's time): :math:`\dot\omega_o = a_o`, the road
+  load and everything else lumped into :math:`a_o`.
+
+The lumped accelerations are random walks (white jerk of spectral density q, the continuous white-noise model,
+Bar-Shalom et al., *Estimation with Applications to Tracking and Navigation*, 2001, §6.2.3). Samples are processed
+in the order of the times they describe, each filter predicted to that time, so delays and skews between the
+channels cost accuracy, not bias. :meth:`DrivelineEstimator.at` predicts both filters to a common instant and gives
+the relative state of Eq. 20 (Δθ, Δω, Δf) with its standard deviations.
+
+Why a hand-written filter: every simulation of a batch has its own filters and up to a few samples per tick; one
+``filterpy.kalman.KalmanFilter`` object per simulation and side would cost a Python call per sample per
+simulation (≈ 200 × 2 × 2 per tick in a 200-angle batch), more than the physics. The same equations on (nsim, 3, 3)
+arrays cost one call per tick; the tests check them against filterpy on one simulation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from nsamt_mj import driveline
+from nsamt_mj.errors import ParameterError
+from nsamt_mj.params import Params
+from nsamt_mj.sensor_models import Readings, resolver_step_rad
+
+MOTOR_JERK_DENSITY = 2.0e7
+"""q of the motor side's lumped acceleration [rad²/s⁵]: a torque error of 10 % of 250 N·m on J_in ≈ 0.05 kg·m²
+(500 rad/s²) appearing within ≈ 10 ms of a torque change. On a 200 N·m square-wave torque through the sensor models
+(tests/test_estimator.py) 2e8 gives 0.45 rad/s rms speed error, 2e7 0.25 and 2e6 0.14 with the nominal lag but
+1.1 rad/s with a 3× lag and −20 % torque (2e7: 0.8)."""
+OUTPUT_JERK_DENSITY = 2.0e4
+"""q of the output side's lumped acceleration [rad²/s⁵]: a 100 N·m road-load step on J_out = 8.4 kg·m²
+(12 rad/s²) followed within ≈ 10 ms."""
+IDEAL_NOISE = 1e-9
+"""Standard deviation given to exact samples (ideal mode) so the filter follows them [rad, rad/s]."""
+
+
+def _transition(h: np.ndarray) -> np.ndarray:
+    """F(h) of (θ, ω, a) over h (n,) [s] → (n, 3, 3)."""
+    f = np.zeros((*h.shape, 3, 3))
+    f[..., 0, 0] = f[..., 1, 1] = f[..., 2, 2] = 1.0
+    f[..., 0, 1] = f[..., 1, 2] = h
+    f[..., 0, 2] = 0.5 * h * h
+    return f
+
+
+def white_jerk_covariance(h: np.ndarray, q: float) -> np.ndarray:
+    r"""Q(h) of the continuous white-jerk model, :math:`q \int_0^h F(s) G G^T F(s)^T ds` (n, 3, 3)."""
+    h = np.asarray(h, float)
+    c = np.zeros((*h.shape, 3, 3))
+    h2, h3, h4, h5 = h**2, h**3, h**4, h**5
+    c[..., 0, 0] = h5 / 20
+    c[..., 0, 1] = c[..., 1, 0] = h4 / 8
+    c[..., 0, 2] = c[..., 2, 0] = h3 / 6
+    c[..., 1, 1] = h3 / 3
+    c[..., 1, 2] = c[..., 2, 1] = h2 / 2
+    c[..., 2, 2] = h
+    return q * c
+
+
+class KinematicFilter:
+    """A batch of Kalman filters on (θ, ω, a), each with its own time; shapes (nsim, 3) and (nsim, 3, 3).
+
+    Args:
+      nsim: batch size.
+      jerk_density: q [rad²/s⁵].
+      x0: initial states (nsim, 3); p0: initial covariances (nsim, 3, 3) or (3, 3); time_s: their time (nsim,).
+    """
+
+    def __init__(self, nsim: int, jerk_density: float, x0: np.ndarray, p0: np.ndarray, time_s: np.ndarray) -> None:
+        self.q = jerk_density
+        self.x = np.array(x0, float).reshape(nsim, 3)
+        self.p = np.broadcast_to(np.asarray(p0, float), (nsim, 3, 3)).copy()
+        self.t = np.broadcast_to(np.asarray(time_s, float), (nsim,)).copy()
+
+    def propagate(self, x: np.ndarray, p: np.ndarray, h: np.ndarray, input_increment: np.ndarray | None = None
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """(x, P) carried h (nsim,) [s] ahead; ``input_increment`` (nsim, 3) adds a known input's effect."""
+        f = _transition(h)
+        x = np.einsum("nij,nj->ni", f, x)
+        if input_increment is not None:
+            x = x + input_increment
+        p = f @ p @ np.swapaxes(f, 1, 2) + white_jerk_covariance(h, self.q)
+        return x, p
+
+    def predict(self, time_s: np.ndarray, mask: np.ndarray, input_increment: np.ndarray | None = None) -> None:
+        """Advance the filters in ``mask`` to ``time_s`` (nsim,) (not backwards)."""
+        h = np.where(mask, np.maximum(time_s - self.t, 0.0), 0.0)
+        inc = None if input_increment is None else np.where(mask[:, None], input_increment, 0.0)
+        x, p = self.propagate(self.x, self.p, h, inc)
+        self.x = np.where(mask[:, None], x, self.x)
+        self.p = np.where(mask[:, None, None], p, self.p)
+        self.t = np.where(mask, np.maximum(time_s, self.t), self.t)
+
+    def update(self, row: int, z: np.ndarray, variance: np.ndarray | float, mask: np.ndarray) -> None:
+        """Measurement z (nsim,) of state component ``row`` with ``variance``, for the filters in ``mask``."""
+        s = self.p[:, row, row] + variance
+        k = self.p[:, :, row] / s[:, None]
+        innov = np.where(mask, z - self.x[:, row], 0.0)
+        self.x = self.x + np.where(mask[:, None], k * innov[:, None], 0.0)
+        # Joseph form: P = (I − K H) P (I − K H)^T + K R K^T stays symmetric and positive.
+        eye = np.eye(3)
+        kh = np.zeros_like(self.p)
+        kh[:, :, row] = k
+        a = eye - kh
+        p = a @ self.p @ np.swapaxes(a, 1, 2) + np.einsum("ni,nj->nij", k, k) * np.broadcast_to(variance, s.shape)[
+            :, None, None]
+        self.p = np.where(mask[:, None, None], p, self.p)
+
+
+@dataclass
+class Estimate:
+    """Both sides' estimated state at one instant ``time_s`` (nsim,), with standard deviations.
+
+    ``motor``/``output``: (nsim, 3) of (θ [rad], ω [rad/s], a [rad/s²]); ``motor_std``/``output_std`` likewise.
+    The relative state towards a ring of ratio i follows from :meth:`relative`.
+    """
+
+    time_s: np.ndarray
+    motor: np.ndarray
+    motor_std: np.ndarray
+    output: np.ndarray
+    output_std: np.ndarray
+    motor_cov: np.ndarray
+    output_cov: np.ndarray
+    drive_torque_n_m: np.ndarray
+    """the torque the estimator believes the motor delivers at ``time_s`` [N·m]."""
+    road_load_n_m: np.ndarray
+    """road load at the output shaft (magnitude, opposing the motion) [N·m]."""
+
+    def relative(self, ratio: float, input_inertia_kg_m2: float) -> RelativeState:
+        r"""Δθ = θ_o − θ_m/i, Δω, and Eq. 20's :math:`\Delta f = a_o − a_m / i` (what the motor does not command)."""
+        d_theta = self.output[:, 0] - self.motor[:, 0] / ratio
+        d_omega = self.output[:, 1] - self.motor[:, 1] / ratio
+        d_f = self.output[:, 2] - self.motor[:, 2] / ratio
+        var_theta = self.output_cov[:, 0, 0] + self.motor_cov[:, 0, 0] / ratio**2
+        var_omega = self.output_cov[:, 1, 1] + self.motor_cov[:, 1, 1] / ratio**2
+        return RelativeState(d_theta, d_omega, d_f, np.sqrt(var_theta), np.sqrt(var_omega))
+
+
+@dataclass
+class RelativeState:
+    """Relative state sleeve − target ring (nsim,) each: Δθ [rad] (unwrapped), Δω [rad/s], Δf [rad/s²], and the
+    standard deviations of Δθ and Δω."""
+
+    delta_theta_rad: np.ndarray
+    delta_omega_rad_per_s: np.ndarray
+    delta_f_rad_per_s2: np.ndarray
+    delta_theta_std_rad: np.ndarray
+    delta_omega_std_rad_per_s: np.ndarray
+
+
+class DrivelineEstimator:
+    """Angle, speed and lumped acceleration of the drive motor and the output shaft of a batch.
+
+    Args:
+      params: the sensors' resolutions give the measurement variances, ``drive_motor`` the nominal lag, the
+        driveline the inertias (the controller's nominal model: never the plant's true lag or gain).
+      nsim: batch size.
+      initial_output_speed_rad_per_s, initial_motor_speed_rad_per_s: the TCU's prior for the speeds (it has been
+        running before); their uncertainty is ``initial_speed_std_rad_per_s``.
+
+    Call :meth:`step` once per tick with that tick's :class:`~nsamt_mj.sensor_models.Readings`, and
+    :meth:`command` with the torque demand sent at the tick.
+    """
+
+    def __init__(self, params: Params, nsim: int, *, initial_output_speed_rad_per_s: np.ndarray | float = 0.0,
+                 initial_motor_speed_rad_per_s: np.ndarray | float = 0.0,
+                 initial_speed_std_rad_per_s: float = 20.0) -> None:
+        if nsim < 1:
+            raise ParameterError(f"nsim = {nsim} must be ≥ 1")
+        self.nsim = nsim
+        self.params = params
+        sp = params.sensors
+        self.ideal = sp.mode == "ideal"
+        self.j_in = driveline.input_inertia_kg_m2(params)
+        self.j_out = driveline.output_inertia_kg_m2(params)
+        self.tau = params.drive_motor.torque_time_constant_s
+        self.period = params.simulation.control_period_s
+        q_res = resolver_step_rad(sp)
+        self.motor_var = q_res**2 / 12 + (sp.resolver_noise_electrical_rad / sp.resolver_pole_pairs) ** 2
+        self.edge_var = sp.tone_wheel_pitch_error_rad**2
+        self.timer_res = sp.tone_wheel_timer_resolution_s
+        if self.ideal:
+            self.motor_var = self.edge_var = self.timer_res = 0.0
+        self._w0 = (np.broadcast_to(np.asarray(initial_motor_speed_rad_per_s, float), (nsim,)),
+                    np.broadcast_to(np.asarray(initial_output_speed_rad_per_s, float), (nsim,)))
+        self._w_std = initial_speed_std_rad_per_s
+        self.motor: KinematicFilter | None = None
+        self.output: KinematicFilter | None = None
+        # Torque timeline: demand d_k held from tick time t_k; reports of the delivered torque at their times.
+        self._demand_t: list[float] = []
+        self._demand: list[np.ndarray] = []
+        self._report_t = -math.inf
+        self._report = np.zeros(nsim)
+
+    # ------------------------------------------------------------------------------------------ torque belief
+    def command(self, time_s: float, demand_n_m: np.ndarray) -> None:
+        """The torque demand sent at the tick ``time_s``, held until the next one (the inverter's ZOH)."""
+        self._demand_t.append(float(time_s))
+        self._demand.append(np.asarray(demand_n_m, float).copy())
+        keep = 64
+        if len(self._demand_t) > keep:
+            del self._demand_t[:-keep], self._demand[:-keep]
+
+    def _demand_at(self, t: float) -> tuple[np.ndarray, float]:
+        """The demand in force at t and when it ends (the next tick), or the first one."""
+        j = int(np.searchsorted(self._demand_t, t, side="right")) - 1
+        if j < 0:
+            return (self._demand[0] if self._demand else self._report), (self._demand_t[0] if self._demand_t
+                                                                         else math.inf)
+        end = self._demand_t[j + 1] if j + 1 < len(self._demand_t) else math.inf
+        return self._demand[j], end
+
+    def _torque_integrals(self, t_a: float, t_b: float, torque_a: np.ndarray
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(∫T, ∫(t_b − s)T(s) ds, T(t_b)) over [t_a, t_b] of the torque through the nominal lag from T(t_a)."""
+        first = np.zeros(self.nsim)
+        second = np.zeros(self.nsim)
+        torque = torque_a.copy()
+        t = t_a
+        while t < t_b - 1e-15:
+            demand, end = self._demand_at(t)
+            seg = min(end, t_b) - t
+            if seg <= 0:
+                seg = t_b - t
+            e = math.exp(-seg / self.tau)
+            gap = torque - demand
+            int1 = demand * seg + gap * self.tau * (1 - e)
+            int2 = demand * seg**2 / 2 + gap * self.tau * (seg - self.tau * (1 - e))
+            rest = t_b - (t + seg)
+            second += int2 + int1 * rest
+            first += int1
+            torque = demand + gap * e
+            t += seg
+        return first, second, torque
+
+    # ------------------------------------------------------------------------------------------ the tick
+    def _start(self, r: Readings) -> None:
+        n = self.nsim
+        w_m, w_o = self._w0
+        m0 = np.stack([r.motor_angle_rad, w_m, np.zeros(n)], axis=1)
+        o_angle = np.where(np.isnan(r.output_angle_rad[:, 0]), 0.0, r.output_angle_rad[:, 0])
+        o_time = np.where(np.isnan(r.output_time_s[:, 0]), r.time_s, r.output_time_s[:, 0])
+        o0 = np.stack([o_angle, w_o, np.zeros(n)], axis=1)
+        pm = np.diag([self.motor_var + IDEAL_NOISE**2, self._w_std**2, 2000.0**2])
+        has_edge = ~np.isnan(r.output_time_s[:, 0])
+        po = np.broadcast_to(np.diag([1.0, self._w_std**2, 20.0**2]), (n, 3, 3)).copy()
+        po[has_edge, 0, 0] = self.edge_var + IDEAL_NOISE**2
+        self.motor = KinematicFilter(n, MOTOR_JERK_DENSITY, m0, pm, r.motor_time_s)
+        self.output = KinematicFilter(n, OUTPUT_JERK_DENSITY, o0, po, o_time)
+        self._report_t = float(r.drive_torque_time_s[0])
+        self._report = r.drive_torque_n_m.copy()
+        if self.ideal:
+            self.motor.x[:, 1] = r.motor_speed_rad_per_s
+            self.output.x[:, 1] = r.output_speed_rad_per_s[:, 0]
+            self.motor.p[:, 1, 1] = self.output.p[:, 1, 1] = IDEAL_NOISE**2
+
+    def step(self, r: Readings) -> None:
+        """Take in one tick's readings (their own timestamps; older than the tick when delayed)."""
+        if self.motor is None:
+            self._start(r)
+            return
+        assert self.output is not None
+        n = self.nsim
+        ones = np.ones(n, bool)
+        # Motor side: carry the filter from its time to the new resolver sample with the torque believed delivered
+        # over that span: from the last report through the nominal lag under the demands sent.
+        t_m = float(r.motor_time_s[0])
+        t_f = float(self.motor.t[0])
+        if t_m > t_f:
+            torque_f = self._torque_from_report(t_f)
+            i1, i2, _ = self._torque_integrals(t_f, t_m, torque_f)
+            inc = np.stack([i2, i1, np.zeros(n)], axis=1) / self.j_in
+            self.motor.predict(np.full(n, t_m), ones, inc)
+            self.motor.update(0, r.motor_angle_rad, self.motor_var + IDEAL_NOISE**2, ones)
+            if self.ideal:
+                self.motor.update(1, r.motor_speed_rad_per_s, IDEAL_NOISE**2, ones)
+        t_q = float(r.drive_torque_time_s[0])
+        if t_q > self._report_t:
+            self._report_t, self._report = t_q, r.drive_torque_n_m.copy()
+        # Output side: every delivered edge in time order (the angle of its tooth at the edge's time).
+        for j in range(r.output_time_s.shape[1]):
+            tj = r.output_time_s[:, j]
+            valid = ~np.isnan(tj) & (tj >= self.output.t - 1e-12)
+            if not valid.any():
+                continue
+            self.output.predict(np.where(valid, tj, self.output.t), valid)
+            w = np.abs(self.output.x[:, 1])
+            var = self.edge_var + (w * self.timer_res) ** 2 / 12 + IDEAL_NOISE**2
+            self.output.update(0, np.where(valid, r.output_angle_rad[:, j], 0.0), var, valid)
+            if self.ideal:
+                self.output.update(1, np.where(valid, r.output_speed_rad_per_s[:, j], 0.0), IDEAL_NOISE**2, valid)
+
+    def _torque_from_report(self, t: float) -> np.ndarray:
+        """The delivered torque at t ≥ the last report's time, from that report through the nominal lag."""
+        if t <= self._report_t:
+            return self._report.copy()
+        return self._torque_integrals(self._report_t, t, self._report)[2]
+
+    def at(self, time_s: float) -> Estimate:
+        """Both sides predicted (without changing the filters) to the common instant ``time_s``."""
+        if self.motor is None or self.output is None:
+            raise ParameterError("DrivelineEstimator.at before the first step")
+        n = self.nsim
+        t_f = float(self.motor.t[0])
+        torque_f = self._torque_from_report(t_f)
+        i1, i2, torque_now = self._torque_integrals(t_f, time_s, torque_f) if time_s > t_f else (
+            np.zeros(n), np.zeros(n), torque_f)
+        xm, pm = self.motor.propagate(self.motor.x, self.motor.p, np.full(n, max(time_s - t_f, 0.0)),
+                                      np.stack([i2, i1, np.zeros(n)], axis=1) / self.j_in)
+        xo, po = self.output.propagate(self.output.x, self.output.p, np.maximum(time_s - self.output.t, 0.0))
+        road = -self.j_out * xo[:, 2] * np.sign(xo[:, 1])
+        return Estimate(np.full(n, time_s), xm, np.sqrt(np.diagonal(pm, axis1=1, axis2=2)), xo,
+                        np.sqrt(np.diagonal(po, axis1=1, axis2=2)), pm, po, torque_now, road)

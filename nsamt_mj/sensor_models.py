@@ -1,0 +1,345 @@
+r"""Sensor models between MuJoCo's exact sensors and the controllers: what a TCU actually receives.
+
+MuJoCo's joint sensors give the exact angles at every physics step. A TCU sees less, later and with timestamps:
+
+- **drive-motor resolver** (in the inverter): the mechanical angle sampled ``resolver_latency_s`` before the
+  message, with noise, quantised to :math:`q = 2\pi / (2^b\,p)` (b bits per electrical revolution, p pole pairs),
+  sent over CAN;
+- **delivered-torque estimate** (in the inverter, from its currents): the true delivered torque divided by the
+  plant's torque gain (the inverter's torque model has the nominal torque constant) plus noise, sent over CAN;
+- **tone wheel** on the output shaft: an edge each time a tooth passes the Hall sensor. The angle is known only at
+  the edges (the nominal angle of that tooth), the edge *time* is captured by a timer of finite resolution. Edges
+  are found in the per-physics-step angles of the tick, so their times are exact to within a step before the timer
+  quantises them; each tooth's true position carries a fixed manufacturing error;
+- **shift-shaft angle sensor**: quantised to :math:`2\pi / 2^b`, with noise;
+- **transport delay**: the inverter's messages reach the TCU ``can_delay_ticks`` ticks late, the TCU's own inputs
+  ``local_delay_ticks`` late. Every sample keeps the time it describes, so a controller can bring samples to a
+  common instant.
+
+Everything is batch-first numpy, (nsim, …). Noise is a counter-based hash of (seed, simulation id, channel,
+sample counter), so a simulation's readings depend only on its id and the seed, not on the batch it runs in.
+``sensors.mode = "ideal"`` delivers the exact state at the tick, without delay, for comparison.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from nsamt_mj.errors import ParameterError
+from nsamt_mj.params import Params, SensorParams
+
+_MASK64 = np.uint64(0xFFFFFFFFFFFFFFFF)
+_CHANNELS = {"resolver": 1, "torque": 2, "shift_angle": 3, "tone_pitch": 4}
+
+
+def _splitmix64(x: np.ndarray) -> np.ndarray:
+    """The splitmix64 finaliser on uint64 arrays (wrapping arithmetic): a counter → 64 random bits."""
+    with np.errstate(over="ignore"):
+        z = x + np.uint64(0x9E3779B97F4A7C15)
+        z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+        z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return z ^ (z >> np.uint64(31))
+
+
+def standard_normal(seed: int, sim_ids: np.ndarray, channel: int, counter: np.ndarray | int) -> np.ndarray:
+    """Deterministic N(0, 1) samples, one per (simulation id, counter), broadcasting ``sim_ids`` against ``counter``.
+
+    A pure function of its arguments (Box–Muller on two splitmix64 streams), so any simulation's noise is the same
+    in any batch.
+    """
+    ids = np.asarray(sim_ids, dtype=np.uint64)
+    cnt = np.asarray(counter, dtype=np.uint64)
+    with np.errstate(over="ignore"):
+        key = _splitmix64(np.uint64(seed) * np.uint64(0x100000001B3) + np.uint64(channel))
+        base = _splitmix64(key ^ (ids * np.uint64(0xD1B54A32D192ED03)))
+        a = _splitmix64(base + cnt * np.uint64(2))
+        b = _splitmix64(base + cnt * np.uint64(2) + np.uint64(1))
+    u1 = ((a >> np.uint64(11)).astype(np.float64) + 0.5) / 2.0**53
+    u2 = (b >> np.uint64(11)).astype(np.float64) / 2.0**53
+    return np.sqrt(-2.0 * np.log(u1)) * np.cos(2.0 * math.pi * u2)
+
+
+def quantise(value: np.ndarray, step: float) -> np.ndarray:
+    """``value`` rounded to the nearest multiple of ``step`` (> 0), as a tracking converter settles on its LSB."""
+    return np.round(np.asarray(value) / step) * step
+
+
+def resolver_step_rad(p: SensorParams) -> float:
+    r"""The resolver's mechanical quantisation step :math:`2\pi/(2^b\,p)` [rad]."""
+    return 2.0 * math.pi / (2**p.resolver_bits_per_electrical_rev * p.resolver_pole_pairs)
+
+
+def shift_angle_step_rad(p: SensorParams) -> float:
+    """The shift-shaft angle sensor's quantisation step 2π/2^b [rad]."""
+    return 2.0 * math.pi / 2**p.shift_angle_bits_per_rev
+
+
+def tone_wheel_pitch_rad(p: SensorParams) -> float:
+    """Angle between two tone-wheel edges, 2π/N [rad]."""
+    return 2.0 * math.pi / p.tone_wheel_tooth_count
+
+
+@dataclass
+class StepAngles:
+    """Exact per-physics-step samples of one tick, from MuJoCo's joint sensors.
+
+    ``time_s`` (S,) are the instants the samples describe (shared by all simulations); the others (nsim, S):
+    output shaft and drive-motor angle [rad], delivered drive torque [N·m].
+    """
+
+    time_s: np.ndarray
+    output_angle_rad: np.ndarray
+    motor_angle_rad: np.ndarray
+    drive_torque_n_m: np.ndarray
+
+
+@dataclass
+class Truth:
+    """The exact state at the tick (nsim,) each, the input of the ideal mode and of the tick's newest sample."""
+
+    time_s: float
+    output_angle_rad: np.ndarray
+    output_speed_rad_per_s: np.ndarray
+    motor_angle_rad: np.ndarray
+    motor_speed_rad_per_s: np.ndarray
+    shift_shaft_angle_rad: np.ndarray
+    drive_torque_n_m: np.ndarray
+
+
+@dataclass
+class Readings:
+    """What reaches the TCU at one tick. Every value has the time it describes beside it (absolute [s]).
+
+    Scalars per simulation are (nsim,); the tone wheel's edges delivered in this tick are (nsim, E), E ≥ 1, padded
+    with NaN (``output_time_s`` NaN where there is no edge). Speeds are NaN where the sensor does not measure
+    speed (everything but the ideal mode).
+    """
+
+    time_s: float
+    motor_angle_rad: np.ndarray
+    motor_speed_rad_per_s: np.ndarray
+    motor_time_s: np.ndarray
+    drive_torque_n_m: np.ndarray
+    drive_torque_time_s: np.ndarray
+    output_angle_rad: np.ndarray
+    output_speed_rad_per_s: np.ndarray
+    output_time_s: np.ndarray
+    shift_shaft_angle_rad: np.ndarray
+    shift_shaft_time_s: np.ndarray
+
+
+class _History:
+    """The last ``keep`` per-step samples of a channel, (nsim, keep) values at shared times, linearly interpolated."""
+
+    def __init__(self, nsim: int, keep: int) -> None:
+        self.times = np.full(keep, -np.inf)
+        self.values = np.zeros((nsim, keep))
+
+    def reset(self, time_s: float, value: np.ndarray, rate: np.ndarray, step_s: float) -> None:
+        """A history of ``value`` changing at ``rate`` (nsim,) up to ``time_s``, one sample per ``step_s``."""
+        self.times[:] = time_s - np.arange(len(self.times))[::-1] * step_s
+        self.values[:] = value[:, None] + rate[:, None] * (self.times - time_s)[None, :]
+
+    def append(self, times: np.ndarray, values: np.ndarray) -> None:
+        n = len(times)
+        if n >= len(self.times):
+            self.times[:] = times[-len(self.times):]
+            self.values[:] = values[:, -len(self.times):]
+            return
+        self.times[:-n] = self.times[n:]
+        self.values[:, :-n] = self.values[:, n:]
+        self.times[-n:] = times
+        self.values[:, -n:] = values
+
+    def at(self, t: float) -> np.ndarray:
+        """Values at time t (clamped to the kept span) (nsim,)."""
+        j = int(np.searchsorted(self.times, t, side="right"))
+        if j <= 0:
+            return self.values[:, 0].copy()
+        if j >= len(self.times):
+            return self.values[:, -1].copy()
+        t0, t1 = self.times[j - 1], self.times[j]
+        w = 0.0 if t1 <= t0 else (t - t0) / (t1 - t0)
+        return self.values[:, j - 1] + w * (self.values[:, j] - self.values[:, j - 1])
+
+
+class SensorModels:
+    """All sensor models of a batch: feed the tick's per-step samples and the tick's truth, get :class:`Readings`.
+
+    Args:
+      params: ``params.sensors`` configures the models, ``params.simulation`` the tick, ``drive_motor`` the plant's
+        torque gain (which the inverter's torque estimate does not see).
+      nsim: batch size.
+      sim_ids: (nsim,) ids of the simulations for their noise streams (default 0 … nsim−1); a study passes its
+        sample numbers so that a simulation's readings do not depend on its batch.
+    """
+
+    def __init__(self, params: Params, nsim: int, *, sim_ids: np.ndarray | None = None) -> None:
+        self.p = params.sensors
+        self.nsim = nsim
+        self.period_s = params.simulation.control_period_s
+        self.dt = params.simulation.timestep_s
+        self.torque_gain = params.drive_motor.true_torque_gain
+        ids = np.arange(nsim) if sim_ids is None else np.asarray(sim_ids)
+        if ids.shape != (nsim,) or ids.dtype.kind not in "iu" or np.any(ids < 0):
+            raise ParameterError(f"sim_ids must be {nsim} non-negative integers; got {sim_ids!r}")
+        self.sim_ids = ids.astype(np.uint64)
+        self.ideal = self.p.mode == "ideal"
+        p = self.p
+        steps_per_tick = params.simulation.substeps
+        ticks = math.ceil(max(p.resolver_latency_s, p.tone_wheel_latency_s) / self.period_s) + 2
+        self._keep = steps_per_tick * ticks + 1
+        self._motor = _History(nsim, self._keep)
+        self._torque = _History(nsim, self._keep)
+        self._pitch = tone_wheel_pitch_rad(p)
+        n = p.tone_wheel_tooth_count
+        self._tooth_error = p.tone_wheel_pitch_error_rad * standard_normal(
+            p.seed, self.sim_ids[:, None], _CHANNELS["tone_pitch"], np.arange(n)[None, :])
+        self._edges_t = np.full((nsim, 0), np.nan)
+        self._edges_a = np.full((nsim, 0), np.nan)
+        self._last_out = np.zeros(nsim)
+        self._last_out_t = 0.0
+        self._tick = 0
+        self._can: deque[tuple[np.ndarray, ...]] = deque()
+        self._local: deque[tuple[np.ndarray, ...]] = deque()
+        self._started = False
+
+    # ------------------------------------------------------------------------------------------ feeding
+    def reset(self, truth: Truth) -> None:
+        """Start from the exact state at ``truth.time_s`` (the sensors have been running before)."""
+        self._motor.reset(truth.time_s, truth.motor_angle_rad, truth.motor_speed_rad_per_s, self.dt)
+        self._torque.reset(truth.time_s, truth.drive_torque_n_m, np.zeros(self.nsim), self.dt)
+        self._last_out = truth.output_angle_rad.astype(float).copy()
+        self._last_out_t = truth.time_s
+        self._edges_t = np.full((self.nsim, 0), np.nan)
+        self._edges_a = np.full((self.nsim, 0), np.nan)
+        self._tick = 0
+        self._can.clear()
+        self._local.clear()
+        self._started = True
+
+    def observe(self, steps: StepAngles) -> None:
+        """Take in the per-step samples of the tick that just ran (times increasing, after the last ones)."""
+        if not self._started:
+            raise ParameterError("SensorModels.observe before reset: call reset with the initial truth first")
+        self._motor.append(steps.time_s, steps.motor_angle_rad)
+        self._torque.append(steps.time_s, steps.drive_torque_n_m)
+        self._add_edges(steps.time_s, steps.output_angle_rad)
+
+    def _add_edges(self, times: np.ndarray, angles: np.ndarray) -> None:
+        """Tone-wheel edges between the last sample and ``angles`` (nsim, S) at ``times`` (S,)."""
+        prev = np.concatenate([self._last_out[:, None], angles[:, :-1]], axis=1)
+        t_prev = np.concatenate([[self._last_out_t], times[:-1]])
+        self._last_out = angles[:, -1].copy()
+        self._last_out_t = float(times[-1])
+        k0 = np.floor(prev / self._pitch)
+        k1 = np.floor(angles / self._pitch)
+        sims, steps = np.nonzero(k0 != k1)
+        if len(sims) == 0:
+            return
+        forward = k1[sims, steps] > k0[sims, steps]
+        tooth = np.where(forward, k0[sims, steps] + 1, k0[sims, steps])
+        edge_angle = tooth * self._pitch
+        a0, a1 = prev[sims, steps], angles[sims, steps]
+        ta, tb = t_prev[steps], times[steps]
+        frac = (edge_angle - a0) / (a1 - a0)
+        speed = (a1 - a0) / (tb - ta)
+        # The tooth's real edge is off its nominal angle by its manufacturing error: it passes the sensor that much
+        # later (at the local speed); the TCU still believes the nominal angle.
+        err = self._tooth_error[sims, np.mod(tooth, self.p.tone_wheel_tooth_count).astype(int)]
+        t_edge = ta + frac * (tb - ta) + err / speed
+        res = self.p.tone_wheel_timer_resolution_s
+        if res > 0:
+            t_edge = np.floor(t_edge / res + 1e-9) * res
+        count = np.bincount(sims, minlength=self.nsim)
+        width = self._edges_t.shape[1] + int(count.max())
+        new_t = np.full((self.nsim, width), np.nan)
+        new_a = np.full((self.nsim, width), np.nan)
+        new_t[:, :self._edges_t.shape[1]] = self._edges_t
+        new_a[:, :self._edges_a.shape[1]] = self._edges_a
+        fill = np.sum(~np.isnan(self._edges_t), axis=1)
+        order = np.argsort(sims, kind="stable")
+        sims_o = sims[order]
+        rank = np.arange(len(sims_o)) - np.searchsorted(sims_o, sims_o)
+        cols = fill[sims_o] + rank
+        new_t[sims_o, cols] = t_edge[order]
+        new_a[sims_o, cols] = edge_angle[order]
+        self._edges_t, self._edges_a = _compact(new_t, new_a)
+
+    # ------------------------------------------------------------------------------------------ reading
+    def read(self, truth: Truth) -> Readings:
+        """The readings the TCU has at ``truth.time_s`` (the end of the samples observed so far)."""
+        if not self._started:
+            self.reset(truth)
+        t = truth.time_s
+        n = self.nsim
+        nan = np.full(n, np.nan)
+        full = np.full(n, t)
+        if self.ideal:
+            return Readings(t, truth.motor_angle_rad.copy(), truth.motor_speed_rad_per_s.copy(), full.copy(),
+                            truth.drive_torque_n_m / self.torque_gain, full.copy(),
+                            truth.output_angle_rad[:, None].copy(), truth.output_speed_rad_per_s[:, None].copy(),
+                            full[:, None].copy(), truth.shift_shaft_angle_rad.copy(), full.copy())
+        p = self.p
+        k = self._tick
+        self._tick += 1
+        self._motor.append(np.array([t]), truth.motor_angle_rad[:, None])
+        self._torque.append(np.array([t]), truth.drive_torque_n_m[:, None])
+        # Inverter: resolver and torque estimate, sampled resolver_latency_s before the message.
+        t_res = t - p.resolver_latency_s
+        theta_m = self._motor.at(t_res)
+        noise = p.resolver_noise_electrical_rad / p.resolver_pole_pairs
+        theta_m = quantise(theta_m + noise * standard_normal(p.seed, self.sim_ids, _CHANNELS["resolver"], k),
+                           resolver_step_rad(p))
+        torque = self._torque.at(t_res)
+        torque = torque / self.torque_gain + p.torque_estimate_noise_n_m * standard_normal(
+            p.seed, self.sim_ids, _CHANNELS["torque"], k)
+        inverter = (theta_m, np.full(n, t_res), torque, np.full(n, t_res))
+        # TCU inputs: the edges that have reached it, the shift-shaft angle now.
+        ready = self._edges_t <= t - p.tone_wheel_latency_s + 1e-12
+        edge_t = np.where(ready, self._edges_t, np.nan)
+        edge_a = np.where(ready, self._edges_a, np.nan)
+        self._edges_t = np.where(ready, np.nan, self._edges_t)
+        self._edges_a = np.where(ready, np.nan, self._edges_a)
+        self._edges_t, self._edges_a = _compact(self._edges_t, self._edges_a)
+        edge_t, edge_a = _compact(edge_t, edge_a, min_width=1)
+        shift = quantise(truth.shift_shaft_angle_rad + p.shift_angle_noise_rad * standard_normal(
+            p.seed, self.sim_ids, _CHANNELS["shift_angle"], k), shift_angle_step_rad(p))
+        local = (edge_a, edge_t, shift, full.copy())
+        theta_m, t_m, torque, t_tq = _delay(self._can, inverter, p.can_delay_ticks)
+        edge_a, edge_t, shift, t_s = _delay(self._local, local, p.local_delay_ticks, edges=(0, 1))
+        return Readings(t, theta_m, nan.copy(), t_m, torque, t_tq, edge_a, np.full(edge_a.shape, np.nan), edge_t,
+                        shift, t_s)
+
+
+def _compact(times: np.ndarray, values: np.ndarray, *, min_width: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Edge arrays (nsim, W) with the valid entries moved left in time order, trimmed to the widest row."""
+    valid = ~np.isnan(times)
+    width = max(int(valid.sum(axis=1).max(initial=0)), min_width)
+    key = np.where(valid, times, np.inf)
+    order = np.argsort(key, axis=1, kind="stable")[:, :width]
+    t = np.take_along_axis(times, order, axis=1) if width else np.zeros((times.shape[0], 0))
+    v = np.take_along_axis(values, order, axis=1) if width else np.zeros((times.shape[0], 0))
+    if t.shape[1] < width:
+        pad = width - t.shape[1]
+        t = np.pad(t, ((0, 0), (0, pad)), constant_values=np.nan)
+        v = np.pad(v, ((0, 0), (0, pad)), constant_values=np.nan)
+    return t, v
+
+
+def _delay(queue: deque, sample: tuple[np.ndarray, ...], ticks: int, *, edges: tuple[int, ...] = ()
+           ) -> tuple[np.ndarray, ...]:
+    """The sample put in ``ticks`` ticks ago (the oldest one while the queue fills).
+
+    Scalar channels are held: until the first message arrives the TCU has its last value, the first sample. Edge
+    channels (indices ``edges``) deliver nothing until their first message arrives.
+    """
+    queue.append(sample)
+    if len(queue) > ticks:
+        return queue.popleft()
+    first = queue[0]
+    return tuple(np.full_like(v, np.nan) if i in edges else v for i, v in enumerate(first))

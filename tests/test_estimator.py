@@ -1,0 +1,128 @@
+"""The state estimator converges on a known trajectory; its filter equals filterpy's on one simulation."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from filterpy.common import Q_continuous_white_noise
+from filterpy.kalman import KalmanFilter
+
+from nsamt_mj import driveline
+from nsamt_mj.controllers.estimator import DrivelineEstimator, KinematicFilter, white_jerk_covariance
+from nsamt_mj.params import Params
+from nsamt_mj.sensor_models import SensorModels, StepAngles, Truth
+
+P = Params()
+J_IN, J_OUT = driveline.input_inertia_kg_m2(P), driveline.output_inertia_kg_m2(P)
+
+
+def _trajectory(p: Params, *, ticks: int, lag_scale: float = 1.0, gain: float = 1.0, load_step_n_m: float = 100.0,
+                w_out=(60.0, 100.0, 160.0)):
+    """A first-order-lag motor under a ±200 N·m square wave and a decelerating output shaft (road load 20 N·m,
+    +load_step at 0.1 s), stepped exactly, through the sensor models into the estimator: per-tick errors."""
+    dt, s_steps, period = p.simulation.timestep_s, p.simulation.substeps, p.simulation.control_period_s
+    tau = p.drive_motor.torque_time_constant_s * lag_scale
+    n = len(w_out)
+    w_o = np.array(w_out, float)
+    th_o = np.full(n, 0.3)
+    w_m, th_m, torque = 2.5 * w_o, np.full(n, 1.0), np.zeros(n)
+    sm = SensorModels(p.replace(drive_motor={"true_torque_gain": gain}), n)
+    est = DrivelineEstimator(p, n, initial_output_speed_rad_per_s=w_o + 3.0, initial_motor_speed_rad_per_s=w_m - 5.0)
+
+    def truth(t: float) -> Truth:
+        return Truth(t, th_o.copy(), w_o.copy(), th_m.copy(), w_m.copy(), np.zeros(n), gain * torque)
+
+    sm.reset(truth(0.0))
+    rows = []
+    for k in range(ticks):
+        t = k * period
+        est.step(sm.read(truth(t)))
+        e = est.at(t)
+        load = 20.0 + (load_step_n_m if t >= 0.1 else 0.0)
+        rel = e.relative(1.5, J_IN)
+        rows.append({"t": t, "theta_m": e.motor[:, 0] - th_m, "omega_m": e.motor[:, 1] - w_m,
+                     "theta_o": e.output[:, 0] - th_o, "omega_o": e.output[:, 1] - w_o,
+                     "d_theta": rel.delta_theta_rad - (th_o - th_m / 1.5), "d_theta_std": rel.delta_theta_std_rad,
+                     "road": e.road_load_n_m - load})
+        demand = np.full(n, 200.0 * math.copysign(1.0, math.sin(2 * math.pi * t / 0.04)))
+        est.command(t, demand)
+        ts, o, m, q = [], [], [], []
+        for j in range(s_steps):
+            ts.append(t + j * dt)
+            o.append(th_o.copy())
+            m.append(th_m.copy())
+            q.append(gain * torque)
+            torque = demand + (torque - demand) * math.exp(-dt / tau)
+            w_m = w_m + gain * torque / J_IN * dt
+            th_m = th_m + w_m * dt
+            w_o = w_o - load / J_OUT * dt
+            th_o = th_o + w_o * dt
+        sm.observe(StepAngles(np.array(ts), np.array(o).T, np.array(m).T, np.array(q).T))
+    return {key: np.array([r[key] for r in rows]) for key in rows[0]}
+
+
+def test_converges_with_realistic_sensors():
+    err = _trajectory(P, ticks=200)
+    late = slice(30, None)  # after 30 ms from a prior 5 rad/s (motor) and 3 rad/s (output) off
+    assert np.abs(err["omega_o"][late]).max() < 0.3
+    assert np.abs(err["omega_m"][late]).max() < 2.0
+    assert np.sqrt(np.mean(err["omega_m"][late] ** 2)) < 0.5
+    assert np.abs(err["d_theta"][late]).max() < 2e-3  # 4 % of the 0.056 rad half window
+    # the reported uncertainty is honest: the Δθ error stays within 4σ
+    assert np.all(np.abs(err["d_theta"][late]) < 4 * err["d_theta_std"][late] + 2e-4)
+    # road load from the output shaft's deceleration: the +100 N·m step at 0.1 s is seen within 40 ms
+    road = err["road"][140:]
+    assert abs(road.mean()) < 10.0
+
+
+def test_converges_with_the_plant_off_nominal():
+    err = _trajectory(P, ticks=200, lag_scale=2.0, gain=0.95)
+    late = slice(30, None)
+    assert np.sqrt(np.mean(err["omega_m"][late] ** 2)) < 0.8
+    assert np.abs(err["d_theta"][late]).max() < 3e-3
+
+
+def test_ideal_sensors_give_the_state():
+    err = _trajectory(P.replace(sensors={"mode": "ideal"}), ticks=100)
+    for key in ("theta_m", "omega_m", "theta_o", "omega_o"):
+        assert np.abs(err[key][5:]).max() < 1e-6, key
+
+
+def test_white_jerk_covariance_is_filterpys():
+    for h in (1e-4, 1e-3, 0.02):
+        np.testing.assert_allclose(white_jerk_covariance(np.array(h), 3.0),
+                                   Q_continuous_white_noise(dim=3, dt=h, spectral_density=3.0), rtol=1e-12)
+
+
+def test_batch_filter_equals_filterpy_on_one_simulation():
+    rng = np.random.default_rng(1)
+    q, r = 5e3, 1e-6
+    x0, p0 = np.array([0.1, 20.0, 0.0]), np.diag([1e-4, 4.0, 100.0])
+    ours = KinematicFilter(2, q, np.stack([x0, x0]), p0, np.zeros(2))
+    ref = KalmanFilter(dim_x=3, dim_z=1)
+    ref.x, ref.P, ref.R, ref.H = x0.copy(), p0.copy(), np.array([[r]]), np.array([[1.0, 0.0, 0.0]])
+    t = 0.0
+    for _ in range(50):
+        h = rng.uniform(2e-4, 2e-3)
+        t += h
+        z = 0.1 + 20.0 * t - 3.0 * t * t + rng.normal(0, 1e-3)
+        ref.F = np.array([[1, h, h * h / 2], [0, 1, h], [0, 0, 1]])
+        ref.Q = Q_continuous_white_noise(dim=3, dt=h, spectral_density=q)
+        ref.predict()
+        ref.update(np.array([z]))
+        ours.predict(np.full(2, t), np.array([True, False]))
+        ours.update(0, np.array([z, 0.0]), r, np.array([True, False]))
+        np.testing.assert_allclose(ours.x[0], ref.x, rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(ours.p[0], ref.P, rtol=1e-7, atol=1e-15)
+    np.testing.assert_array_equal(ours.x[1], x0)  # masked out: untouched
+
+
+def test_at_does_not_change_the_filters():
+    err_a = _trajectory(P, ticks=40)
+    err_b = _trajectory(P, ticks=40)
+    for key in err_a:
+        np.testing.assert_array_equal(err_a[key], err_b[key])
+    with pytest.raises(Exception, match="before the first step"):
+        DrivelineEstimator(P, 1).at(0.0)
