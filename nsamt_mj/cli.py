@@ -219,7 +219,7 @@ def cmd_shift(args: argparse.Namespace) -> int:
         recordings.wait()
     finally:
         recordings.close()
-    ok = all(result[k]["engaged"] and result[k].get("torque_recovered", True) for k in strategies)
+    ok = all(result[k]["engaged"] and result[k]["torque_recovered"] for k in strategies)
     return 0 if ok else 1
 
 

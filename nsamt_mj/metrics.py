@@ -7,6 +7,8 @@ Definitions (the README repeats them):
 - peak loaded axial force [N]: the same max over the whole run, including the flanks' friction when the sleeve
   still slides while torque is transmitted;
 - peak circumferential contact torque [N·m]: max |torque about the shaft axis| of the target ring on the sleeve;
+- final circumferential contact torque [N·m]: mean |torque about the shaft axis| of the target ring on the sleeve
+  over the last control tick a simulation ran (what the teeth carry when the shift is over);
 - clash event: an episode in which the target ring's axial contact force exceeds the clash threshold while the
   full-width flanks do not yet overlap (|x_slv| < H_l on the target side); an episode ends when the force has
   stayed below the threshold for 2 ms, so one clash that chatters counts once;
@@ -50,6 +52,8 @@ class ContactMetrics:
     """first time the true sleeve position crosses neutral towards the target ring [s]."""
     engaged_s: np.ndarray
     """first time the true sleeve position reaches the engaged point (flanks carrying torque) [s]."""
+    final_circumferential_torque_n_m: np.ndarray
+    """mean |torque| of the target ring's teeth on the sleeve over the last control tick the simulation ran [N·m]."""
 
 
 class ContactMetricsRecorder:
@@ -76,6 +80,7 @@ class ContactMetricsRecorder:
         self.dt = loop.model.opt.timestep
         self._peak_f = np.zeros(n)
         self._peak_t = np.zeros(n)
+        self._final_t = np.zeros(n)
         self._events = np.zeros(n, int)
         self._first = np.full(n, np.nan)
         self._last_clash_step = np.full(n, -(10**12))
@@ -104,6 +109,7 @@ class ContactMetricsRecorder:
         self._peak_f = np.maximum(self._peak_f, np.maximum(np.where(engaging, axial, 0.0).max(axis=1), 0.0))
         self._peak_loaded = np.maximum(self._peak_loaded, np.maximum(axial.max(axis=1), 0.0))
         self._peak_t = np.maximum(self._peak_t, np.abs(torque).max(axis=1))
+        self._final_t = np.where(act, np.abs(torque).mean(axis=1), self._final_t)
         before_flanks = self.sign * x < self.flanks_overlap_m
         clash = (axial > self.threshold) & before_flanks
         nsub = clash.shape[1]
@@ -140,4 +146,4 @@ class ContactMetricsRecorder:
         rms_true = np.where(self._count > 0, np.sqrt(self._sq_true / cnt) * 1e3, np.nan)
         return ContactMetrics(self._peak_f.copy(), self._peak_loaded.copy(), self._peak_t.copy(),
                               self._events.copy(), self._first.copy(), self._energy.copy(), rms, rms_true,
-                              self._max * 1e3, self._neutral.copy(), self._engaged.copy())
+                              self._max * 1e3, self._neutral.copy(), self._engaged.copy(), self._final_t.copy())

@@ -15,7 +15,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj import geometry
-from nsamt_mj.controllers.sequencer import ShiftEvent, ShiftPhase, ShiftSequencer, Strategy, parse_enum
+from nsamt_mj.controllers.phases import ShiftPhase
+from nsamt_mj.controllers.sequencer import ShiftSequencer, Strategy, parse_enum
+from nsamt_mj.controllers.shift_times import ShiftEvent
 from nsamt_mj.controllers.tracking import TrackingLaw
 from nsamt_mj.driveline import ShiftDirection, gear_ratios
 from nsamt_mj.errors import ParameterError
@@ -28,6 +30,23 @@ from nsamt_mj.state import InitialState, make_state
 
 MAX_SHIFT_DURATION_S = 1.0
 """Simulated time after which a shift that has not finished is cut off (and counted as not done) [s]."""
+
+RECOVERED_TORQUE_FRACTION = 0.5
+"""A shift has recovered the torque only if, at the end of the settle time, the target ring's teeth carry at least
+this fraction of :func:`expected_teeth_torque_n_m`: "recovered" means through the teeth, not the motor's demand."""
+
+
+def expected_teeth_torque_n_m(params: Params, direction: ShiftDirection) -> float:
+    r"""The torque the target ring's teeth carry onto the sleeve once the new gear's torque is back [N·m].
+
+    The drive motor's recovered torque :math:`T_\text{new}` reaches the target ring through its gear mesh,
+    :math:`T_\text{ring} = T_\text{new}\,i_\text{new}` (θ_gr = θ_m/i). While the vehicle accelerates, the motor
+    side's own inertia keeps :math:`J_m i^2/(J_m i^2 + J_\text{out})` of it (≈ 1 % at the defaults) and the road
+    load adds as much of :math:`T_\text{load}`: both far inside :data:`RECOVERED_TORQUE_FRACTION`.
+    """
+    torque = min(params.shift.recovery_torque_n_m, params.drive_motor.torque_limit_n_m)
+    dl = params.driveline
+    return torque * (dl.gear2_ratio if direction is ShiftDirection.UP else dl.gear1_ratio)
 
 
 def shift_initial_state(params: Params, direction: ShiftDirection, initial_angle_rad: np.ndarray,
@@ -79,6 +98,11 @@ class ShiftMetrics:
     predicted_clash: np.ndarray
     """the geometric predicate (straight push) at the relative angle the teeth would have when the sleeve reaches
     H_l: the angle measured when the tips met, carried forward with the measured Δω and Δf (the ring coasts)."""
+    torque_recovered: np.ndarray | None = None
+    """the shift finished and the target ring's teeth carry the new gear's torque (:data:`RECOVERED_TORQUE_FRACTION`
+    of :func:`expected_teeth_torque_n_m`) at its end."""
+    final_teeth_torque_n_m: np.ndarray | None = None
+    """|torque| of the target ring's teeth on the sleeve over the last control tick [N·m]."""
 
     def summary(self, i: int = 0) -> dict[str, float | int | bool]:
         """The main job's JSON fields of simulation ``i``."""
@@ -87,6 +111,9 @@ class ShiftMetrics:
                 "peak_loaded_axial_force_n": _num(self.peak_loaded_axial_force_n[i]),
                 "peak_circumferential_torque_n_m": _num(self.peak_circumferential_torque_n_m[i]),
                 "clash_events": int(self.clash_events[i]), "engaged": bool(self.engaged[i]),
+                "torque_recovered": None if self.torque_recovered is None else bool(self.torque_recovered[i]),
+                "final_teeth_torque_n_m": None if self.final_teeth_torque_n_m is None
+                else _num(self.final_teeth_torque_n_m[i]),
                 "tracking_rms_mm": _num(self.tracking_rms_mm[i]),
                 "shift_energy_j": _num(self.shift_energy_j[i]),
                 "tips_delta_omega_rad_per_s": _num(self.tips_delta_omega_rad_per_s[i]),
@@ -172,6 +199,13 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
     for i in np.flatnonzero(not_done):
         if not reasons[i]:
             reasons[i] = f"not finished within {duration_s} s (phase {ShiftPhase(int(seq.phase[i])).name})"
+    expected = expected_teeth_torque_n_m(params, direction)
+    teeth = cm.final_circumferential_torque_n_m
+    recovered = ~not_done & (teeth >= RECOVERED_TORQUE_FRACTION * expected)
+    for i in np.flatnonzero(~not_done & ~recovered):
+        reasons[i] = reasons[i] or (f"torque not recovered: the target ring's teeth carry {teeth[i]:.1f} N·m at the "
+                                    f"end, expected {expected:.1f} N·m (T_new·i_new)")
+    done_t = np.where(recovered, done_t, np.nan)
     metrics = ShiftMetrics(
         initial_angle_rad=angles, shift_time_s=done_t - params.shift.command_time_s,
         engagement_time_s=cm.engaged_s - cm.neutral_s, peak_axial_force_n=cm.peak_axial_force_n,
@@ -181,6 +215,6 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
         failure_reason=reasons, tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
         shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=times.tips_delta_omega_rad_per_s,
         tips_delta_theta_rad=times.tips_delta_theta_rad,
-        predicted_clash=_predicted_clash(times, params))
+        predicted_clash=_predicted_clash(times, params), torque_recovered=recovered, final_teeth_torque_n_m=teeth)
     return ShiftRun(strategy, direction, metrics, times.phase_start_s, times.events, result,
                     tracer.trace() if tracer else None, trace_sim)
