@@ -1,0 +1,158 @@
+"""``nsamt-mj hil``: the real-time run's command line (hooked into :mod:`nsamt_mj.cli` by :func:`add_hil_parser`)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+from nsamt_mj import params as params_mod
+from nsamt_mj.hil.job import HilJob
+from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
+from nsamt_mj.hil.session import ROLES, run_job
+from nsamt_mj.hil.settings import Faults, LinkSettings
+from nsamt_mj.tables import table
+
+DEFAULT_OUT = Path("out") / "hil"
+
+
+def add_hil_options(p: argparse.ArgumentParser) -> None:
+    """The options of ``nsamt-mj hil`` (also used by experiments/hil_realtime_vs_offline.py)."""
+    p.add_argument("--config", type=Path, default=None,
+                   help="partial TOML file overriding the defaults (see `nsamt-mj config dump`)")
+    p.add_argument("--role", choices=ROLES, default="both",
+                   help="both: start the plant and the controller process; plant/controller: only this side "
+                        "(start the other with the same options, in either order)")
+    p.add_argument("--job", choices=("track", "shift"), default="track",
+                   help="track: the Fig. 14 case (ESO + backstepping follows neutral → engaged, no tooth contact); "
+                        "shift: the full shift")
+    p.add_argument("--strategy", choices=("active", "conventional", "both"), default="both", help="shift only")
+    p.add_argument("--shift", choices=("up", "down"), default="up", help="shift only; up: 1→2, down: 2→1")
+    p.add_argument("--initial-angle-deg", type=float, default=5.0,
+                   help="shift only: relative angle sleeve − target ring at the start, 0 = aligned")
+    p.add_argument("--law", choices=("backstepping", "pid"), default="backstepping", help="tracking law")
+    p.add_argument("--rtf", type=float, default=None,
+                   help="real-time factor (simulated / wall time, ≤ 1); default: the fastest the plant can hold, "
+                        "measured before the run")
+    p.add_argument("--duration", type=float, default=None, help="cut the run off after this simulated time [s]")
+    p.add_argument("--plant-port", type=int, default=DEFAULT_PLANT_PORT, help="UDP port of the plant on 127.0.0.1")
+    p.add_argument("--controller-port", type=int, default=DEFAULT_CONTROLLER_PORT,
+                   help="UDP port of the controller on 127.0.0.1")
+    p.add_argument("--peer-timeout", type=float, default=20.0, help="wait this long for the other side [s]")
+    p.add_argument("--lost-timeout", type=float, default=2.0,
+                   help="report the other side lost after this long without a packet during the run [s]")
+    p.add_argument("--phase", type=float, default=0.5,
+                   help="the controller's tick within the plant's period, as a fraction of it")
+    p.add_argument("--spin-us", type=float, default=200.0, help="busy-wait before each deadline [µs]")
+    p.add_argument("--no-pin", action="store_true", help="do not pin the plant to CPU 0 and the controller to CPU 1")
+    p.add_argument("--inject-drop", type=int, action="append", default=[], metavar="TICK",
+                   help="fault injection: the plant does not send the measurement of this tick (repeatable)")
+    p.add_argument("--inject-late", type=int, action="append", default=[], metavar="TICK",
+                   help="fault injection: the controller stalls 2.5 periods at this tick (repeatable)")
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})")
+    p.add_argument("--json", action="store_true", help="print the results as JSON")
+    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+
+
+def add_hil_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Add ``hil`` to the command line's subparsers."""
+    p = subparsers.add_parser("hil", help="real-time run: controller process at 1 kHz, MuJoCo plant process, UDP; "
+                                          "compared with the offline run (Fig. 14)")
+    add_hil_options(p)
+    p.set_defaults(func=cmd_hil)
+    return p
+
+
+def settings_from_args(args: argparse.Namespace) -> LinkSettings:
+    return LinkSettings(plant_port=args.plant_port, controller_port=args.controller_port,
+                        peer_timeout_s=args.peer_timeout, lost_timeout_s=args.lost_timeout,
+                        real_time_factor=args.rtf, controller_phase=args.phase, spin_s=args.spin_us * 1e-6,
+                        pin_cpus=not args.no_pin,
+                        faults=Faults(drop_measurements=frozenset(args.inject_drop),
+                                      late_controller_ticks=frozenset(args.inject_late)))
+
+
+def jobs_from_args(args: argparse.Namespace) -> list[HilJob]:
+    if args.job == "track":
+        return [HilJob("track", law=args.law, duration_s=args.duration)]
+    strategies = ("active", "conventional") if args.strategy == "both" else (args.strategy,)
+    return [HilJob("shift", strategy=s, direction=args.shift, initial_angle_rad=math.radians(args.initial_angle_deg),
+                   law=args.law, duration_s=args.duration) for s in strategies]
+
+
+def run_from_args(args: argparse.Namespace) -> dict[str, dict]:
+    """Every job of the arguments, one after the other; results by job name."""
+    p = params_mod.load(args.config)
+    settings = settings_from_args(args)
+    return {job.name: run_job(job, p, settings, role=args.role, out_dir=args.out, figures_on=not args.no_figures)
+            for job in jobs_from_args(args)}
+
+
+def cmd_hil(args: argparse.Namespace) -> int:
+    try:
+        results = run_from_args(args)
+    except KeyboardInterrupt:
+        print("nsamt-mj hil: interrupted; both sides stopped", file=sys.stderr)
+        return 130
+    if args.json:
+        print(json.dumps(results, indent=2))
+    else:
+        for r in results.values():
+            print(summary_table(r))
+            if "figure" in r:
+                print(f"figure: {r['figure']}")
+        print(f"results: {args.out}/hil_*.json")
+    return 0
+
+
+def _q(d: dict | None, fmt: str = "{:.3f}") -> str:
+    if not d or d.get("p50") is None:
+        return "—"
+    return "/".join(fmt.format(d[k]) for k in ("p50", "p99", "max"))
+
+
+def summary_table(r: dict) -> str:
+    """The timing and comparison of one job's result as a text table."""
+    rows = []
+    for side in ("plant", "controller"):
+        if side not in r:
+            continue
+        t = r[side]["timing"]
+        rows += [[f"{side}: tick period p50/p99/max [ms]", _q(t["period_ms"])],
+                 [f"{side}: jitter |period − nominal| p50/p99/max [µs]", _q(t["jitter_us"], "{:.1f}")],
+                 [f"{side}: work per tick p50/p99/max [ms]", _q(t["work_ms"])],
+                 [f"{side}: deadline misses / ticks (hit %)",
+                  f"{t['deadline_misses']} / {t['ticks']} ({t['deadline_hit_percent']:.2f} %)"
+                  if t["ticks"] else "—"]]
+        c = r[side]["counters"]
+        rows.append([f"{side}: " + ", ".join(k.replace("_", " ") for k in c), " / ".join(str(v) for v in c.values())])
+    if "plant" in r:
+        rows.append(["round trip, measurement sent → its command received, p50/p99/max [ms]",
+                     _q(r["plant"]["round_trip_ms"])])
+        rows.append(["one-way latency of a command p50/p99/max [µs]", _q(r["plant"]["command_latency_us"], "{:.1f}")])
+    if "controller" in r:
+        rows.append(["controller step compute p50/p99/max [µs]", _q(r["controller"]["compute_us"], "{:.0f}")])
+    if "comparison" in r:
+        c = r["comparison"]["sleeve_position"]
+        rows += [["real-time factor", f"{r['real_time_factor']:g}"],
+                 ["sleeve position: max |real time − offline| [mm]", f"{c['max_difference_mm']:.4f}"],
+                 ["lag (best time shift) [ms]", f"{c['lag_ms']:.3f}"],
+                 ["sleeve position: max difference after the lag [mm]", f"{c['max_difference_after_lag_mm']:.4f}"]]
+    text = f"{r['job']} ({r['role']}; load average before {r['load_average_before'][0]:.2f})\n"
+    text += table(rows, ["", "value"])
+    if "metrics" in r:
+        m = r["metrics"]
+        keys = [k for k in m["offline"] if not isinstance(m["offline"][k], list | dict)]
+        mrows = [[k, _fmt(m["offline"].get(k)), _fmt(m["real_time"].get(k))] for k in keys]
+        text += "\n" + table(mrows, ["metric", "offline", "real time"])
+    return text
+
+
+def _fmt(v) -> str:
+    if v is None:
+        return "—"
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return str(v)

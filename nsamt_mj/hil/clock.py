@@ -1,0 +1,90 @@
+"""Fixed-rate wall-clock ticks: absolute deadlines on ``time.perf_counter_ns``, and their statistics.
+
+Tick k is due at ``epoch + k·period``. Waiting for it sleeps until ``spin`` before the deadline and busy-waits the
+rest, because ``time.sleep`` wakes 50–100 µs late on Linux (timer slack, scheduling) and later under load. Because
+the deadlines are absolute, a late tick does not shift the ones after it (no drift); a tick whose work ends after
+the next deadline is a deadline miss, and the next tick starts at once (it is already due).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+DEFAULT_SPIN_S = 200e-6
+"""Busy-wait before each deadline [s]: longer than a sleep's usual lateness on an idle Linux box."""
+
+
+class TickClock:
+    """Absolute-deadline tick scheduler and recorder.
+
+    Args:
+      period_s: tick period in wall-clock time [s].
+      spin_s: busy-wait tail before each deadline [s].
+    """
+
+    def __init__(self, period_s: float, *, spin_s: float = DEFAULT_SPIN_S) -> None:
+        self.period_ns = round(period_s * 1e9)
+        self.spin_ns = round(spin_s * 1e9)
+        self.epoch_ns = time.perf_counter_ns()
+        self._due: list[int] = []
+        self._wake: list[int] = []
+        self._done: list[int] = []
+
+    def start(self, epoch_ns: int) -> None:
+        """Tick 0 is due at ``epoch_ns`` (perf_counter_ns); forget earlier ticks."""
+        self.epoch_ns = epoch_ns
+        self._due, self._wake, self._done = [], [], []
+
+    def deadline_ns(self, k: int) -> int:
+        return self.epoch_ns + k * self.period_ns
+
+    def wait(self, k: int) -> int:
+        """Wait until tick k is due; returns the wake time (perf_counter_ns). Closes the previous tick."""
+        now = time.perf_counter_ns()
+        if self._wake and len(self._done) < len(self._wake):
+            self._done.append(now)
+        due = self.deadline_ns(k)
+        remaining = due - now - self.spin_ns
+        if remaining > 0:
+            time.sleep(remaining * 1e-9)
+        now = time.perf_counter_ns()
+        while now < due:
+            now = time.perf_counter_ns()
+        self._due.append(due)
+        self._wake.append(now)
+        return now
+
+    def finish(self) -> None:
+        """The current tick's work is done (call after the last tick)."""
+        if self._wake and len(self._done) < len(self._wake):
+            self._done.append(time.perf_counter_ns())
+
+    def stats(self) -> dict:
+        """Period, jitter, wake latency and work time (p50/p99/max) and the deadline misses of the ticks so far."""
+        n = len(self._done)
+        due = np.asarray(self._due[:n], np.int64)
+        wake = np.asarray(self._wake[:n], np.int64)
+        done = np.asarray(self._done[:n], np.int64)
+        period = np.diff(wake) * 1e-6
+        nominal = self.period_ns * 1e-6
+        misses = int(np.sum(done > due + self.period_ns))
+        return {
+            "ticks": n,
+            "nominal_period_ms": nominal,
+            "period_ms": quantiles(period),
+            "jitter_us": quantiles(np.abs(period - nominal) * 1e3),
+            "wake_latency_us": quantiles((wake - due) * 1e-3),
+            "work_ms": quantiles((done - wake) * 1e-6),
+            "deadline_misses": misses,
+            "deadline_hit_percent": 100.0 * (n - misses) / n if n else None,
+        }
+
+
+def quantiles(x: np.ndarray) -> dict[str, float | None]:
+    """p50, p99 and max of ``x`` (None for an empty sample)."""
+    x = np.asarray(x, float)
+    if x.size == 0:
+        return {"p50": None, "p99": None, "max": None}
+    return {"p50": float(np.percentile(x, 50)), "p99": float(np.percentile(x, 99)), "max": float(np.max(x))}

@@ -1,0 +1,142 @@
+"""The controller process: the offline run's controller object, stepped at a fixed wall-clock rate on the
+measurements that arrive over the bench link.
+
+At each of its ticks (absolute deadlines, phase-locked to the plant's by the start packet and offset by
+``controller_phase`` of a period) it reads the newest measurement, steps the controller once on it and sends the
+command. A tick without a new measurement steps nothing (the controller's observer and planners advance one period
+per step) and is counted; so are measurements that never arrive and ticks whose work overruns the next deadline.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from nsamt_mj.hil.clock import TickClock, quantiles
+from nsamt_mj.hil.job import HilJob, make_controller, sequencer_summary
+from nsamt_mj.hil.protocol import CONTROL_FIELDS, FLAG_DONE, MEAS_FIELDS, HilError, Kind, Link, StopReason, pack_signals
+from nsamt_mj.hil.settings import LinkSettings
+from nsamt_mj.interfaces import Measurements
+from nsamt_mj.params import Params
+
+
+@dataclass
+class ControllerOutcome:
+    """What the controller process measured (picklable)."""
+
+    timing: dict
+    counters: dict
+    compute_us: dict
+    measurement_latency_us: dict
+    response_us: dict
+    sequencer: dict | None
+    steps: int
+
+
+def await_plant(link: Link, fingerprint: int, settings: LinkSettings) -> tuple[int, int]:
+    """Say hello until the plant answers with the start; returns (the plant's tick 0 as perf_counter_ns, period ns).
+    HilError after the peer timeout."""
+    deadline = time.perf_counter() + settings.peer_timeout_s
+    while time.perf_counter() < deadline:
+        link.send(Kind.HELLO, 0, 0.0, (fingerprint,))
+        for pkt in link.wait(0.05):
+            if pkt.kind is Kind.START:
+                fp, first_in_ns, period_ns, _ = pkt.payload
+                if fp != fingerprint:
+                    raise HilError("the plant runs a different job (fingerprints differ): give both sides the same "
+                                   "--job, --strategy, --shift, --initial-angle-deg and --config")
+                age_ns = time.time_ns() - pkt.recv_ns
+                return time.perf_counter_ns() - age_ns + first_in_ns, period_ns
+            if pkt.kind is Kind.STOP:
+                raise HilError("the plant stopped before the run started")
+    raise HilError(f"no plant appeared on {link.peer[0]}:{link.peer[1]} within {settings.peer_timeout_s:g} s "
+                   f"(controller on port {link.port}); start it with `nsamt-mj hil --role plant` and the same "
+                   f"options, or use --role both")
+
+
+def _measurements(values: tuple[float, ...], time_s: float) -> Measurements:
+    fields = {name: np.array([v]) for name, v in zip(MEAS_FIELDS, values, strict=True)}
+    return Measurements(time_s=np.array([time_s]), **fields)
+
+
+def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, fingerprint: int) -> ControllerOutcome:
+    """Build the job's controller, wait for the plant, run until the plant's stop."""
+    controller = make_controller(job, params)
+    link = Link(settings.controller_port, settings.plant_port)
+    faults = settings.faults
+    counters = {"steps": 0, "ticks_without_measurement": 0, "measurements_received": 0,
+                "measurements_superseded": 0, "measurements_lost": 0, "late_ticks_injected": 0,
+                "malformed_packets": 0, "send_errors": 0}
+    compute_ns: list[int] = []
+    latency_ns: list[int] = []
+    response_ns: list[int] = []
+    received: set[int] = set()
+    stopped = False
+    try:
+        epoch, period_ns = await_plant(link, fingerprint, settings)
+        clock = TickClock(period_ns * 1e-9, spin_s=settings.spin_s)
+        clock.start(epoch + round(settings.controller_phase * period_ns))
+        last_seq = -1
+        last_heard = time.perf_counter() + 0.5
+        k = 0
+        stop = None
+        while stop is None:
+            clock.wait(k)
+            if k in faults.late_controller_ticks:
+                counters["late_ticks_injected"] += 1
+                end = time.perf_counter() + faults.late_by_s
+                while time.perf_counter() < end:
+                    pass
+            newest = None
+            for pkt in link.poll():
+                if pkt.kind is Kind.STOP:
+                    stop = pkt.payload[0]
+                elif pkt.kind is Kind.MEAS:
+                    last_heard = time.perf_counter()
+                    counters["measurements_received"] += 1
+                    received.add(pkt.seq)
+                    latency_ns.append(pkt.recv_ns - pkt.sent_ns)
+                    if pkt.seq <= last_seq:
+                        continue
+                    if newest is not None:
+                        counters["measurements_superseded"] += 1
+                    newest = pkt
+            if newest is not None:
+                t0 = time.perf_counter_ns()
+                cmd = controller.step(_measurements(newest.payload, newest.sim_time_s))
+                compute_ns.append(time.perf_counter_ns() - t0)
+                mask, values = pack_signals(cmd.signals)
+                controls = tuple(float(np.asarray(getattr(cmd, name))[0]) for name in CONTROL_FIELDS)
+                flags = FLAG_DONE if bool(np.all(controller.done)) else 0
+                sent = link.send(Kind.CMD, newest.seq, newest.sim_time_s, (*controls, mask, *values), flags)
+                response_ns.append(sent - newest.recv_ns)
+                counters["steps"] += 1
+                last_seq = newest.seq
+            elif stop is None and last_seq >= 0:
+                counters["ticks_without_measurement"] += 1
+            if stop is None and time.perf_counter() - last_heard > settings.lost_timeout_s:
+                raise HilError(f"the plant stopped sending: nothing for {settings.lost_timeout_s:g} s "
+                               f"(controller tick {k})")
+            k += 1
+        clock.finish()
+        stopped = True
+        if stop != StopReason.FINISHED:
+            why = StopReason(stop).name.lower() if stop in StopReason._value2member_map_ else "unknown reason"
+            raise HilError(f"the plant stopped the run ({why}) after {counters['steps']} controller steps")
+    except KeyboardInterrupt:
+        link.send(Kind.STOP, 0, 0.0, (StopReason.INTERRUPTED,))
+        stopped = True
+        raise
+    finally:
+        if not stopped:
+            link.send(Kind.STOP, 0, 0.0, (StopReason.ERROR,))
+        link.close()
+    counters["measurements_lost"] = (last_seq + 1 - len({s for s in received if s <= last_seq})) if last_seq >= 0 \
+        else 0
+    counters["malformed_packets"] = link.malformed
+    counters["send_errors"] = link.send_errors
+    return ControllerOutcome(clock.stats(), counters, quantiles(np.asarray(compute_ns) * 1e-3),
+                             quantiles(np.asarray(latency_ns) * 1e-3), quantiles(np.asarray(response_ns) * 1e-3),
+                             sequencer_summary(controller), counters["steps"])

@@ -1,0 +1,248 @@
+"""What a real-time run runs: the job (tracking or shift), its controller and its plant, built exactly as the offline
+runs of :mod:`nsamt_mj.track` and :mod:`nsamt_mj.shift` build them, and the offline run itself.
+
+The controller objects are the offline ones (:class:`~nsamt_mj.track.TrackingController`,
+:class:`~nsamt_mj.controllers.sequencer.ShiftSequencer`) made with the same arguments; the plant is the same
+:class:`~nsamt_mj.sim.ClosedLoop` (a batch of one) from the same initial state, with the same observers.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from nsamt_mj import disturbance, geometry
+from nsamt_mj.controllers.sequencer import ShiftPhase, ShiftSequencer, Strategy, parse_enum
+from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
+from nsamt_mj.controllers.trajectory import plan_move
+from nsamt_mj.driveline import ShiftDirection
+from nsamt_mj.errors import ParameterError
+from nsamt_mj.interfaces import Controller, Measurements, Observer, TickRecord
+from nsamt_mj.metrics import ContactMetrics, ContactMetricsRecorder
+from nsamt_mj.model import compile_model
+from nsamt_mj.params import Params, dumps
+from nsamt_mj.shift import MAX_SHIFT_DURATION_S, ShiftMetrics, run_shift, shift_initial_state
+from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
+from nsamt_mj.state import InitialState, make_state
+from nsamt_mj.track import TrackingController, run_tracking, settling_time_s
+
+JOBS = ("track", "shift")
+TRACK_START_S = 0.01
+"""Start of the tracked move [s]: the value :func:`nsamt_mj.track.run_tracking` uses (a few ticks of holding)."""
+
+
+@dataclass(frozen=True)
+class HilJob:
+    """One real-time job.
+
+    Args:
+      job: "track" (the Fig. 14 case: ESO + backstepping follows the neutral → engaged move, no tooth contact) or
+        "shift" (the full shift of ``strategy``).
+      strategy: "active" or "conventional" (shift only).
+      direction: "up" or "down" (shift only).
+      initial_angle_rad: relative angle sleeve − target ring at the start (shift only) [rad].
+      law: the shift actuator's tracking law.
+      hold_s: holding after the tracked move (track only) [s].
+      duration_s: cut the run off after this simulated time [s] (None: the offline run's duration).
+    """
+
+    job: str = "track"
+    strategy: str = "active"
+    direction: str = "up"
+    initial_angle_rad: float = math.radians(5.0)
+    law: str = "backstepping"
+    hold_s: float = 0.3
+    duration_s: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.job not in JOBS:
+            raise ParameterError(f"job = {self.job!r} is invalid; valid: {', '.join(map(repr, JOBS))}")
+        parse_enum(Strategy, "strategy", self.strategy)
+        parse_enum(ShiftDirection, "direction", self.direction)
+        parse_enum(TrackingLaw, "law", self.law)
+        if self.duration_s is not None and not (self.duration_s > 0 and math.isfinite(self.duration_s)):
+            raise ParameterError(f"duration_s = {self.duration_s!r} must be positive and finite")
+
+    @property
+    def name(self) -> str:
+        return "track" if self.job == "track" else f"shift_{self.direction}_{self.strategy}"
+
+    def description(self, params: Params) -> str:
+        """Everything both processes must agree on, as text (its hash is the link's job fingerprint)."""
+        return f"{self!r}\n{dumps(params)}"
+
+
+def make_controller(job: HilJob, params: Params) -> Controller:
+    """The offline run's controller for ``job``, a batch of one."""
+    if job.job == "track":
+        layout = geometry.axial_layout(params.teeth)
+        traj = plan_move(np.zeros(1), np.full(1, layout.engaged_m), limits=ShiftActuatorTracker(params, 1).limits,
+                         start_time_s=np.full(1, TRACK_START_S))
+        return TrackingController(params, 1, job.law, traj, np.zeros(1))
+    return ShiftSequencer(params, 1, job.strategy, job.direction, job.law)
+
+
+@dataclass
+class Plant:
+    """The plant side of a job: the closed loop (a batch of one), its initial state, duration and observers."""
+
+    loop: ClosedLoop
+    initial: InitialState
+    duration_s: float
+    trace: TraceRecorder
+    contact: ContactMetricsRecorder | None
+
+    @property
+    def observers(self) -> list[Observer]:
+        return [self.trace] if self.contact is None else [self.contact, self.trace]
+
+
+def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
+    """The plant of ``job`` as the offline run builds it (``nthread`` does not change the result)."""
+    model = compile_model(params)
+    loop = ClosedLoop(model, params, 1, nthread=nthread)
+    if job.job == "track":
+        initial = make_state(model, params, sleeve_position_m=0.0, output_speed_rad_per_s=0.0,
+                             motor_speed_rad_per_s=0.0)
+        duration = trajectory_end_s(params) + job.hold_s
+        contact = None
+    else:
+        direction = parse_enum(ShiftDirection, "direction", job.direction)
+        initial = shift_initial_state(params, direction, np.array([job.initial_angle_rad]), model)
+        duration = MAX_SHIFT_DURATION_S
+        engaged_m = ShiftSequencer(params, 1, job.strategy, job.direction, job.law).xi_engaged
+        contact = ContactMetricsRecorder(loop, params, direction.target_ring,
+                                         clash_threshold_n=params.shift.clash_force_threshold_n, engaged_m=engaged_m)
+    if job.duration_s is not None:
+        duration = min(duration, job.duration_s)
+    return Plant(loop, initial, duration, TraceRecorder(loop, 0), contact)
+
+
+def environment(job: HilJob, params: Params, meas: Measurements) -> tuple[np.ndarray, np.ndarray]:
+    """(road load [N·m], sleeve interference force [N]) acting on the plant at the tick, (nsim,) each.
+
+    On the bench these are the plant's, not the controller's outputs, so the plant side computes them, as the
+    offline controllers do (``ShiftSequencer.step``, ``TrackingController.step``).
+    """
+    force = disturbance.sleeve_force_n(meas.time_s, params.disturbance)
+    if job.job == "track":
+        return np.zeros_like(force), force
+    return -params.driveline.road_load_n_m * np.sign(meas.output_speed_rad_per_s), force
+
+
+class TickTimer:
+    """Observer recording the wall time of every tick (controller + physics + observers) [s]."""
+
+    def __init__(self) -> None:
+        self.stamps: list[int] = [time.perf_counter_ns()]
+
+    def on_tick(self, record: TickRecord) -> None:
+        self.stamps.append(time.perf_counter_ns())
+
+    def costs_s(self) -> np.ndarray:
+        return np.diff(np.asarray(self.stamps, np.int64)) * 1e-9
+
+
+@dataclass
+class OfflineRun:
+    """The offline closed loop of a job: its trace, metrics and the wall time of every tick."""
+
+    trace: Trace
+    metrics: dict
+    tick_cost_s: np.ndarray
+    wall_time_s: float
+
+
+def run_offline(job: HilJob, params: Params) -> OfflineRun:
+    """The job's offline run, through :func:`~nsamt_mj.track.run_tracking` or :func:`~nsamt_mj.shift.run_shift`."""
+    timer = TickTimer()
+    t0 = time.perf_counter()
+    if job.job == "track":
+        res = run_tracking(params, job.law, hold_s=job.hold_s, observers=lambda loop: [timer])
+        trace = res.trace
+        metrics = tracking_metrics(params, trace, res.trajectory_end_s)
+    else:
+        kw = {} if job.duration_s is None else {"duration_s": job.duration_s}
+        run = run_shift(params, job.strategy, [job.initial_angle_rad], direction=job.direction, law=job.law,
+                        observers=lambda loop: [timer], **kw)
+        trace, metrics = run.trace, run.metrics.summary(0)
+    return OfflineRun(trace, metrics, timer.costs_s(), time.perf_counter() - t0)
+
+
+def tracking_metrics(params: Params, trace: Trace | Mapping[str, np.ndarray], trajectory_end_s: float) -> dict:
+    """The tracking table's numbers from a trace or its columns (as :func:`~nsamt_mj.track.run_tracking` computes
+    them)."""
+    ref = trace["signal/sleeve_reference_m"]
+    err = params.shift_actuator.finger_length_m * trace["shift_shaft_position_rad"] - ref
+    err_true = trace["sleeve_position_m"] - ref
+    settle = settling_time_s(trace["time_s"], err, trajectory_end_s, 0.05e-3)
+
+    def num(x: float) -> float | None:
+        return float(x) if math.isfinite(x) else None
+
+    return {"rms_error_mm": num(np.sqrt(np.mean(err**2)) * 1e3), "max_error_mm": num(np.max(np.abs(err)) * 1e3),
+            "rms_true_error_mm": num(np.sqrt(np.mean(err_true**2)) * 1e3),
+            "max_true_error_mm": num(np.max(np.abs(err_true)) * 1e3),
+            "settling_time_ms": num(settle * 1e3),
+            "max_abs_voltage_v": num(float(np.max(np.abs(trace["shift_voltage_v"]))))}
+
+
+def trajectory_end_s(params: Params) -> float:
+    """End of the tracking job's planned move [s]."""
+    layout = geometry.axial_layout(params.teeth)
+    traj = plan_move(np.zeros(1), np.full(1, layout.engaged_m), limits=ShiftActuatorTracker(params, 1).limits,
+                     start_time_s=np.full(1, TRACK_START_S))
+    return float(traj.end_time_s[0])
+
+
+def shift_summary(job: HilJob, params: Params, cm: ContactMetrics, sequencer: dict | None, duration_s: float,
+                  failed: bool, failure: str) -> dict:
+    """The shift metrics of a real-time run, as :meth:`ShiftMetrics.summary` gives them offline.
+
+    The contact metrics ``cm`` are the plant's; the shift time and the relative state at the tips come from the
+    controller's sequencer (``sequencer``: its ``times`` and ``phase``; None when the controller ran elsewhere,
+    then those fields are None).
+    """
+    nan = np.full(1, np.nan)
+    if sequencer is not None:
+        times = sequencer["times"]
+        done_t = np.where(np.isnan(times.phase_start_s[:, ShiftPhase.DONE]), np.nan, times.torque_recovered_s)
+        shift_time = done_t - params.shift.command_time_s
+        tips_w, tips_th = times.tips_delta_omega_rad_per_s, times.tips_delta_theta_rad
+        failed = failed or bool(sequencer["phase"][0] == ShiftPhase.FAILED)
+        failure = failure or sequencer["failure"][0] or (
+            "" if np.isfinite(done_t[0]) else f"not finished within {duration_s} s "
+                                              f"(phase {ShiftPhase(int(sequencer['phase'][0])).name})")
+    else:
+        shift_time, tips_w, tips_th = nan, nan, nan
+    metrics = ShiftMetrics(
+        initial_angle_rad=np.array([job.initial_angle_rad]), shift_time_s=shift_time,
+        engagement_time_s=cm.engaged_s - cm.neutral_s, peak_axial_force_n=cm.peak_axial_force_n,
+        peak_loaded_axial_force_n=cm.peak_loaded_axial_force_n,
+        peak_circumferential_torque_n_m=cm.peak_circumferential_torque_n_m, clash_events=cm.clash_events,
+        engaged=~np.isnan(cm.engaged_s), failed=np.array([failed]), failure_reason=[failure],
+        tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
+        shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=tips_w, tips_delta_theta_rad=tips_th,
+        predicted_clash=np.zeros(1, bool))
+    return metrics.summary(0)
+
+
+def sequencer_summary(controller: Controller) -> dict | None:
+    """What the plant side needs of a shift controller's bookkeeping after the run (picklable)."""
+    if not isinstance(controller, ShiftSequencer):
+        return None
+    return {"times": controller.times, "phase": controller.phase.copy(), "failure": list(controller.failure)}
+
+
+def trace_columns(trace: Trace, names: Sequence[str] = ("time_s", "sleeve_position_m", "sleeve_travel_sensor_m",
+                                                      "shift_shaft_position_rad",
+                                                      "shift_voltage_v", "drive_torque_n_m",
+                                                      "drive_motor_velocity_rad_per_s",
+                                                      "output_shaft_velocity_rad_per_s",
+                                                      "signal/sleeve_reference_m")) -> dict[str, np.ndarray]:
+    """The columns of a trace the comparison needs (small enough to pass between processes)."""
+    return {n: np.asarray(trace[n]).copy() for n in names if n in trace}

@@ -1,0 +1,233 @@
+"""The plant process: MuJoCo (the offline closed loop's :class:`~nsamt_mj.sim.ClosedLoop`, a batch of one) paced in
+wall-clock time, talking to the controller process over the bench link.
+
+At each tick k, due at ``epoch + k·T/rtf``, the plant sends the measurements of its state at t_k, applies the newest
+command it has (on time: the answer to the measurement of tick k−1, computed by the controller during tick k−1;
+late: the one before, held as a DAC holds its output) and advances T of simulated time. So the control path has
+the one-tick delay of a bench whose controller samples, computes and writes its outputs within its own tick. The
+road load and the sleeve's interference are the plant's own inputs (not delayed).
+
+The observers (trace, contact metrics) see each tick once its command's logged signals (the reference the
+controller tracked at that tick, its phase) have arrived, one tick later.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from nsamt_mj.hil.clock import TickClock, quantiles
+from nsamt_mj.hil.job import HilJob, Plant, environment
+from nsamt_mj.hil.protocol import (
+    CONTROL_FIELDS,
+    FLAG_DONE,
+    MEAS_FIELDS,
+    HilError,
+    Kind,
+    Link,
+    Packet,
+    StopReason,
+    unpack_signals,
+)
+from nsamt_mj.hil.settings import LinkSettings
+from nsamt_mj.interfaces import Commands, Measurements, Observer, RunResult, TickRecord
+from nsamt_mj.params import Params
+
+START_LEAD_S = 0.2
+"""Time from the handshake to the first tick [s]: both sides are ready (the controller built before its hello)."""
+
+
+@dataclass
+class PlantOutcome:
+    """What the plant process measured (picklable)."""
+
+    real_time_factor: float
+    period_s: float
+    timing: dict
+    counters: dict
+    round_trip_ms: dict
+    command_latency_us: dict
+    run: RunResult
+    ticks: int
+
+
+def await_controller(link: Link, fingerprint: int, settings: LinkSettings) -> None:
+    """Wait for the controller's hello (it repeats it until answered); HilError after the peer timeout."""
+    deadline = time.perf_counter() + settings.peer_timeout_s
+    while time.perf_counter() < deadline:
+        for pkt in link.wait(0.05):
+            if pkt.kind is Kind.HELLO:
+                if pkt.payload[0] != fingerprint:
+                    raise HilError("the controller runs a different job (fingerprints differ): give both sides the "
+                                   "same --job, --strategy, --shift, --initial-angle-deg and --config")
+                return
+            if pkt.kind is Kind.STOP:
+                raise HilError("the controller stopped before the run started")
+    raise HilError(f"no controller appeared on {link.peer[0]}:{link.peer[1]} within {settings.peer_timeout_s:g} s "
+                   f"(plant listening on port {link.port}); start it with `nsamt-mj hil --role controller` and the "
+                   f"same options, or use --role both")
+
+
+class BenchPlantSide:
+    """The controller as the plant sees it: a :class:`~nsamt_mj.interfaces.Controller` for the closed loop that
+    paces the ticks, sends measurements and applies the commands received; also the loop's only observer, passing
+    each tick on to ``observers`` with its command's signals.
+    """
+
+    def __init__(self, job: HilJob, params: Params, link: Link, clock: TickClock, observers: list[Observer],
+                 settings: LinkSettings) -> None:
+        self.job, self.params, self.link, self.clock = job, params, link, clock
+        self.observers = observers
+        self.settings = settings
+        self.k = 0
+        self._done = np.zeros(1, bool)
+        self._applied: Packet | None = None  # newest answer applied
+        self._answers: dict[int, Packet] = {}
+        self._sent_ns: dict[int, int] = {}
+        self._pending: TickRecord | None = None
+        self._held_signals: dict[str, np.ndarray] = {}
+        self._last_heard = time.perf_counter()
+        self.rtt_ns: list[int] = []
+        self.latency_ns: list[int] = []
+        self._answered: set[int] = set()
+        self.counters = {"measurements_sent": 0, "measurements_dropped_injected": 0, "commands_received": 0,
+                         "commands_late": 0, "commands_lost": 0, "commands_superseded": 0,
+                         "malformed_packets": 0, "send_errors": 0}
+
+    @property
+    def done(self) -> np.ndarray:
+        return self._done
+
+    def _receive(self) -> None:
+        for pkt in self.link.poll():
+            if pkt.kind is Kind.STOP:
+                why = StopReason(pkt.payload[0]).name.lower() if pkt.payload[0] in StopReason._value2member_map_ \
+                    else "unknown reason"
+                raise HilError(f"the controller stopped the run at plant tick {self.k} ({why})")
+            if pkt.kind is not Kind.CMD:
+                continue
+            self._last_heard = time.perf_counter()
+            self.counters["commands_received"] += 1
+            self.latency_ns.append(pkt.recv_ns - pkt.sent_ns)
+            self._answered.add(pkt.seq)
+            if pkt.seq in self._sent_ns:
+                self.rtt_ns.append(pkt.recv_ns - self._sent_ns[pkt.seq])
+            if self._applied is not None and pkt.seq <= self._applied.seq:
+                # Arrived after a newer answer was applied: too late to be used.
+                self.counters["commands_superseded"] += 1
+                continue
+            self._answers[pkt.seq] = pkt
+
+    def step(self, meas: Measurements) -> Commands:
+        k = self.k
+        self.clock.wait(k)
+        t = float(meas.time_s[0])
+        if k in self.settings.faults.drop_measurements:
+            self.counters["measurements_dropped_injected"] += 1
+        else:
+            values = tuple(float(getattr(meas, name)[0]) for name in MEAS_FIELDS)
+            self._sent_ns[k] = self.link.send(Kind.MEAS, k, t, values)
+            self.counters["measurements_sent"] += 1
+        self._receive()
+        if k > 0 and time.perf_counter() - self._last_heard > self.settings.lost_timeout_s:
+            raise HilError(f"the controller stopped answering: nothing for {self.settings.lost_timeout_s:g} s "
+                           f"(plant tick {k}, t = {t:.3f} s)")
+        newest = max(self._answers) if self._answers else None
+        if k > 0 and newest != k - 1:
+            self.counters["commands_late"] += 1
+        self._forward(k - 1)
+        if newest is not None and (self._applied is None or newest > self._applied.seq):
+            self._applied = self._answers[newest]
+        self._answers = {s: p for s, p in self._answers.items() if s >= k - 1}
+        if self._applied is not None:
+            volt, torque = self._applied.payload[:len(CONTROL_FIELDS)]
+            self._done[:] = bool(self._applied.flags & FLAG_DONE)
+        else:
+            # Before the first answer the bench's outputs hold the state they start in: no shift voltage, the
+            # drive motor's present torque.
+            volt, torque = 0.0, float(meas.drive_torque_n_m[0])
+        road, force = environment(self.job, self.params, meas)
+        return Commands(shift_voltage_v=np.array([volt]), drive_torque_demand_n_m=np.array([torque]),
+                        road_load_n_m=road, sleeve_disturbance_n=force, signals={})
+
+    def on_tick(self, record: TickRecord) -> None:
+        # The loop reuses its record buffers: keep copies until the tick is passed on.
+        self._pending = dataclasses.replace(record, **{
+            f.name: getattr(record, f.name).copy() for f in dataclasses.fields(record)
+            if isinstance(getattr(record, f.name), np.ndarray)})
+        self.k += 1
+
+    def _forward(self, tick: int) -> None:
+        """Pass the pending record of ``tick`` to the observers with the signals of its measurement's answer."""
+        rec, self._pending = self._pending, None
+        if rec is None:
+            return
+        answer = self._answers.get(tick)
+        if answer is not None:
+            n = len(CONTROL_FIELDS)
+            self._held_signals = unpack_signals(answer.payload[n], answer.payload[n + 1:])
+        rec.commands = Commands(rec.commands.shift_voltage_v, rec.commands.drive_torque_demand_n_m,
+                                rec.commands.road_load_n_m, rec.commands.sleeve_disturbance_n,
+                                dict(self._held_signals))
+        for obs in self.observers:
+            obs.on_tick(rec)
+
+    def flush(self) -> None:
+        """After the loop: wait briefly for the last answer and pass the last tick on."""
+        end = time.perf_counter() + 3 * self.clock.period_ns * 1e-9
+        last = self.k - 1
+        while last not in self._answers and time.perf_counter() < end:
+            self.link.wait(self.clock.period_ns * 1e-9)
+            self._receive_quietly()
+        self._forward(last)
+        self.counters["commands_lost"] = len(set(self._sent_ns) - self._answered)
+
+    def _receive_quietly(self) -> None:
+        try:
+            self._receive()
+        except HilError:
+            pass
+
+
+def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings, *, real_time_factor: float,
+              fingerprint: int) -> PlantOutcome:
+    """Wait for the controller, run the job's closed loop in real time (paced at ``real_time_factor``), stop it."""
+    period_sim = params.simulation.control_period_s
+    period = period_sim / real_time_factor
+    link = Link(settings.plant_port, settings.controller_port)
+    stopped = False
+    try:
+        await_controller(link, fingerprint, settings)
+        nticks = round(plant.duration_s / period_sim)
+        clock = TickClock(period, spin_s=settings.spin_s)
+        epoch = time.perf_counter_ns() + round(START_LEAD_S * 1e9)
+        bench = BenchPlantSide(job, params, link, clock, plant.observers, settings)
+        clock.start(epoch)
+        link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
+        while time.perf_counter_ns() < epoch - 20_000_000:
+            # A repeated hello: the start was not received yet; answer it again.
+            if any(p.kind is Kind.HELLO for p in link.wait(0.01)):
+                link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
+        bench._last_heard = time.perf_counter()
+        result = plant.loop.run(bench, plant.initial, plant.duration_s, [bench])
+        clock.finish()
+        bench.flush()
+        for _ in range(3):
+            link.send(Kind.STOP, bench.k, 0.0, (StopReason.FINISHED,))
+        stopped = True
+    except KeyboardInterrupt:
+        link.send(Kind.STOP, 0, 0.0, (StopReason.INTERRUPTED,))
+        stopped = True
+        raise
+    finally:
+        if not stopped:
+            link.send(Kind.STOP, 0, 0.0, (StopReason.ERROR,))
+        link.close()
+    bench.counters["malformed_packets"] = link.malformed
+    bench.counters["send_errors"] = link.send_errors
+    return PlantOutcome(real_time_factor, period, clock.stats(), bench.counters,
+                        quantiles(np.asarray(bench.rtt_ns) * 1e-6), quantiles(np.asarray(bench.latency_ns) * 1e-3),
+                        result, bench.k)

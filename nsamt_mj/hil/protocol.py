@@ -1,0 +1,208 @@
+"""The bench link: fixed-layout UDP packets between the plant and the controller process, on 127.0.0.1 only.
+
+Every packet starts with the same header (little endian, 32 bytes)::
+
+    magic "NSHL" | version u8 | kind u8 | flags u16 | seq u32 | sent_ns i64 (CLOCK_REALTIME) | sim_time_s f64
+
+followed by a payload whose layout depends only on the kind:
+
+- HELLO (controller → plant, repeated until answered): job fingerprint u64.
+- START (plant → controller): job fingerprint u64, first tick in ns from now i64, tick period ns i64, ticks u32.
+- MEAS (plant → controller, one per plant tick, ``seq`` = tick): the float64 sensor values of :data:`MEAS_FIELDS`.
+- CMD (controller → plant, one per controller step, ``seq`` = the measurement answered): the two commands of
+  :data:`CONTROL_FIELDS`, a u32 mask of the signals present and the float64 values of :data:`SIGNALS`.
+- STOP (either way): a reason code u8 (:class:`StopReason`).
+
+The receive time of every packet is the kernel's (``SO_TIMESTAMPNS``, CLOCK_REALTIME, the clock of ``sent_ns``),
+so one-way latencies do not depend on when a side drains its socket.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import hashlib
+import select
+import socket
+import struct
+import sys
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from nsamt_mj.errors import NsamtError
+from nsamt_mj.interfaces import Measurements
+
+MAGIC = b"NSHL"
+VERSION = 1
+HOST = "127.0.0.1"
+DEFAULT_PLANT_PORT = 47810
+DEFAULT_CONTROLLER_PORT = 47811
+
+_HEADER = struct.Struct("<4sBBHIqd")
+
+MEAS_FIELDS = tuple(f.name for f in dataclasses.fields(Measurements) if f.name != "time_s")
+"""The sensor values of a MEAS packet, in order: the fields of :class:`~nsamt_mj.interfaces.Measurements` (the
+time is the header's ``sim_time_s``)."""
+CONTROL_FIELDS = ("shift_voltage_v", "drive_torque_demand_n_m")
+"""The actuator commands of a CMD packet (the road load and the interference are the plant's own)."""
+SIGNALS = ("sleeve_reference_m", "sleeve_reference_velocity_m_per_s", "sleeve_reference_acceleration_m_per_s2",
+           "sleeve_reference_jerk_m_per_s3", "tracking_active", "eso_disturbance_rad_per_s3",
+           "eso_shaft_speed_rad_per_s", "shift_voltage_command_v", "phase", "delta_omega_rad_per_s",
+           "delta_theta_rad", "planned_arrival_s", "drive_torque_demand_n_m", "disturbance_force_n",
+           "disturbance_rad_per_s3")
+"""The logged controller signals a CMD packet can carry (a fixed list, so the layout is fixed)."""
+
+_HELLO = struct.Struct("<Q")
+_START = struct.Struct("<QqqI")
+_MEAS = struct.Struct(f"<{len(MEAS_FIELDS)}d")
+_CMD = struct.Struct(f"<{len(CONTROL_FIELDS)}dI{len(SIGNALS)}d")
+_STOP = struct.Struct("<B")
+
+FLAG_DONE = 1
+"""CMD flag: the controller has finished (its ``done`` mask is set)."""
+
+SO_TIMESTAMPNS = getattr(socket, "SO_TIMESTAMPNS", 35)  # Linux's value; Python does not export it
+
+
+class Kind(enum.IntEnum):
+    HELLO = 1
+    START = 2
+    MEAS = 3
+    CMD = 4
+    STOP = 5
+
+
+class StopReason(enum.IntEnum):
+    FINISHED = 0
+    INTERRUPTED = 1
+    ERROR = 2
+
+
+class HilError(NsamtError):
+    """A bench-link failure a user must see (missing peer, lost peer, mismatched job, port in use)."""
+
+
+@dataclass
+class Packet:
+    kind: Kind
+    flags: int
+    seq: int
+    sent_ns: int
+    """sender's CLOCK_REALTIME at sending [ns]."""
+    sim_time_s: float
+    payload: tuple
+    recv_ns: int
+    """kernel receive time, CLOCK_REALTIME [ns]."""
+
+
+def job_fingerprint(text: str) -> int:
+    """A u64 of the job description both sides must agree on (job, strategy, parameters, rate)."""
+    return int.from_bytes(hashlib.blake2b(text.encode(), digest_size=8).digest(), "little")
+
+
+_BODY = {Kind.HELLO: _HELLO, Kind.START: _START, Kind.MEAS: _MEAS, Kind.CMD: _CMD, Kind.STOP: _STOP}
+
+
+def encode(kind: Kind, seq: int, sim_time_s: float, payload: tuple, flags: int = 0, sent_ns: int | None = None
+           ) -> bytes:
+    sent_ns = time.time_ns() if sent_ns is None else sent_ns
+    return _HEADER.pack(MAGIC, VERSION, kind, flags, seq, sent_ns, sim_time_s) + _BODY[kind].pack(*payload)
+
+
+def decode(data: bytes, recv_ns: int) -> Packet | None:
+    """The packet, or None for anything that is not a well-formed packet of this version (ignored, counted)."""
+    if len(data) < _HEADER.size:
+        return None
+    magic, version, kind, flags, seq, sent_ns, sim_t = _HEADER.unpack_from(data)
+    if magic != MAGIC or version != VERSION or kind not in Kind.__members__.values():
+        return None
+    kind = Kind(kind)
+    body = _BODY[kind]
+    if len(data) != _HEADER.size + body.size:
+        return None
+    return Packet(kind, flags, seq, sent_ns, sim_t, body.unpack_from(data, _HEADER.size), recv_ns)
+
+
+def pack_signals(signals: dict[str, np.ndarray]) -> tuple[int, list[float]]:
+    """(mask, values) of the :data:`SIGNALS` of simulation 0 (absent ones NaN, bit clear)."""
+    mask, values = 0, []
+    for i, name in enumerate(SIGNALS):
+        if name in signals:
+            mask |= 1 << i
+            values.append(float(np.asarray(signals[name]).reshape(-1)[0]))
+        else:
+            values.append(float("nan"))
+    return mask, values
+
+
+def unpack_signals(mask: int, values: tuple[float, ...]) -> dict[str, np.ndarray]:
+    return {name: np.array([values[i]]) for i, name in enumerate(SIGNALS) if mask >> i & 1}
+
+
+class Link:
+    """One side's UDP socket on 127.0.0.1: bound to ``port``, sending to ``peer_port``.
+
+    Args:
+      port: own port (0: any free one, see :attr:`port`).
+      peer_port: the other side's port.
+    """
+
+    def __init__(self, port: int, peer_port: int) -> None:
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            self.sock.bind((HOST, port))
+        except OSError as exc:
+            self.sock.close()
+            raise HilError(f"cannot bind UDP {HOST}:{port} ({exc.strerror}); is another `nsamt-mj hil` running? "
+                           f"choose other ports with --plant-port/--controller-port") from None
+        if sys.platform.startswith("linux"):
+            self.sock.setsockopt(socket.SOL_SOCKET, SO_TIMESTAMPNS, 1)
+        self.sock.setblocking(False)
+        self.port = self.sock.getsockname()[1]
+        self.peer = (HOST, peer_port)
+        self.malformed = 0
+        self.send_errors = 0
+
+    def send(self, kind: Kind, seq: int, sim_time_s: float, payload: tuple, flags: int = 0) -> int:
+        """Send one packet; returns its ``sent_ns`` stamp."""
+        sent_ns = time.time_ns()
+        try:
+            self.sock.sendto(encode(kind, seq, sim_time_s, payload, flags, sent_ns), self.peer)
+        except OSError:
+            # Nobody listening yet (ICMP port unreachable on loopback) or a full buffer: a lost packet, counted.
+            self.send_errors += 1
+        return sent_ns
+
+    def poll(self) -> list[Packet]:
+        """All packets waiting now, oldest first (non-blocking)."""
+        out = []
+        while True:
+            try:
+                data, anc, _, _ = self.sock.recvmsg(256, socket.CMSG_SPACE(16))
+            except (BlockingIOError, InterruptedError):
+                return out
+            except ConnectionRefusedError:
+                continue  # the ICMP of an earlier send to a closed port: not a packet
+            recv_ns = time.time_ns()
+            for level, typ, d in anc:
+                if level == socket.SOL_SOCKET and typ == SO_TIMESTAMPNS and len(d) >= 16:
+                    s, ns = struct.unpack_from("qq", d)
+                    recv_ns = s * 1_000_000_000 + ns
+            pkt = decode(data, recv_ns)
+            if pkt is None:
+                self.malformed += 1
+            else:
+                out.append(pkt)
+
+    def wait(self, timeout_s: float) -> list[Packet]:
+        """Packets arriving within ``timeout_s`` (returns as soon as there are any)."""
+        got = self.poll()
+        if got:
+            return got
+        select.select([self.sock], [], [], max(timeout_s, 0.0))
+        return self.poll()
+
+    def close(self) -> None:
+        self.sock.close()

@@ -1,0 +1,65 @@
+"""Settings of a real-time run shared by both processes: ports, timeouts, pacing, and the test hooks for faults."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from nsamt_mj.errors import ParameterError
+from nsamt_mj.hil.clock import DEFAULT_SPIN_S
+from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
+
+
+@dataclass(frozen=True)
+class Faults:
+    """Faults injected on purpose (tests, demonstrations), each counted by the side that suffers it.
+
+    Args:
+      drop_measurements: plant ticks whose measurement packet is not sent.
+      late_controller_ticks: controller ticks that stall for ``late_by_s`` before their work.
+      late_by_s: the stall [s] (more than a period makes a deadline miss).
+    """
+
+    drop_measurements: frozenset[int] = frozenset()
+    late_controller_ticks: frozenset[int] = frozenset()
+    late_by_s: float = 2.5e-3
+
+
+@dataclass(frozen=True)
+class LinkSettings:
+    """How the two processes find and pace each other.
+
+    Args:
+      plant_port, controller_port: UDP ports on 127.0.0.1.
+      peer_timeout_s: how long a side waits for the other to appear [s].
+      lost_timeout_s: silence of the peer during the run after which it is reported lost [s].
+      real_time_factor: simulated time per wall time; None: the plant measures what it can hold.
+      controller_phase: the controller's tick within the plant's, as a fraction of the period: the measurement
+        sent at the plant's tick is read that much later, its command applied at the plant's next tick.
+      spin_s: busy-wait tail before each deadline [s].
+      pin_cpus: run the plant on CPU 0 and the controller on CPU 1 (when there are two).
+    """
+
+    plant_port: int = DEFAULT_PLANT_PORT
+    controller_port: int = DEFAULT_CONTROLLER_PORT
+    peer_timeout_s: float = 20.0
+    lost_timeout_s: float = 2.0
+    real_time_factor: float | None = None
+    controller_phase: float = 0.5
+    spin_s: float = DEFAULT_SPIN_S
+    pin_cpus: bool = True
+    faults: Faults = field(default_factory=Faults)
+
+    def __post_init__(self) -> None:
+        for name in ("peer_timeout_s", "lost_timeout_s"):
+            v = getattr(self, name)
+            if not (v > 0 and math.isfinite(v)):
+                raise ParameterError(f"{name} = {v!r} must be positive and finite")
+        if self.real_time_factor is not None and not (0 < self.real_time_factor <= 1):
+            raise ParameterError(f"real_time_factor = {self.real_time_factor!r}; valid range (0, 1]")
+        if not 0.05 <= self.controller_phase <= 0.95:
+            raise ParameterError(f"controller_phase = {self.controller_phase!r}; valid range [0.05, 0.95]")
+        for name in ("plant_port", "controller_port"):
+            v = getattr(self, name)
+            if not 0 <= v <= 65535:
+                raise ParameterError(f"{name} = {v!r}; valid range [0, 65535]")

@@ -1,0 +1,172 @@
+"""The real-time run: the two sides exchange and stop, faults are counted, a missing peer is an error, not a hang.
+
+Timing assertions are lenient (a shared 2-core machine): counts of injected faults, not deadline percentages.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from nsamt_mj import params as params_mod
+from nsamt_mj.hil import protocol
+from nsamt_mj.hil.clock import TickClock
+from nsamt_mj.hil.compare import best_shift_s, compare
+from nsamt_mj.hil.controller import run_controller
+from nsamt_mj.hil.job import HilJob, make_plant
+from nsamt_mj.hil.plant import await_controller, run_plant
+from nsamt_mj.hil.protocol import HilError, job_fingerprint
+from nsamt_mj.hil.session import choose_real_time_factor, run_job
+from nsamt_mj.hil.settings import Faults, LinkSettings
+
+
+def _free_ports(n: int = 2) -> list[int]:
+    socks = [socket.socket(socket.AF_INET, socket.SOCK_DGRAM) for _ in range(n)]
+    for s in socks:
+        s.bind(("127.0.0.1", 0))
+    ports = [s.getsockname()[1] for s in socks]
+    for s in socks:
+        s.close()
+    return ports
+
+
+@pytest.fixture(scope="module")
+def params():
+    return params_mod.load(None)
+
+
+def _settings(**kw) -> LinkSettings:
+    plant, ctrl = _free_ports()
+    base = {"plant_port": plant, "controller_port": ctrl, "peer_timeout_s": 15.0, "lost_timeout_s": 2.0,
+            "pin_cpus": False}
+    return LinkSettings(**(base | kw))
+
+
+def test_packets_round_trip_with_a_fixed_layout():
+    values = tuple(float(i) for i in range(len(protocol.MEAS_FIELDS)))
+    data = protocol.encode(protocol.Kind.MEAS, 7, 0.125, values)
+    pkt = protocol.decode(data, recv_ns=0)
+    assert (pkt.kind, pkt.seq, pkt.sim_time_s, pkt.payload) == (protocol.Kind.MEAS, 7, 0.125, values)
+    assert protocol.decode(data[:-1], 0) is None
+    assert protocol.decode(b"XXXX" + data[4:], 0) is None
+    mask, vals = protocol.pack_signals({"phase": np.array([3.0]), "not_a_logged_signal": np.array([1.0])})
+    assert protocol.unpack_signals(mask, tuple(vals)) == {"phase": np.array([3.0])}
+
+
+def test_clock_counts_a_late_tick_as_a_deadline_miss():
+    clock = TickClock(2e-3)
+    clock.start(time.perf_counter_ns() + 1_000_000)
+    for k in range(6):
+        clock.wait(k)
+        if k == 3:
+            time.sleep(5e-3)
+    clock.finish()
+    st = clock.stats()
+    assert st["ticks"] == 6
+    assert st["deadline_misses"] >= 1
+    assert st["period_ms"]["max"] > 4.0
+
+
+def test_lag_of_a_delayed_copy_is_found():
+    t = np.arange(2000) * 2e-5
+    x = np.tanh((t - 0.02) / 0.005)
+    delayed = np.interp(t - 3.3e-4, t, x)
+    assert best_shift_s(t, x, delayed) == pytest.approx(3.3e-4, abs=2e-6)
+    c = compare({"time_s": t, "sleeve_position_m": x}, {"time_s": t, "sleeve_position_m": delayed})
+    assert c["max_difference_after_lag_mm"] < 1e-2 * c["max_difference_mm"]
+
+
+def test_real_time_factor_is_the_fastest_the_plant_holds():
+    assert choose_real_time_factor(np.full(100, 0.3e-3), 1e-3) == 1.0
+    assert choose_real_time_factor(np.full(100, 3.5e-3), 1e-3) == 0.2
+
+
+def test_both_processes_exchange_finish_and_stop(params, tmp_path):
+    job = HilJob("track", duration_s=0.06)
+    r = run_job(job, params, _settings(real_time_factor=0.5), role="both", out_dir=tmp_path, figures_on=True)
+    plant, ctrl = r["plant"], r["controller"]
+    assert plant["ticks"] == 60
+    assert plant["counters"]["measurements_sent"] == 60
+    assert ctrl["steps"] >= 55  # lenient: a loaded machine may merge a few ticks
+    assert plant["counters"]["commands_received"] >= 55
+    assert plant["round_trip_ms"]["p50"] is not None
+    assert r["comparison"]["sleeve_position"]["max_difference_mm"] < 0.1
+    saved = json.loads((tmp_path / "hil_track.json").read_text())
+    assert saved["real_time_factor"] == 0.5
+    assert (tmp_path / "hil_track.png").stat().st_size > 0
+
+
+def test_dropped_packet_and_late_tick_are_counted(params):
+    job = HilJob("track", duration_s=0.06)
+    settings = _settings(real_time_factor=0.25, faults=Faults(drop_measurements=frozenset({20}),
+                                                              late_controller_ticks=frozenset({40}),
+                                                              late_by_s=10e-3))
+    fp = job_fingerprint(job.description(params))
+    plant = make_plant(job, params)
+    out = {}
+
+    def plant_side():
+        out["plant"] = run_plant(job, params, plant, settings, real_time_factor=0.25, fingerprint=fp)
+
+    th = threading.Thread(target=plant_side)
+    th.start()
+    ctrl = run_controller(job, params, settings, fingerprint=fp)
+    th.join(timeout=20)
+    p = out["plant"]
+    assert p.counters["measurements_dropped_injected"] == 1
+    assert ctrl.counters["measurements_lost"] == 1
+    assert ctrl.counters["ticks_without_measurement"] >= 1
+    assert ctrl.counters["late_ticks_injected"] == 1
+    assert ctrl.timing["deadline_misses"] >= 1
+    # No answer to the dropped measurement, and none in time while the controller stalled.
+    assert p.counters["commands_lost"] >= 1
+    assert p.counters["commands_late"] >= 2
+    assert p.ticks == 60
+
+
+def test_a_missing_peer_is_a_clear_error_not_a_hang(params):
+    job = HilJob("track", duration_s=0.01)
+    fp = job_fingerprint(job.description(params))
+    t0 = time.perf_counter()
+    with pytest.raises(HilError, match=r"no plant appeared .* within 0\.5 s"):
+        run_controller(job, params, _settings(peer_timeout_s=0.5), fingerprint=fp)
+    settings = _settings(peer_timeout_s=0.5)
+    link = protocol.Link(settings.plant_port, settings.controller_port)
+    try:
+        with pytest.raises(HilError, match="no controller appeared"):
+            await_controller(link, fp, settings)
+    finally:
+        link.close()
+    assert time.perf_counter() - t0 < 5.0
+
+
+def test_a_different_job_on_the_other_side_is_refused(params):
+    settings = _settings(peer_timeout_s=3.0)
+    link = protocol.Link(settings.plant_port, settings.controller_port)
+    errors = []
+
+    def plant_side():
+        try:
+            await_controller(link, 1234, settings)
+        except HilError as exc:
+            errors.append(str(exc))
+
+    th = threading.Thread(target=plant_side)
+    th.start()
+    ctrl = protocol.Link(settings.controller_port, settings.plant_port)
+    try:
+        for _ in range(20):
+            ctrl.send(protocol.Kind.HELLO, 0, 0.0, (4321,))
+            time.sleep(0.02)
+            if not th.is_alive():
+                break
+    finally:
+        th.join(timeout=5)
+        ctrl.close()
+        link.close()
+    assert errors and "different job" in errors[0]
