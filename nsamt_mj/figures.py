@@ -1,7 +1,8 @@
-"""Figures as PNG files (matplotlib, no display needed): the paper's Fig. 11 (shift) and Fig. 12 (tracking) panels.
+"""Figures as PNG files (matplotlib, no display needed): the paper's Fig. 11 (shift) and Fig. 12 (tracking) panels,
+and the distributions and shiftability maps of a Monte Carlo study.
 
-Every function takes per-step traces (:class:`~nsamt_mj.sim.Trace`; for Fig. 11 the shift runs that hold them) and
-writes files into ``out_dir``; it returns the paths written.
+Every function writes files into ``out_dir`` and returns the paths written; Fig. 11 and 12 take per-step traces
+(:class:`~nsamt_mj.sim.Trace`; for Fig. 11 the shift runs that hold them), the study figures its table.
 """
 
 from __future__ import annotations
@@ -9,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -21,8 +23,10 @@ from nsamt_mj import geometry
 from nsamt_mj.controllers.sequencer import ShiftPhase
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
-from nsamt_mj.shift import ShiftRun
 from nsamt_mj.sim import Trace
+
+if TYPE_CHECKING:
+    from nsamt_mj.shift import ShiftRun
 
 _COLORS = {"active": "tab:green", "conventional": "tab:red", "backstepping": "tab:blue", "pid": "tab:orange"}
 
@@ -282,7 +286,8 @@ def study_figures(table, out_dir: Path, *, params: Params, direction: str, varie
 
     angle = np.degrees(_column(table, "initial_angle_rad"))
     d_omega = _column(table, "output_speed_rad_per_s") * (1.0 - i_old / i_new)
-    fig, axes = plt.subplots(1, len(strategies), figsize=(5.5 * len(strategies), 4.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(strategies), figsize=(5.0 * len(strategies) + 1.0, 4.2), squeeze=False,
+                             layout="constrained")
     nbin = int(np.clip(np.sqrt(np.sum(~failed) / max(len(strategies), 1) / 3), 2, 12))
     a_edges = np.linspace(np.nanmin(angle), np.nanmax(angle) + 1e-9, nbin + 1)
     w_edges = np.linspace(np.nanmin(d_omega), np.nanmax(d_omega) + 1e-9, nbin + 1)
@@ -294,8 +299,10 @@ def study_figures(table, out_dir: Path, *, params: Params, direction: str, varie
             rate = np.where(n > 0, k / n, np.nan)
         im = ax.pcolormesh(a_edges, w_edges, rate.T, vmin=0.0, vmax=1.0, cmap="RdYlGn_r")
         ax.scatter(angle[m], d_omega[m], s=6, c=np.where(clash[m], "k", "w"), edgecolors="k", linewidths=0.3)
-        ax.set(title=f"{s}: clash rate (dots: shifts, black = clash)", xlabel="initial angle Δθ₀ [°]",
+        ax.set(title=f"{s}: {int(k.sum())} clashes in {int(n.sum())} shifts", xlabel="initial angle Δθ₀ [°]",
                ylabel="Δω at the shift [rad/s]")
+    fig.suptitle("shiftability: clash rate over (initial angle, speed difference); dots: shifts, black = clash",
+                 fontsize=10)
     fig.colorbar(im, ax=axes[0].tolist(), label="clash rate")
     fig.savefig(out_dir / f"{prefix}_shiftability_map.png", dpi=130)
     plt.close(fig)
@@ -313,7 +320,7 @@ def study_figures(table, out_dir: Path, *, params: Params, direction: str, varie
                         zorder=_strategy_zorder(s), label=f"{s} (n = {v.size}, median {np.median(v):.0f} ms)")
         ax.set(title=f"CDF of the {title}", xlabel="t [ms]", ylabel="fraction of shifts", ylim=(0, 1.02))
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="best")
     paths.append(save(fig, out_dir / f"{prefix}_time_cdfs.png"))
 
     for name in varied:

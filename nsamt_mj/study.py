@@ -536,13 +536,6 @@ class StudyResult:
     out_dir: Path | None = None
     notes: list[str] = field(default_factory=list)
 
-    def write_parquet(self, path: str | Path) -> None:
-        """The table with the spec, the code version, the executor and the wall time in the file's metadata."""
-        meta = {b"nsamt_mj.spec": json.dumps(self.spec.to_dict()).encode(),
-                b"nsamt_mj.code_version": code_version().encode(), b"nsamt_mj.executor": self.executor.encode(),
-                b"nsamt_mj.wall_time_s": str(self.wall_time_s).encode()}
-        pq.write_table(self.table.replace_schema_metadata({**(self.table.schema.metadata or {}), **meta}), path)
-
     @property
     def failed_rows(self) -> int:
         return int(pc.sum(self.table["failed"]).as_py() or 0)
