@@ -119,6 +119,20 @@ class ShiftActuatorTracker:
         m = np.ones(self.nsim, bool) if mask is None else np.asarray(mask, bool)
         self.trajectory = merge_trajectories(self.trajectory, trajectory, m)
 
+    def follow_rows(self, trajectory: SleeveTrajectory, ids: np.ndarray, mask: np.ndarray | None = None) -> None:
+        """Follow ``trajectory``, one row per simulation of ``ids`` (n,), in those of them that ``mask`` (nsim,)
+        bool selects (all of ``ids`` if None); the others keep their trajectories."""
+        nseg = trajectory.durations_s.shape[1]
+        base = self.trajectory
+        t0, st = base.start_time_s.copy(), base.start_state.copy()
+        dur, jerk = np.zeros((self.nsim, nseg)), np.zeros((self.nsim, nseg))
+        t0[ids], st[ids] = trajectory.start_time_s, trajectory.start_state
+        dur[ids], jerk[ids] = trajectory.durations_s, trajectory.jerks_m_per_s3
+        if mask is None:
+            mask = np.zeros(self.nsim, bool)
+            mask[ids] = True
+        self.follow(SleeveTrajectory(t0, st, dur, jerk), mask)
+
     def step(self, time_s: np.ndarray, shaft_angle_rad: np.ndarray) -> np.ndarray:
         """Voltage (nsim,) [V] for the tick starting at ``time_s`` (nsim,) from the measured shaft angle."""
         ref_x = self.trajectory.sample(time_s)

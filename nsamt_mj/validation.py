@@ -442,7 +442,7 @@ def flank_torque(params: Params, drive_torque_n_m: float = 100.0, duration_s: fl
     Reference, rigid bodies: α = (T_m·i_1 − T_load)/(J_out + J_in·i_1²), τ_flank = J_out·α + T_load, with J_in the
     rotor and both idler gears reflected to the rotor and J_out the vehicle plus the sleeve.
     """
-    from nsamt_mj.controllers.sequencer import input_inertia_kg_m2, output_inertia_kg_m2
+    from nsamt_mj.driveline import input_inertia_kg_m2, output_inertia_kg_m2
 
     model = compile_model(params)
     data = mujoco.MjData(model)

@@ -1,4 +1,5 @@
-"""Active angle alignment: analytic references for the time-optimal and fixed-time plans, and the closed loop."""
+"""Active angle alignment: analytic references for the bang-bang time-optimal and fixed-time plans, and the
+controller in closed loop."""
 
 from __future__ import annotations
 
@@ -12,9 +13,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import OptimizeResult, linprog
 
-from nsamt_mj.controllers.alignment import (
-    AlignmentController,
-    AlignmentMode,
+from nsamt_mj.controllers.alignment import AlignmentController, AlignmentMode
+from nsamt_mj.controllers.bang_bang import (
     BangBangProfile,
     alignment_error,
     best_gap,
@@ -303,7 +303,8 @@ def _closed_loop(seed: int, nsim: int = 48, *, estimate: float = DISTURBANCE, wr
     rng = np.random.default_rng(seed)
     v = rng.uniform(-120.0, 120.0, nsim)
     x = rng.uniform(0.0, 2 * math.pi, nsim)
-    ctl = AlignmentController(GAIN, T_MAX, LAG, PITCH, PITCH / 2, DT, nsim)
+    ctl = AlignmentController(GAIN, T_MAX, DT, nsim, pitch_rad=PITCH, theta_aligned_rad=PITCH / 2,
+                              torque_time_constant_s=LAG)
     slack = rng.uniform(0.0, slack_s, nsim)
     slack[:4] = 0.0
     t_arr = (ctl.earliest_arrival(0.0, v, x, estimate) + slack) * (1.0 - early_fraction)
@@ -378,7 +379,8 @@ def test_late_arrival_is_reported_and_still_converges():
 
 def test_gap_lock_does_not_flip_near_a_tie():
     nsim = 16
-    ctl = AlignmentController(GAIN, T_MAX, LAG, PITCH, 0.0, DT, nsim)
+    ctl = AlignmentController(GAIN, T_MAX, DT, nsim, pitch_rad=PITCH, theta_aligned_rad=0.0,
+                              torque_time_constant_s=LAG)
     tau = 0.1
     v = 40.0
     # Lag-free landing point d + vτ/2 exactly half way between gaps 10 and 11; the state is jittered every tick.
@@ -404,7 +406,8 @@ def test_first_command_brakes_when_a_braking_gap_is_feasible():
     # counter-torque spike that speeds the rings apart.
     rng = np.random.default_rng(3)
     nsim = 200
-    ctl = AlignmentController(GAIN, T_MAX, LAG, PITCH, 0.0, DT, nsim)
+    ctl = AlignmentController(GAIN, T_MAX, DT, nsim, pitch_rad=PITCH, theta_aligned_rad=0.0,
+                              torque_time_constant_s=LAG)
     omega = rng.choice([-1.0, 1.0], nsim) * rng.uniform(60.0, 120.0, nsim)
     theta = rng.uniform(-math.pi, math.pi, nsim)
     earliest = ctl.earliest_arrival(0.0, omega, theta, 0.0)
@@ -422,8 +425,8 @@ def test_first_command_brakes_when_a_braking_gap_is_feasible():
 def test_commands_are_finite_and_bounded(gain, t_max, lag, teeth, aligned, dt, seed, arrival, disturbance):
     nsim = 5
     rng = np.random.default_rng(seed)
-    ctl = AlignmentController(gain, t_max, lag, 2 * math.pi / teeth, aligned, dt, nsim,
-                              hold_bandwidth_rad_per_s=0.1 / dt)
+    ctl = AlignmentController(gain, t_max, dt, nsim, pitch_rad=2 * math.pi / teeth, theta_aligned_rad=aligned,
+                              torque_time_constant_s=lag, hold_bandwidth_rad_per_s=0.1 / dt)
     ctl.plan(0.0, arrival, initial_torque_n_m=rng.uniform(-t_max, t_max, nsim))
     t = 0.0
     for _ in range(12):
@@ -466,7 +469,8 @@ def test_bad_calls_raise():
         fixed_time_to_target(1.0, 1.0, -0.1, U)
     with pytest.raises(ParameterError, match="omega0"):
         best_gap(math.inf, 0.0, 0.0, PITCH, U)
-    ctl = AlignmentController(GAIN, T_MAX, LAG, PITCH, 0.0, DT, 3)
+    ctl = AlignmentController(GAIN, T_MAX, DT, 3, pitch_rad=PITCH, theta_aligned_rad=0.0,
+                              torque_time_constant_s=LAG)
     with pytest.raises(NsamtError, match="before plan"):
         ctl.command(0.0, 0.0, 0.0, 0.0)
     with pytest.raises(ParameterError, match="t_arrival"):
@@ -484,7 +488,8 @@ def test_bad_calls_raise():
 
 
 def test_release_and_partial_plans():
-    ctl = AlignmentController(GAIN, T_MAX, LAG, PITCH, 0.0, DT, 3)
+    ctl = AlignmentController(GAIN, T_MAX, DT, 3, pitch_rad=PITCH, theta_aligned_rad=0.0,
+                              torque_time_constant_s=LAG)
     ctl.plan(0.0, 0.2, sims=np.array([True, False, True]))
     demand = ctl.command(0.0, 50.0, 0.1, 0.0)
     assert demand[1] == 0.0
