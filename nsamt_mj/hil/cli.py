@@ -140,6 +140,11 @@ def summary_table(r: dict) -> str:
                  ["sleeve position: max |real time − offline| [mm]", f"{c['max_difference_mm']:.4f}"],
                  ["lag (best time shift) [ms]", f"{c['lag_ms']:.3f}"],
                  ["sleeve position: max difference after the lag [mm]", f"{c['max_difference_after_lag_mm']:.4f}"]]
+        if "sleeve_position_before_tips" in r["comparison"]:
+            c = r["comparison"]["sleeve_position_before_tips"]
+            rows += [[f"until the tips meet ({c['until_s'] * 1e3:.0f} ms): lag [ms]", f"{c['lag_ms']:.3f}"],
+                     ["until the tips meet: max difference, raw / after the lag [mm]",
+                      f"{c['max_difference_mm']:.4f} / {c['max_difference_after_lag_mm']:.4f}"]]
     text = f"{r['job']} ({r['role']}; load average before {r['load_average_before'][0]:.2f})\n"
     text += table(rows, ["", "value"])
     if "metrics" in r:

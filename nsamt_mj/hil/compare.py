@@ -38,11 +38,13 @@ def best_shift_s(time_s: np.ndarray, offline: np.ndarray, realtime: np.ndarray, 
     return float((shifts[j] + frac) * dt)
 
 
-def compare(offline: dict[str, np.ndarray], realtime: dict[str, np.ndarray], column: str = "sleeve_position_m"
-            ) -> dict[str, float]:
+def compare(offline: dict[str, np.ndarray], realtime: dict[str, np.ndarray], column: str = "sleeve_position_m", *,
+            until_s: float | None = None) -> dict[str, float]:
     """Max difference of ``column`` [mm] (same simulated time), the lag [ms] and the max difference once the
-    real-time curve is moved back by the lag [mm], over the time both runs cover."""
+    real-time curve is moved back by the lag [mm], over the time both runs cover (up to ``until_s``)."""
     n = min(len(offline["time_s"]), len(realtime["time_s"]))
+    if until_s is not None:
+        n = min(n, int(np.searchsorted(offline["time_s"], until_s)) + 1)
     t = offline["time_s"][:n]
     a, b = offline[column][:n], realtime[column][:n]
     lag = best_shift_s(t, a, b)

@@ -87,7 +87,7 @@ class BenchPlantSide:
         self._applied: Packet | None = None  # newest answer applied
         self._answers: dict[int, Packet] = {}
         self._sent_ns: dict[int, int] = {}
-        self._pending: TickRecord | None = None
+        self._pending: list[tuple[int, TickRecord]] = []
         self._held_signals: dict[str, np.ndarray] = {}
         self._last_heard = time.perf_counter()
         self.rtt_ns: list[int] = []
@@ -138,10 +138,11 @@ class BenchPlantSide:
         newest = max(self._answers) if self._answers else None
         if k > 0 and newest != k - 1:
             self.counters["commands_late"] += 1
-        self._forward(k - 1)
+        self._forward()
         if newest is not None and (self._applied is None or newest > self._applied.seq):
             self._applied = self._answers[newest]
-        self._answers = {s: p for s, p in self._answers.items() if s >= k - 1}
+        oldest = self._pending[0][0] if self._pending else k - 1
+        self._answers = {s: p for s, p in self._answers.items() if s >= min(oldest, k - 1)}
         if self._applied is not None:
             volt, torque = self._applied.payload[:len(CONTROL_FIELDS)]
             self._done[:] = bool(self._applied.flags & FLAG_DONE)
@@ -155,25 +156,32 @@ class BenchPlantSide:
 
     def on_tick(self, record: TickRecord) -> None:
         # The loop reuses its record buffers: keep copies until the tick is passed on.
-        self._pending = dataclasses.replace(record, **{
+        self._pending.append((self.k, dataclasses.replace(record, **{
             f.name: getattr(record, f.name).copy() for f in dataclasses.fields(record)
-            if isinstance(getattr(record, f.name), np.ndarray)})
+            if isinstance(getattr(record, f.name), np.ndarray)})))
         self.k += 1
 
-    def _forward(self, tick: int) -> None:
-        """Pass the pending record of ``tick`` to the observers with the signals of its measurement's answer."""
-        rec, self._pending = self._pending, None
-        if rec is None:
-            return
-        answer = self._answers.get(tick)
-        if answer is not None:
-            n = len(CONTROL_FIELDS)
-            self._held_signals = unpack_signals(answer.payload[n], answer.payload[n + 1:])
-        rec.commands = Commands(rec.commands.shift_voltage_v, rec.commands.drive_torque_demand_n_m,
-                                rec.commands.road_load_n_m, rec.commands.sleeve_disturbance_n,
-                                dict(self._held_signals))
-        for obs in self.observers:
-            obs.on_tick(rec)
+    def _forward(self, final: bool = False) -> None:
+        """Pass the pending records on, in order, each with the signals of its measurement's answer: once that has
+        arrived, or a newer one (then the last signals are held; before any, the first answer's are used)."""
+        n = len(CONTROL_FIELDS)
+        while self._pending:
+            tick, rec = self._pending[0]
+            answer = self._answers.get(tick)
+            if answer is None:
+                later = [s for s in self._answers if s > tick]
+                if not later and not final:
+                    return
+                if not self._held_signals and later:
+                    answer = self._answers[min(later)]
+            if answer is not None:
+                self._held_signals = unpack_signals(answer.payload[n], answer.payload[n + 1:])
+            rec.commands = Commands(rec.commands.shift_voltage_v, rec.commands.drive_torque_demand_n_m,
+                                    rec.commands.road_load_n_m, rec.commands.sleeve_disturbance_n,
+                                    dict(self._held_signals))
+            for obs in self.observers:
+                obs.on_tick(rec)
+            self._pending.pop(0)
 
     def flush(self) -> None:
         """After the loop: wait briefly for the last answer and pass the last tick on."""
@@ -182,7 +190,7 @@ class BenchPlantSide:
         while last not in self._answers and time.perf_counter() < end:
             self.link.wait(self.clock.period_ns * 1e-9)
             self._receive_quietly()
-        self._forward(last)
+        self._forward(final=True)
         self.counters["commands_lost"] = len(set(self._sent_ns) - self._answered)
 
     def _receive_quietly(self) -> None:

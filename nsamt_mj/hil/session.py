@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
+from nsamt_mj import geometry
+from nsamt_mj.driveline import ShiftDirection
 from nsamt_mj.errors import NsamtError
 from nsamt_mj.hil.clock import quantiles
 from nsamt_mj.hil.compare import compare, overlay_figure
@@ -78,6 +80,13 @@ def choose_real_time_factor(cost_s: np.ndarray, period_s: float) -> float:
         if need <= TICK_BUDGET * period_s / f:
             return f
     return REAL_TIME_FACTORS[-1]
+
+
+def tips_meet_time_s(job: HilJob, params: Params, cols: dict[str, np.ndarray]) -> float | None:
+    """When the sleeve's tips reach the target ring's (point B) in a shift trace [s], None if never."""
+    sign = ShiftDirection(job.direction).sign
+    reached = np.flatnonzero(sign * cols["sleeve_position_m"] >= geometry.axial_layout(params.teeth).tips_meet_m)
+    return float(cols["time_s"][reached[0]]) if reached.size else None
 
 
 def _pin(role: str) -> bool:
@@ -204,6 +213,13 @@ def run_job(job: HilJob, params: Params, settings: LinkSettings, *, role: str = 
     off_cols = trace_columns(offline.trace)
     result["comparison"] = {"sleeve_position": compare(off_cols, cols, "sleeve_position_m"),
                             "sleeve_travel_sensor": compare(off_cols, cols, "sleeve_travel_sensor_m")}
+    if job.job == "shift":
+        # Up to the tips meeting the contact decides, and a small difference in the relative angle there can change
+        # the engagement: the lag is clearest in the travel before.
+        tips = tips_meet_time_s(job, params, off_cols)
+        if tips is not None:
+            result["comparison"]["sleeve_position_before_tips"] = compare(off_cols, cols, "sleeve_position_m",
+                                                                          until_s=tips) | {"until_s": tips}
     if job.job == "track":
         rt_metrics = tracking_metrics(params, cols, trajectory_end_s(params))
     else:
