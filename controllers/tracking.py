@@ -17,7 +17,8 @@ from nsamt_mj.controllers.backstepping import BacksteppingGains, backstepping_vo
 from nsamt_mj.controllers.eso import ExtendedStateObserver
 from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.controllers.pid import PIDController, PIDGains
-from nsamt_mj.controllers.trajectory import SleeveLimits, SleeveTrajectory, trackable_limits
+from nsamt_mj.controllers.sleeve_limits import SleeveLimits, trackable_limits
+from nsamt_mj.controllers.trajectory import SleeveTrajectory
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 

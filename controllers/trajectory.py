@@ -3,14 +3,7 @@ r"""Jerk-limited axial trajectories of the engaging sleeve, planned with ruckig,
 Coordinates: sleeve position x [m] (x_slv = L·θ_s, Eq. 4); the shaft-angle reference of a controller is
 ``sample(t) / finger_length_m``.
 
-Limits (:func:`actuator_limits`): a trajectory is trackable at ±V when the nominal inverse model
-:math:`u = (\dddot\theta - a\dot\theta - b\ddot\theta)/c` stays inside the voltage range. For any point of the box
-:math:`|\dot x| \le v_{max},\ |\ddot x| \le a_{max},\ |\dddot x| \le j_{max}` the triangle inequality bounds it by
-its worst corner, :math:`|u| \le (|a| v_{max} + |b| a_{max} + j_{max}) / (c L)`. The limits spend a fraction h
-(``headroom``) of V on that bound, so every trajectory within them needs at most h·V on the nominal plant, and the
-rest is left for feedback: rejecting the load (the default disturbance, 40 N peak with a 1.5 kN/s rate, needs
-≈ 1.05 V through d = -L(R_a F_L + L_a F_L')/(L_a J_eq)), hub friction and model error. The bound is a guarantee,
-not a typical demand: the three maxima never occur at the same instant of a jerk-limited profile.
+Limits: :mod:`nsamt_mj.controllers.sleeve_limits`.
 
 Trajectories (:class:`SleeveTrajectory`) are piecewise-constant-jerk segments in (nsim, nseg) arrays, taken from
 ruckig's profiles (durations and jerks) and integrated exactly, so sampling is a vectorized polynomial evaluation.
@@ -18,65 +11,20 @@ ruckig's profiles (durations and jerks) and integrated exactly, so sampling is a
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
 
 from nsamt_mj.checks import batch_array
-from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
+
+if TYPE_CHECKING:  # the limits module plans with this one
+    from nsamt_mj.controllers.nominal import NominalModel
+    from nsamt_mj.controllers.sleeve_limits import SleeveLimits
 
 # Planning tolerance on times [s]: ruckig solves its profiles to ~1e-12 s; a microsecond is far below the 1 ms tick.
 _TIME_TOL_S = 1e-9
-
-
-@dataclass(frozen=True)
-class SleeveLimits:
-    """Symmetric kinematic limits of the sleeve."""
-
-    max_velocity_m_per_s: float
-    max_acceleration_m_per_s2: float
-    max_jerk_m_per_s3: float
-
-    def __post_init__(self) -> None:
-        for name in ("max_velocity_m_per_s", "max_acceleration_m_per_s2", "max_jerk_m_per_s3"):
-            value = getattr(self, name)
-            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
-                raise ParameterError(f"SleeveLimits.{name} = {value!r} is invalid; valid range (0, inf)")
-
-
-def actuator_limits(model: NominalModel, finger_length_m: float, voltage_limit_v: float, headroom: float = 0.75,
-                    budget_shares: tuple[float, float, float] = (1 / 3, 1 / 3, 1 / 3)) -> SleeveLimits:
-    r"""Sleeve limits whose worst corner needs at most ``headroom``·V on the nominal model.
-
-    The voltage budget h·V·c·L [m/s³] is split between the three terms of the bound:
-    :math:`v_{max} = s_v h V c L/|a|`, :math:`a_{max} = s_a h V c L/|b|`, :math:`j_{max} = s_j h V c L`.
-
-    Args:
-        model: nominal actuator model.
-        finger_length_m: L [m].
-        voltage_limit_v: V [V].
-        headroom: h in (0, 1]; 0.75 leaves 3 V of 12 V for feedback, ≈ 2.9 times what the default load
-            disturbance needs.
-        budget_shares: (s_v, s_a, s_j), positive, summing to 1. Equal shares come within 2 % of the shortest
-            rest-to-rest time of 4-6 mm strokes (the engagement stroke), found by optimising the shares for the
-            Table 1 actuator with ruckig; short strokes would favour jerk, long ones velocity.
-    """
-    for name, value in (("finger_length_m", finger_length_m), ("voltage_limit_v", voltage_limit_v)):
-        if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
-            raise ParameterError(f"{name} = {value!r} is invalid; valid range (0, inf)")
-    if not (isinstance(headroom, int | float) and 0 < headroom <= 1):
-        raise ParameterError(f"headroom = {headroom!r} is out of range; valid range (0, 1]")
-    shares = np.asarray(budget_shares, dtype=float)
-    if shares.shape != (3,) or not np.all(shares > 0) or abs(shares.sum() - 1) > 1e-9:
-        raise ParameterError(f"budget_shares = {budget_shares!r} is invalid; valid: three positive numbers "
-                             f"summing to 1")
-    budget = headroom * voltage_limit_v * model.c_rad_per_v_s3 * finger_length_m
-    return SleeveLimits(max_velocity_m_per_s=float(shares[0] * budget / abs(model.a_per_s2)),
-                        max_acceleration_m_per_s2=float(shares[1] * budget / abs(model.b_per_s)),
-                        max_jerk_m_per_s3=float(shares[2] * budget))
 
 
 def _integrate(state: np.ndarray, jerk: np.ndarray, tau: np.ndarray) -> np.ndarray:
@@ -276,88 +224,6 @@ def reachable_velocity(distance_m: np.ndarray, limits: SleeveLimits) -> np.ndarr
     return np.minimum(np.where(d <= a**3 / j**2, short, long), limits.max_velocity_m_per_s)
 
 
-def _through_inputs(limits: SleeveLimits, entry_velocity_m_per_s: np.ndarray | float | None,
-                    **arrays: np.ndarray | float) -> tuple[np.ndarray, ...]:
-    """The broadcast inputs of :func:`plan_through` followed by the signed velocity at B, checked."""
-    if entry_velocity_m_per_s is None:
-        out = _broadcast(**arrays)
-        speed = None
-    else:
-        *out, speed = _broadcast(**arrays, entry_velocity_m_per_s=entry_velocity_m_per_s)
-    named = dict(zip(arrays, out, strict=True))
-    return (*out, _entry(named["x0"], named["x_b"], named["x_end"], limits, speed))
-
-
-def _entry(x0: np.ndarray, x_b: np.ndarray, x_end: np.ndarray, limits: SleeveLimits,
-           speed: np.ndarray | None) -> np.ndarray:
-    """Signed velocity at B, checked; see :func:`plan_through`."""
-    direction = np.sign(x_end - x0)
-    bad = ((x_b - x0) * direction < 0) | ((x_end - x_b) * direction < 0) | ((x_end == x0) & (x_b != x0))
-    if np.any(bad):
-        i = int(np.argmax(bad))
-        raise ParameterError(f"x_b[{i}] = {x_b[i]!r} is out of range; valid range: between x0[{i}] = {x0[i]!r} "
-                             f"and x_end[{i}] = {x_end[i]!r}")
-    cap = np.minimum(reachable_velocity(x_b - x0, limits), reachable_velocity(x_end - x_b, limits))
-    if speed is None:
-        return direction * cap
-    bad = (speed < 0) | (speed > cap * (1 + 1e-12))
-    if np.any(bad):
-        i = int(np.argmax(bad))
-        raise ParameterError(
-            f"entry_velocity_m_per_s[{i}] = {speed[i]!r} is out of range; valid range [0, {cap[i]:.6g}] m/s (the "
-            f"speed the sleeve can reach from rest before x_b and still stop by x_end, within the limits)")
-    return direction * np.minimum(speed, cap)
-
-
-def earliest_arrival_time(x0: np.ndarray | float, x_b: np.ndarray | float, x_end: np.ndarray | float, *,
-                          limits: SleeveLimits, entry_velocity_m_per_s: np.ndarray | float | None = None,
-                          start_time_s: np.ndarray | float = 0.0) -> np.ndarray:
-    """Earliest time [s] (nsim,) at which :func:`plan_through` can pass x_b, starting from rest at start_time_s."""
-    x0, x_b, t0, x_end, v_b = _through_inputs(limits, entry_velocity_m_per_s, x0=x0, x_b=x_b,
-                                               start_time_s=start_time_s, x_end=x_end)
-    planner = SegmentPlanner(limits)
-    return t0 + np.array([planner.segments((x0[i], 0.0, 0.0), (x_b[i], v_b[i], 0.0))[2]
-                          for i in range(x0.shape[0])])
-
-
-def plan_through(x0: np.ndarray | float, x_b: np.ndarray | float, t_b: np.ndarray | float,
-                 x_end: np.ndarray | float, *, limits: SleeveLimits,
-                 entry_velocity_m_per_s: np.ndarray | float | None = None,
-                 start_time_s: np.ndarray | float = 0.0) -> SleeveTrajectory:
-    """From rest at x0, pass x_b exactly at time t_b, continue to x_end and stop there; (nsim,) each, [m], [s].
-
-    The sleeve reaches B with zero acceleration and the speed ``entry_velocity_m_per_s`` (default: the largest
-    speed it can reach from rest within x0 -> x_b and still stop within x_b -> x_end, without moving backwards or
-    past x_end; the higher the axial speed, the shorter the engagement). It waits at x0 and leaves at the latest
-    moment, on the time-optimal profile to (x_b, v_b, 0): this gives the largest entry speed for any t_b, keeps the
-    sleeve in neutral, clear of both rings, as long as possible, and a later re-plan of t_b costs nothing. From B it
-    stops time-optimally at x_end.
-
-    Raises:
-        InfeasibleRequestError: t_b earlier than the earliest feasible arrival (given in the message).
-    """
-    x0, x_b, t_b, t0, x_end, v_b = _through_inputs(limits, entry_velocity_m_per_s, x0=x0, x_b=x_b, t_b=t_b,
-                                                    start_time_s=start_time_s, x_end=x_end)
-    planner = SegmentPlanner(limits)
-    nsim = x0.shape[0]
-    durations, jerks = np.zeros((nsim, 23)), np.zeros((nsim, 23))
-    late = []
-    for i in range(nsim):  # planning is once per shift; only sampling runs every tick
-        d1, j1, t1 = planner.segments((x0[i], 0.0, 0.0), (x_b[i], v_b[i], 0.0))
-        wait = t_b[i] - t0[i] - t1
-        if wait < -_TIME_TOL_S:
-            late.append(f"t_b[{i}] = {t_b[i]:.6g} s < earliest feasible arrival {t0[i] + t1:.6g} s")
-            continue
-        d2, j2, _ = planner.segments((x_b[i], v_b[i], 0.0), (x_end[i], 0.0, 0.0))
-        durations[i] = np.concatenate([[max(wait, 0.0)], d1, d2])
-        jerks[i] = np.concatenate([[0.0], j1, j2])
-    if late:
-        raise InfeasibleRequestError("sleeve arrival times are infeasible: " + "; ".join(late[:5])
-                                     + (f" (and {len(late) - 5} more)" if len(late) > 5 else ""))
-    start = np.stack([x0, np.zeros(nsim), np.zeros(nsim)], axis=1)
-    return SleeveTrajectory(t0, start, durations, jerks)
-
-
 def peak_nominal_voltage(trajectory: SleeveTrajectory, model: NominalModel, finger_length_m: float) -> np.ndarray:
     r"""Largest |u| [V] (nsim,) the nominal inverse model needs along each trajectory, exactly.
 
@@ -383,43 +249,3 @@ def peak_nominal_voltage(trajectory: SleeveTrajectory, model: NominalModel, fing
             peak = np.maximum(peak, np.where(end > 0, np.abs(u), 0.0))
         state = _integrate(state, j, end)
     return peak
-
-
-def trackable_limits(model: NominalModel, finger_length_m: float, voltage_limit_v: float, *,
-                     strokes_m: tuple[float, ...], headroom: float = 0.85,
-                     budget_shares: tuple[float, float, float] = (0.5, 0.3, 0.2)) -> SleeveLimits:
-    """The fastest scaling of :func:`actuator_limits`' shape whose rest-to-rest moves need at most headroom·V.
-
-    :func:`actuator_limits` guarantees the bound at the box's worst corner, which a jerk-limited profile never
-    visits (its speed peaks when its acceleration is zero): for the slow Table 1 actuator that costs a third of the
-    shift time. Here the limits keep the corner bound's proportions and are scaled up, by bisection, until the
-    exact peak voltage (:func:`peak_nominal_voltage`) of the time-optimal moves over ``strokes_m`` — the planned
-    moves of a shift — reaches headroom·V. Moves through a point at a given speed combine such profiles.
-    """
-    if not (isinstance(headroom, int | float) and 0 < headroom <= 1):
-        raise ParameterError(f"headroom = {headroom!r} is out of range; valid range (0, 1]")
-    if not strokes_m or any(not (s > 0 and math.isfinite(s)) for s in strokes_m):
-        raise ParameterError(f"strokes_m = {strokes_m!r} is invalid; valid: positive finite lengths [m]")
-    base = actuator_limits(model, finger_length_m, voltage_limit_v, 1.0, budget_shares)
-    strokes = np.asarray(strokes_m, float)
-
-    def limits(scale: float) -> SleeveLimits:
-        return SleeveLimits(base.max_velocity_m_per_s * scale, base.max_acceleration_m_per_s2 * scale,
-                            base.max_jerk_m_per_s3 * scale)
-
-    def ok(scale: float) -> bool:
-        moves = plan_move(np.zeros_like(strokes), strokes, limits=limits(scale))
-        return bool(np.all(peak_nominal_voltage(moves, model, finger_length_m) <= headroom * voltage_limit_v))
-
-    lo, hi = 0.0, 1.0
-    while ok(hi):  # the corner bound at headroom 1 is safe for scale ≤ 1/headroom·...; grow until it fails
-        lo, hi = hi, 2 * hi
-        if hi > 1e3:
-            break
-    for _ in range(30):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if ok(mid) else (lo, mid)
-    if lo == 0.0:
-        raise InfeasibleRequestError(f"no positive limits keep the strokes {strokes_m} within "
-                                     f"{headroom * voltage_limit_v:g} V")
-    return limits(lo)

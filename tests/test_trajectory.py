@@ -2,22 +2,13 @@
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 import pytest
 from ruckig import InputParameter, Ruckig, Trajectory
 
 from nsamt_mj.controllers.nominal import NominalModel
-from nsamt_mj.controllers.trajectory import (
-    SleeveLimits,
-    SleeveTrajectory,
-    actuator_limits,
-    earliest_arrival_time,
-    plan_move,
-    plan_through,
-    reachable_velocity,
-)
+from nsamt_mj.controllers.sleeve_limits import SleeveLimits, actuator_limits
+from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, plan_move, reachable_velocity
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.params import ShiftActuatorParams
 
@@ -27,8 +18,8 @@ L_M = ACTUATOR.finger_length_m
 V = ACTUATOR.supply_voltage_v
 HEADROOM = 0.75
 LIMITS = actuator_limits(MODEL, L_M, V, headroom=HEADROOM)
-# Engagement geometry of the default teeth: neutral, tip-to-tip contact (h_ca), full depth.
-X_B, X_END = 0.0015, 0.0057
+# Full engagement depth of the default teeth.
+X_END = 0.0057
 
 
 def _dense(traj: SleeveTrajectory, n: int = 4001) -> tuple[np.ndarray, np.ndarray]:
@@ -109,8 +100,9 @@ def test_sampling_matches_ruckig_itself() -> None:
 
 
 def test_sampled_derivatives_are_consistent() -> None:
-    traj = plan_through(np.zeros(3), np.full(3, X_B), np.array([0.2, 0.25, 0.4]), np.full(3, X_END),
-                        limits=LIMITS)
+    optimal = plan_move(0.0, X_END, limits=LIMITS).duration_s[0]
+    traj = plan_move(np.zeros(3), np.full(3, X_END), limits=LIMITS, duration=optimal * np.array([1.0, 1.3, 2.0]),
+                     start_time_s=np.array([0.0, 0.05, 0.1]))
     h = 1e-5
     breaks = traj.start_time_s[:, None] + np.concatenate([np.zeros((3, 1)), np.cumsum(traj.durations_s, 1)], 1)
     times = np.linspace(traj.start_time_s, traj.end_time_s, 1500)[1:-1]
@@ -124,54 +116,6 @@ def test_sampled_derivatives_are_consistent() -> None:
         np.testing.assert_allclose(fd[ok, 2], mid[ok, 3], atol=1e-6)
 
 
-def test_plan_through_passes_b_on_time_and_stops_at_full_depth() -> None:
-    t_b = np.array([0.15, 0.3, 0.6, 0.2])
-    x0 = np.array([0.0, 0.0, 0.0, 0.0])
-    x_b = np.array([X_B, X_B, X_B, -X_B])
-    x_end = np.array([X_END, X_END, X_END, -X_END])
-    traj = plan_through(x0, x_b, t_b, x_end, limits=LIMITS)
-    at_b = traj.sample(t_b)
-    v_b = np.sign(x_end) * np.minimum(reachable_velocity(x_b, LIMITS), reachable_velocity(x_end - x_b, LIMITS))
-    np.testing.assert_allclose(at_b[:, 0], x_b, atol=1e-12)
-    np.testing.assert_allclose(at_b[:, 1], v_b, rtol=1e-9)
-    np.testing.assert_allclose(at_b[:, 2], 0.0, atol=1e-9)
-    np.testing.assert_allclose(traj.sample(np.zeros(4)), np.stack([x0, 0 * x0, 0 * x0, 0 * x0], 1), atol=0)
-    end = traj.sample(traj.end_time_s)
-    np.testing.assert_allclose(end[:, :3], np.stack([x_end, 0 * x0, 0 * x0], 1), atol=1e-12)
-    _, samples = _dense(traj)
-    _check_within_limits(samples)
-    assert np.max(np.abs(_inverse_voltage(samples))) <= HEADROOM * V * (1 + 1e-9)
-    # Monotone: never back towards the old gear, never past full depth.
-    direction = np.sign(x_end)
-    assert np.all(samples[..., 1] * direction >= -1e-12)
-    assert np.all(samples[..., 0] * direction <= np.abs(x_end) + 1e-12)
-
-
-def test_earliest_arrival_is_feasible_and_anything_earlier_is_refused() -> None:
-    earliest = earliest_arrival_time(np.zeros(2), np.full(2, X_B), np.full(2, X_END), limits=LIMITS,
-                                     start_time_s=np.array([0.0, 0.1]))
-    assert earliest[1] - earliest[0] == pytest.approx(0.1, rel=1e-12)
-    traj = plan_through(np.zeros(2), np.full(2, X_B), earliest, np.full(2, X_END), limits=LIMITS,
-                        start_time_s=np.array([0.0, 0.1]))
-    np.testing.assert_allclose(traj.sample(earliest)[:, 0], X_B, atol=1e-12)
-    with pytest.raises(InfeasibleRequestError) as info:
-        plan_through(np.zeros(2), np.full(2, X_B), np.array([earliest[0] + 0.01, earliest[1] - 0.01]),
-                     np.full(2, X_END), limits=LIMITS, start_time_s=np.array([0.0, 0.1]))
-    message = str(info.value)
-    assert "t_b[1]" in message and "t_b[0]" not in message
-    stated = float(re.search(r"earliest feasible arrival ([0-9.e+-]+) s", message).group(1))
-    assert stated == pytest.approx(earliest[1], rel=1e-5)
-
-
-def test_lower_entry_speed_on_request() -> None:
-    traj = plan_through(0.0, X_B, 0.3, X_END, limits=LIMITS, entry_velocity_m_per_s=0.01)
-    assert traj.sample(np.array([0.3]))[0, 1] == pytest.approx(0.01, rel=1e-9)
-    with pytest.raises(ParameterError, match="entry_velocity_m_per_s"):
-        plan_through(0.0, X_B, 0.3, X_END, limits=LIMITS, entry_velocity_m_per_s=1.0)
-    with pytest.raises(ParameterError, match="x_b"):
-        plan_through(0.0, 0.01, 0.3, X_END, limits=LIMITS)
-
-
 def test_reachable_velocity_inverts_the_acceleration_pulse() -> None:
     a, j = LIMITS.max_acceleration_m_per_s2, LIMITS.max_jerk_m_per_s3
     wide = SleeveLimits(10.0, a, j)  # velocity cap out of the way
@@ -180,7 +124,9 @@ def test_reachable_velocity_inverts_the_acceleration_pulse() -> None:
     np.testing.assert_allclose(reachable_velocity(v * pulse_time / 2, wide), v, rtol=1e-12)
     # Over that distance the time-optimal profile to (D, v, 0) is a pure acceleration pulse: no overshoot.
     d = v[2] * pulse_time[2] / 2
-    traj = plan_through(0.0, d, 10.0, 2 * d, limits=wide, entry_velocity_m_per_s=v[2])
+    durations, jerks, _ = SegmentPlanner(wide).segments((0.0, 0.0, 0.0), (d, v[2], 0.0))
+    traj = SleeveTrajectory(np.zeros(1), np.zeros((1, 3)), durations[None], jerks[None])
+    np.testing.assert_allclose(traj.sample(traj.end_time_s)[0, :3], [d, v[2], 0.0], rtol=1e-9, atol=1e-12)
     _, samples = _dense(traj)
     assert np.max(samples[:, 0, 1]) <= v[2] * (1 + 1e-9)
 
@@ -189,12 +135,11 @@ def test_vectorized_sampling_equals_per_sim_sampling() -> None:
     rng = np.random.default_rng(4)
     n = 6
     x0 = rng.uniform(-0.002, 0.0, n)
-    x_b = x0 + rng.uniform(0.0005, 0.002, n)
-    x_end = x_b + rng.uniform(0.001, 0.005, n)
+    x_end = x0 + rng.uniform(0.001, 0.007, n)
     start = rng.uniform(0.0, 0.1, n)
-    t_b = earliest_arrival_time(x0, x_b, x_end, limits=LIMITS, start_time_s=start) + rng.uniform(0, 0.2, n)
-    batch = plan_through(x0, x_b, t_b, x_end, limits=LIMITS, start_time_s=start)
-    singles = [plan_through(x0[i], x_b[i], t_b[i], x_end[i], limits=LIMITS, start_time_s=start[i])
+    duration = plan_move(x0, x_end, limits=LIMITS).duration_s * rng.uniform(1.0, 2.0, n)
+    batch = plan_move(x0, x_end, limits=LIMITS, duration=duration, start_time_s=start)
+    singles = [plan_move(x0[i], x_end[i], limits=LIMITS, duration=duration[i], start_time_s=start[i])
                for i in range(n)]
     for _ in range(50):
         t = rng.uniform(-0.1, 1.0, n)  # each simulation at its own time, before, during and after its motion
