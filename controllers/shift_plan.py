@@ -11,22 +11,25 @@ v, a cruise at v from neutral to B, and the time-optimal stop at full depth. Adm
 moving forward (never backing into the old gear or overshooting neutral) and let the sleeve stop by full depth.
 From rest the arrival at B falls monotonically as v rises; from a moving start it does down to the speed of the
 earliest arrival, which is searched for. Every t_B between the earliest and the latest arrival (the slowest
-cruise) is met by exactly one v on that branch, found by bisection: a late drive motor slows the sleeve down in
-neutral rather than letting it arrive early.
+cruise) is met by exactly one v on that branch, found by Brent's method (scipy): a late drive motor slows the
+sleeve down in neutral rather than letting it arrive early.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.optimize
 
-from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveLimits, SleeveTrajectory, reachable_velocity
+from nsamt_mj.controllers.sleeve_limits import SleeveLimits
+from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, reachable_velocity
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 
 _MIN_CROSSING_SPEED_M_PER_S = 1e-4
 """Slowest cruise considered [m/s]: 0.1 mm/s crosses a 0.5 mm clearance in 5 s, longer than any shift."""
+_SPEED_XTOL_REL = 1e-12
+"""Relative tolerance of the crossing speeds found [-]."""
 
 
 @dataclass(frozen=True)
@@ -85,7 +88,7 @@ class EngagementPlanner:
         Admissible: the run-up to neutral moves forward only (no backing into the old gear, no overshoot past
         neutral). From a moving start the arrival is not monotone in v over the whole range (a fast crossing may
         need a longer run-up), so the earliest is searched on a grid and refined; between v_lo and v_best it
-        falls monotonically, which the bisection of :meth:`plan` uses.
+        falls monotonically, which the root finding of :meth:`plan` uses.
         """
         grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
         ok = np.array([self._feasible(start, v) for v in grid])
@@ -95,20 +98,19 @@ class EngagementPlanner:
         times = np.array([self._one(start, v)[2] if good else np.inf for v, good in zip(grid, ok, strict=True)])
         best = int(np.argmin(times))
         lo_v, hi_v = grid[max(best - 1, 0)], grid[min(best + 1, len(grid) - 1)]
-        v_best, t_best = grid[best], times[best]
-        phi = (math.sqrt(5) - 1) / 2  # golden-section refinement of the minimum between the grid neighbours
-        a, b = lo_v, hi_v
-        for _ in range(40):
-            c, d = b - phi * (b - a), a + phi * (b - a)
-            tc = self._one(start, c)[2] if self._feasible(start, c) else np.inf
-            td = self._one(start, d)[2] if self._feasible(start, d) else np.inf
-            if tc < t_best:
-                v_best, t_best = c, tc
-            if td < t_best:
-                v_best, t_best = d, td
-            a, b = (a, d) if tc <= td else (c, b)
+        v_best, t_best = float(grid[best]), float(times[best])
+        penalty = t_best + 1.0  # infeasible speeds: never the minimum
+
+        def arrival(v: float) -> float:
+            return self._one(start, v)[2] if self._feasible(start, v) else penalty
+
+        # Refine the minimum between the grid neighbours (bounded Brent); keep the grid point if it is better.
+        found = scipy.optimize.minimize_scalar(arrival, bounds=(lo_v, hi_v), method="bounded",
+                                               options={"xatol": _SPEED_XTOL_REL * hi_v})
+        if found.fun < t_best:
+            v_best, t_best = float(found.x), float(found.fun)
         v_lo = float(grid[int(np.argmax(ok))])
-        return v_lo, float(times[int(np.argmax(ok))]), float(v_best), float(t_best)
+        return v_lo, float(times[int(np.argmax(ok))]), v_best, t_best
 
     def earliest_arrival_s(self, start_xi: np.ndarray, t0: np.ndarray) -> np.ndarray:
         """Earliest t_B (nsim,) from ξ-states ``start_xi`` (nsim, 3) at times ``t0`` (nsim,)."""
@@ -144,17 +146,12 @@ class EngagementPlanner:
             v = v_hi
             dur, jerk, t_b, clear = self._one(start_xi[i], v)
             if want > t_b + 1e-9:
-                lo, hi = v_lo, v_hi
-                for _ in range(60):  # bisection on the arrival time, monotone between v_lo and v_best
-                    mid = 0.5 * (lo + hi)
-                    if self._one(start_xi[i], mid)[2] > want:
-                        lo = mid
-                    else:
-                        hi = mid
-                v = hi
+                late_by = lambda v, i=i, want=want: self._one(start_xi[i], v)[2] - want  # noqa: E731
+                # the arrival falls monotonically from v_lo to v_best: one root between them
+                v = v_lo if late_by(v_lo) <= 0 else scipy.optimize.brentq(
+                    late_by, v_lo, v_hi, xtol=_SPEED_XTOL_REL * v_lo, rtol=4 * np.finfo(float).eps)
                 dur, jerk, t_b, clear = self._one(start_xi[i], v)
-                # close the last nanoseconds by the cruise, so the arrival is exact
-                dur[_CRUISE] += max(want - t_b, 0.0)
+                dur[_CRUISE] += want - t_b  # the cruise closes what is left of the root's tolerance: exact arrival
                 stretched[i] = True
             rows.append((dur, jerk))
             speeds[i], clears[i] = v, t0[i] + clear
@@ -188,6 +185,11 @@ def _min_velocity(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray) -
     return lowest
 
 
+def _beyond(tau: float, dx: float, v: float, a: float, j: float) -> float:
+    """Position past the target after τ [s] of constant jerk from (x − target, v, a) [m]."""
+    return dx + tau * (v + tau * (a / 2 + tau * j / 6))
+
+
 def _time_of_crossing(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray, xi: float) -> float:
     """First time [s after the start] a constant-jerk profile crosses position ξ (moving forward); inf if never."""
     x, v, a = start
@@ -199,15 +201,10 @@ def _time_of_crossing(start: np.ndarray, durations: np.ndarray, jerks: np.ndarra
             continue
         x1 = x + dt_seg * (v + dt_seg * (a / 2 + dt_seg * j / 6))
         if x1 >= xi:
-            # the cubic is monotone here (forward motion): bisection within the segment
-            lo, hi = 0.0, dt_seg
-            for _ in range(60):
-                mid = 0.5 * (lo + hi)
-                if x + mid * (v + mid * (a / 2 + mid * j / 6)) >= xi:
-                    hi = mid
-                else:
-                    lo = mid
-            return t + hi
+            # the cubic is monotone here (forward motion): its one root in the segment
+            tau = scipy.optimize.brentq(_beyond, 0.0, dt_seg, args=(x - xi, v, a, j), xtol=1e-15,
+                                        rtol=4 * np.finfo(float).eps)
+            return t + tau
         v, a = v + dt_seg * (a + dt_seg * j / 2), a + dt_seg * j
         x, t = x1, t + dt_seg
     return float("inf")
