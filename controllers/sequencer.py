@@ -99,7 +99,7 @@ class ShiftSequencer:
     def _tick(self, meas: Measurements, road_n_m: np.ndarray) -> ShiftTick:
         """The relative state to the target ring, from the sensors, under the road load ``road_n_m`` (nsim,)."""
         g = self.geometry
-        xi = g.direction.sign * sleeve_travel_m(self.params.shift_actuator, meas.shift_shaft_angle_rad)
+        xi = g.direction.sign * sleeve_travel_m(self.params.shift_actuator.finger_length_m, meas.shift_shaft_angle_rad)
         d_omega = meas.output_speed_rad_per_s - meas.motor_speed_rad_per_s / g.i_new
         d_theta = meas.output_angle_rad - meas.motor_angle_rad / g.i_new
         return ShiftTick(t=meas.time_s, xi=xi, d_omega=d_omega, d_theta=d_theta, d_f=road_n_m / g.j_out_kg_m2,

@@ -80,12 +80,12 @@ def shift_shaft_inertia_kg_m2(shift_actuator: ShiftActuatorParams, sleeve_mass_k
             + sleeve_mass_kg * sa.finger_length_m**2)
 
 
-def sleeve_travel_m(shift_actuator: ShiftActuatorParams, shift_shaft_angle_rad: np.ndarray) -> np.ndarray:
+def sleeve_travel_m(finger_length_m: float, shift_shaft_angle_rad: np.ndarray) -> np.ndarray:
     """x = L·θ_s (Eq. 4): the sleeve position the shift-shaft angle implies with the fork unloaded [m]."""
-    return shift_actuator.finger_length_m * shift_shaft_angle_rad
+    return finger_length_m * shift_shaft_angle_rad
 
 
-def tracking_error_m(shift_actuator: ShiftActuatorParams, shift_shaft_angle_rad: np.ndarray,
-                     reference_m: np.ndarray) -> np.ndarray:
+def tracking_error_m(finger_length_m: float, shift_shaft_angle_rad: np.ndarray, reference_m: np.ndarray
+                     ) -> np.ndarray:
     """L·θ_s − x_ref [m]: the tracking error as the paper measures it, on the shift-shaft angle sensor."""
-    return sleeve_travel_m(shift_actuator, shift_shaft_angle_rad) - reference_m
+    return sleeve_travel_m(finger_length_m, shift_shaft_angle_rad) - reference_m

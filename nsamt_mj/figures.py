@@ -21,6 +21,7 @@ import numpy as np
 
 from nsamt_mj import geometry
 from nsamt_mj.controllers.sequencer import ShiftPhase
+from nsamt_mj.driveline import tracking_error_m
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.sim import Trace
@@ -198,7 +199,7 @@ def tracking_panels(traces: Mapping[str, Trace], out_dir: Path, *, finger_length
     paths = []
 
     def err(tr: Trace) -> np.ndarray:
-        return finger_length_m * tr["shift_shaft_position_rad"] - tr["signal/sleeve_reference_m"]
+        return tracking_error_m(finger_length_m, tr["shift_shaft_position_rad"], tr["signal/sleeve_reference_m"])
 
     def a(ax: plt.Axes) -> None:
         first = next(iter(traces.values()))

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj import geometry
+from nsamt_mj.driveline import tracking_error_m
 from nsamt_mj.interfaces import TickRecord
 from nsamt_mj.params import Params
 from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, contact_wrench, reference_between_ticks
@@ -133,7 +134,7 @@ class ContactMetricsRecorder:
             w = (tracking & act)[:, None]
             tau = (record.time_s - (record.time_s[0] - self.dt))[None, :]
             ref = reference_between_ticks(*(np.asarray(sig[name])[:, None] for name in REFERENCE_SIGNALS), tau)
-            err = self.finger_m * record.qpos[:, :, idx.qpos["shift_shaft"]] - ref
+            err = tracking_error_m(self.finger_m, record.qpos[:, :, idx.qpos["shift_shaft"]], ref)
             err_true = x - ref
             self._sq += np.where(w, err**2, 0.0).sum(axis=1)
             self._sq_true += np.where(w, err_true**2, 0.0).sum(axis=1)

@@ -21,6 +21,7 @@ import numpy as np
 from mujoco import batch as mjbatch
 
 from nsamt_mj import sensors
+from nsamt_mj.driveline import sleeve_travel_m
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Controller, Measurements, Observer, RunResult, TickRecord
 from nsamt_mj.model import JOINTS, Index
@@ -267,7 +268,7 @@ def trace_columns(chunks: Sequence[dict[str, np.ndarray]], index: Index, *, step
         cols[f"contact_pos_ring{ring}_m"] = pos
         cols[f"contact_force_ring{ring}_n"] = force
     if finger_length_m is not None:
-        cols["sleeve_travel_sensor_m"] = finger_length_m * cols["shift_shaft_position_rad"]
+        cols["sleeve_travel_sensor_m"] = sleeve_travel_m(finger_length_m, cols["shift_shaft_position_rad"])
     if "xpos" in raw:
         # MuJoCo's body poses, at the state each step started from (as the contact sensors): (nstep, nbody, ...).
         cols["body_position_m"] = raw["xpos"]

@@ -101,7 +101,7 @@ def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.3,
     loop.run(ctrl, initial, t_end + hold_s, [recorder, *extra])
     tr = recorder.trace()
     ref = tr["signal/sleeve_reference_m"]
-    err = tracking_error_m(params.shift_actuator, tr["shift_shaft_position_rad"], ref)
+    err = tracking_error_m(params.shift_actuator.finger_length_m, tr["shift_shaft_position_rad"], ref)
     err_true = tr["sleeve_position_m"] - ref
     # The ESO's disturbance estimate against the injected one, both as d [rad/s³], at the control ticks (the
     # estimate is held between ticks) while the disturbance acts.

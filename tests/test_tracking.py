@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from nsamt_mj.controllers.tracking import TrackingLaw
+from nsamt_mj.driveline import tracking_error_m
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.track import SETTLING_BAND_M, TrackingResult, run_tracking, settling_time_s
@@ -50,7 +51,8 @@ def test_voltage_within_the_supply(law, request):
 def test_errors_are_what_the_trace_says(backstepping):
     """rms_error_mm is the RMS of L·θ_s − x_ref over the run; the reference ends at full depth and holds."""
     tr = backstepping.trace
-    err = P.shift_actuator.finger_length_m * tr["shift_shaft_position_rad"] - tr["signal/sleeve_reference_m"]
+    err = tracking_error_m(P.shift_actuator.finger_length_m, tr["shift_shaft_position_rad"],
+                           tr["signal/sleeve_reference_m"])
     assert backstepping.rms_error_mm == pytest.approx(math.sqrt(float(np.mean(err**2))) * 1e3, rel=1e-12)
     assert backstepping.max_error_mm == pytest.approx(float(np.abs(err).max()) * 1e3, rel=1e-12)
     assert tr["time_s"][-1] >= backstepping.trajectory_end_s
