@@ -251,3 +251,62 @@ def test_a_simulation_does_not_depend_on_its_batch():
     assert alone.peak_axial_force_n[0] == batch.peak_axial_force_n[1]
     assert alone.shift_time_s[0] == batch.shift_time_s[1]
     assert alone.shift_energy_j[0] == batch.shift_energy_j[1]
+
+
+# ----------------------------------------------------------------------------------------------- structure
+
+
+def test_phase_machine_tells_its_observers_and_keeps_the_reasons():
+    from nsamt_mj.controllers.phases import PhaseMachine
+    from nsamt_mj.controllers.shift_times import ShiftTimes
+
+    times = ShiftTimes.empty(3)
+    machine = PhaseMachine(3, [times])
+    t = np.array([0.1, 0.2, 0.3])
+    machine.enter(np.array([True, False, True]), ShiftPhase.DISENGAGE, t)
+    machine.fail(np.array([False, True, False]), t, "refused")
+    machine.note(np.array([True, False, False]), t, ["stretched"])
+    assert machine.phase.tolist() == [ShiftPhase.DISENGAGE, ShiftPhase.FAILED, ShiftPhase.DISENGAGE]
+    assert machine.failure == ["", "refused", ""]
+    assert machine.done.tolist() == [False, True, False]
+    np.testing.assert_array_equal(machine.entered_s, [0.1, 0.2, 0.3])
+    assert times.phase_start_s[:, ShiftPhase.DISENGAGE].tolist()[::2] == [0.1, 0.3]
+    assert times.phase_start_s[1, ShiftPhase.FAILED] == 0.2
+    assert [(e.sim, e.message) for e in times.events] == [(1, "refused"), (0, "stretched")]
+    times.mark("neutral_s", np.array([True, True, False]), t)
+    times.mark("neutral_s", np.array([True, True, True]), t + 1.0)  # recorded once
+    np.testing.assert_array_equal(times.neutral_s, [0.1, 0.2, 1.3])
+
+
+def test_both_strategies_implement_the_strategy_protocol():
+    import inspect
+
+    from nsamt_mj.controllers.active import ActiveStrategy
+    from nsamt_mj.controllers.conventional import ConventionalStrategy
+    from nsamt_mj.controllers.strategy import ShiftStrategy
+
+    wanted = {n: inspect.signature(f) for n, f in vars(ShiftStrategy).items() if not n.startswith("_")}
+    for cls in (ActiveStrategy, ConventionalStrategy):
+        for name, sig in wanted.items():
+            assert list(inspect.signature(getattr(cls, name)).parameters) == list(sig.parameters), (cls, name)
+
+
+def test_the_control_does_not_read_its_event_record():
+    """A sequencer whose phase entries and events are not recorded commands exactly the same shift."""
+    from nsamt_mj.controllers.sequencer import ShiftSequencer
+    from nsamt_mj.model import compile_model
+    from nsamt_mj.shift import shift_initial_state
+    from nsamt_mj.sim import ClosedLoop, TraceRecorder
+
+    model = compile_model(P)
+    demands = []
+    for record in (True, False):
+        loop = ClosedLoop(model, P, 1)
+        seq = ShiftSequencer(P, 1, Strategy.ACTIVE)
+        if not record:
+            seq.machine.observers.clear()
+        tracer = TraceRecorder(loop, 0)
+        loop.run(seq, shift_initial_state(P, ShiftDirection.UP, ANGLES[5:6], model), 0.3, [tracer])
+        demands.append(tracer.trace()["drive_torque_demand_n_m"])
+        assert np.isnan(seq.times.phase_start_s[0, ShiftPhase.ENGAGE]) != record
+    np.testing.assert_array_equal(*demands)
