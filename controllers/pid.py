@@ -144,7 +144,7 @@ def tune_pid(model: NominalModel, *, crossover_rad_per_s: float = 15.0,
 class PIDController:
     """Batch PID with conditional-integration anti-windup; state (nsim,) per simulation."""
 
-    def __init__(self, gains: PIDGains, dt: float, nsim: int, voltage_limit_v: float) -> None:
+    def __init__(self, gains: PIDGains, dt: float, nsim: int, *, voltage_limit_v: float) -> None:
         """gains; dt: control period in [s]; nsim: batch size; voltage_limit_v: V, output within ±V [V]."""
         dt = check_dt(dt)
         if isinstance(nsim, bool) or not isinstance(nsim, int) or nsim < 1:

@@ -101,7 +101,8 @@ class ShiftActuatorTracker:
         self.nsim = nsim
         self.eso = ExtendedStateObserver(self.model, c.eso_bandwidth_rad_per_s, self.dt, nsim)
         self.gains = BacksteppingGains(*c.backstepping_lambda)
-        self.pid = PIDController(PIDGains.from_control_params(c), self.dt, nsim, self.voltage_limit_v)
+        self.pid = PIDController(PIDGains.from_control_params(c), self.dt, nsim,
+                                 voltage_limit_v=self.voltage_limit_v)
         self.trajectory = hold_trajectory(np.zeros(nsim), np.zeros(nsim))
         self._u = np.zeros(nsim)
         self.estimate = np.zeros((nsim, 4))

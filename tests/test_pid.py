@@ -79,7 +79,7 @@ def _closed_loop(gains: PIDGains, reference: float, load_n: np.ndarray, seconds:
     """PID at 1 kHz on the exact nominal plant (stepped finer so the angle is also seen between ticks)."""
     nsim = load_n.shape[0]
     plant = NominalPlant(MODEL, DT / substeps, np.zeros((nsim, 3)))
-    pid = PIDController(gains, DT, nsim, 12.0)
+    pid = PIDController(gains, DT, nsim, voltage_limit_v=12.0)
     pid.reset(np.zeros(nsim))
     d = MODEL.disturbance_from_load(load_n, np.zeros(nsim))
     ys, us = [], []
@@ -103,7 +103,7 @@ def test_step_has_zero_steady_state_error_under_constant_load() -> None:
 
 def test_anti_windup_holds_the_integrator_while_saturated() -> None:
     gains = PIDGains.from_control_params(ControlParams())
-    pid = PIDController(gains, DT, 2, 12.0)
+    pid = PIDController(gains, DT, 2, voltage_limit_v=12.0)
     pid.reset(np.zeros(2))
     # A blocked sleeve: the angle stays at 0 while the reference is far away (a small error: only I saturates it).
     reference = np.array([0.2, -0.2])
@@ -131,7 +131,7 @@ _angle = st.floats(min_value=-10.0, max_value=10.0, allow_nan=False)
        limit=st.floats(0.1, 100.0))
 def test_output_is_finite_and_within_saturation(refs: np.ndarray, ys: np.ndarray, kp: float, ki: float, kd: float,
                                                 tf: float, limit: float) -> None:
-    pid = PIDController(PIDGains(kp, ki, kd, tf), DT, 3, limit)
+    pid = PIDController(PIDGains(kp, ki, kd, tf), DT, 3, voltage_limit_v=limit)
     pid.reset(ys[0])
     for r, y in zip(refs, ys, strict=True):
         u = pid.update(r, y)
@@ -145,9 +145,9 @@ def test_bad_input_raises() -> None:
         PIDGains(1.0, 1.0, 1.0, 0.0)
     gains = PIDGains(1.0, 1.0, 1.0, 0.01)
     with pytest.raises(ParameterError, match="voltage_limit_v"):
-        PIDController(gains, DT, 1, -12.0)
+        PIDController(gains, DT, 1, voltage_limit_v=-12.0)
     with pytest.raises(ParameterError, match="dt"):
-        PIDController(gains, math.inf, 1, 12.0)
-    pid = PIDController(gains, DT, 2, 12.0)
+        PIDController(gains, math.inf, 1, voltage_limit_v=12.0)
+    pid = PIDController(gains, DT, 2, voltage_limit_v=12.0)
     with pytest.raises(ParameterError, match="reference"):
         pid.update(np.zeros(3), np.zeros(2))
