@@ -30,6 +30,7 @@ from nsamt_mj import geometry
 from nsamt_mj.model import Index, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.resources import assets_dir
+from nsamt_mj.sim import contact_wrench
 from nsamt_mj.state import make_state
 
 
@@ -283,8 +284,7 @@ def clash_sweep(params: Params, n_angles: int = 96, *, nthread: int = 0) -> tupl
     nstep = int((layout.flanks_overlap_m - start) / v0 * 1.3 / model.opt.timestep)
     rec = b.rollout(nstep, record=("sensordata", "qpos"))
     sd, qpos = rec["sensordata"], rec["qpos"]
-    net = sd[:, :, idx.sensor["contact_ring2"]]  # found, force(3), torque(3), pos(3)
-    axial = -net[:, :, 3]  # force of ring 2 on the sleeve along -z is compressive
+    axial = contact_wrench(sd, idx, 2)[0]  # compressive: ring 2 pushes the sleeve along -z
     before = qpos[:, :, idx.qpos["sleeve"]] < layout.flanks_overlap_m
     simulated = np.any((np.abs(axial) > 1.0) & before, axis=1)
     predicted = geometry.clashes(angles, params.teeth)
@@ -459,8 +459,7 @@ def flank_torque(params: Params, drive_torque_n_m: float = 100.0, duration_s: fl
     torque = np.empty(n)
     for i in range(n):
         mujoco.mj_step(model, data)
-        s = data.sensordata[idx.sensor["contact_ring1"]]
-        torque[i] = s[7] * s[2] - s[8] * s[1] + s[6]
+        torque[i] = contact_wrench(data.sensordata, idx, 1)[1]
     tail = torque[n // 2:]
     j_out, j_in = output_inertia_kg_m2(params), input_inertia_kg_m2(params)
     alpha = (drive_torque_n_m * dl.gear1_ratio - dl.road_load_n_m) / (j_out + j_in * dl.gear1_ratio**2)
