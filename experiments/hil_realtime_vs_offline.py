@@ -1,7 +1,7 @@
 """Real-time 1 kHz run vs the offline closed loop (Sec. 5.1, Fig. 14), for the tracking job and both shifts.
 
     python experiments/hil_realtime_vs_offline.py [--config FILE] [--out DIR] [--json] [--no-figures]
-        [--rtf F] [--initial-angle-deg A] [--shift up|down] [--no-pin] ...
+        [--rtf F] [--initial-angle-deg A] [--shift up|down] [--pin] ...
 
 For each job (``track``, then ``shift`` with the active and the conventional strategy) the controller runs in its own
 process at a fixed wall-clock rate and the MuJoCo plant in another, paced at the real-time factor it can hold

@@ -46,7 +46,8 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--phase", type=float, default=0.5,
                    help="the controller's tick within the plant's period, as a fraction of it")
     p.add_argument("--spin-us", type=float, default=200.0, help="busy-wait before each deadline [µs]")
-    p.add_argument("--no-pin", action="store_true", help="do not pin the plant to CPU 0 and the controller to CPU 1")
+    p.add_argument("--pin", action="store_true",
+                   help="pin the plant to the first CPU and the controller to the second (best on an idle machine)")
     p.add_argument("--inject-drop", type=int, action="append", default=[], metavar="TICK",
                    help="fault injection: the plant does not send the measurement of this tick (repeatable)")
     p.add_argument("--inject-late", type=int, action="append", default=[], metavar="TICK",
@@ -69,7 +70,7 @@ def settings_from_args(args: argparse.Namespace) -> LinkSettings:
     return LinkSettings(plant_port=args.plant_port, controller_port=args.controller_port,
                         peer_timeout_s=args.peer_timeout, lost_timeout_s=args.lost_timeout,
                         real_time_factor=args.rtf, controller_phase=args.phase, spin_s=args.spin_us * 1e-6,
-                        pin_cpus=not args.no_pin,
+                        pin_cpus=args.pin,
                         faults=Faults(drop_measurements=frozenset(args.inject_drop),
                                       late_controller_ticks=frozenset(args.inject_late)))
 

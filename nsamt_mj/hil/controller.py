@@ -2,9 +2,10 @@
 measurements that arrive over the bench link.
 
 At each of its ticks (absolute deadlines, phase-locked to the plant's by the start packet and offset by
-``controller_phase`` of a period) it reads the newest measurement, steps the controller once on it and sends the
-command. A tick without a new measurement steps nothing (the controller's observer and planners advance one period
-per step) and is counted; so are measurements that never arrive and ticks whose work overruns the next deadline.
+``controller_phase`` of a period) tick k reads the measurement of the plant's tick k, steps the controller once at
+t_k = k·T and sends the command. A measurement that is not there in time is replaced by the newest older one (a
+stale sensor value) and counted; so are measurements that arrive late or never, and ticks whose work overruns the
+next deadline (a late controller catches up, tick by tick: its commands then arrive too late to be used).
 """
 
 from __future__ import annotations
@@ -16,7 +17,17 @@ import numpy as np
 
 from nsamt_mj.hil.clock import TickClock, quantiles
 from nsamt_mj.hil.job import HilJob, make_controller, sequencer_summary
-from nsamt_mj.hil.protocol import CONTROL_FIELDS, FLAG_DONE, MEAS_FIELDS, HilError, Kind, Link, StopReason, pack_signals
+from nsamt_mj.hil.protocol import (
+    CONTROL_FIELDS,
+    FLAG_DONE,
+    MEAS_FIELDS,
+    HilError,
+    Kind,
+    Link,
+    Packet,
+    StopReason,
+    pack_signals,
+)
 from nsamt_mj.hil.settings import LinkSettings
 from nsamt_mj.interfaces import Measurements
 from nsamt_mj.params import Params
@@ -66,19 +77,21 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
     controller = make_controller(job, params)
     link = Link(settings.controller_port, settings.plant_port)
     faults = settings.faults
-    counters = {"steps": 0, "ticks_without_measurement": 0, "measurements_received": 0,
-                "measurements_superseded": 0, "measurements_lost": 0, "late_ticks_injected": 0,
+    counters = {"steps": 0, "ticks_before_first_measurement": 0, "stale_ticks": 0, "measurements_received": 0,
+                "measurements_late": 0, "measurements_lost": 0, "late_ticks_injected": 0,
                 "malformed_packets": 0, "send_errors": 0}
     compute_ns: list[int] = []
     latency_ns: list[int] = []
     response_ns: list[int] = []
     received: set[int] = set()
+    period_sim = params.simulation.control_period_s
     stopped = False
     try:
         epoch, period_ns = await_plant(link, fingerprint, settings)
         clock = TickClock(period_ns * 1e-9, spin_s=settings.spin_s)
         clock.start(epoch + round(settings.controller_phase * period_ns))
-        last_seq = -1
+        waiting: dict[int, Packet] = {}
+        held = None
         last_heard = time.perf_counter() + 0.5
         k = 0
         stop = None
@@ -89,7 +102,6 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
                 end = time.perf_counter() + faults.late_by_s
                 while time.perf_counter() < end:
                     pass
-            newest = None
             for pkt in link.poll():
                 if pkt.kind is Kind.STOP:
                     stop = pkt.payload[0]
@@ -98,25 +110,38 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
                     counters["measurements_received"] += 1
                     received.add(pkt.seq)
                     latency_ns.append(pkt.recv_ns - pkt.sent_ns)
-                    if pkt.seq <= last_seq:
-                        continue
-                    if newest is not None:
-                        counters["measurements_superseded"] += 1
-                    newest = pkt
-            if newest is not None:
+                    if pkt.seq < k:
+                        counters["measurements_late"] += 1
+                    waiting[pkt.seq] = pkt
+            if stop is not None:
+                break
+            # Tick k reads the measurement of the plant's tick k; when it is not there (late, lost) the newest
+            # older one, as a controller reads a sensor that has not been updated. Every tick steps once, at its
+            # own time, so the controller's observer and planners keep their time base.
+            pkt = waiting.get(k)
+            if pkt is None:
+                older = [s for s in waiting if s < k]
+                if older:
+                    held = waiting[max(older)]
+                if held is not None:
+                    counters["stale_ticks"] += 1
+            else:
+                held = pkt
+            waiting = {s: p for s, p in waiting.items() if s > k}
+            if held is None:
+                counters["ticks_before_first_measurement"] += 1
+            else:
                 t0 = time.perf_counter_ns()
-                cmd = controller.step(_measurements(newest.payload, newest.sim_time_s))
+                cmd = controller.step(_measurements(held.payload, k * period_sim))
                 compute_ns.append(time.perf_counter_ns() - t0)
                 mask, values = pack_signals(cmd.signals)
                 controls = tuple(float(np.asarray(getattr(cmd, name))[0]) for name in CONTROL_FIELDS)
                 flags = FLAG_DONE if bool(np.all(controller.done)) else 0
-                sent = link.send(Kind.CMD, newest.seq, newest.sim_time_s, (*controls, mask, *values), flags)
-                response_ns.append(sent - newest.recv_ns)
+                sent = link.send(Kind.CMD, k, k * period_sim, (*controls, mask, *values), flags)
+                if held.seq == k:
+                    response_ns.append(sent - held.recv_ns)
                 counters["steps"] += 1
-                last_seq = newest.seq
-            elif stop is None and last_seq >= 0:
-                counters["ticks_without_measurement"] += 1
-            if stop is None and time.perf_counter() - last_heard > settings.lost_timeout_s:
+            if time.perf_counter() - last_heard > settings.lost_timeout_s:
                 raise HilError(f"the plant stopped sending: nothing for {settings.lost_timeout_s:g} s "
                                f"(controller tick {k})")
             k += 1
@@ -133,8 +158,8 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
         if not stopped:
             link.send(Kind.STOP, 0, 0.0, (StopReason.ERROR,))
         link.close()
-    counters["measurements_lost"] = (last_seq + 1 - len({s for s in received if s <= last_seq})) if last_seq >= 0 \
-        else 0
+    last = max(received, default=-1)
+    counters["measurements_lost"] = last + 1 - len(received)
     counters["malformed_packets"] = link.malformed
     counters["send_errors"] = link.send_errors
     return ControllerOutcome(clock.stats(), counters, quantiles(np.asarray(compute_ns) * 1e-3),

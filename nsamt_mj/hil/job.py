@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj import disturbance, geometry
-from nsamt_mj.controllers.sequencer import ShiftPhase, ShiftSequencer, Strategy, parse_enum
+from nsamt_mj.controllers.phases import ShiftPhase
+from nsamt_mj.controllers.sequencer import ShiftSequencer, Strategy, parse_enum
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
 from nsamt_mj.controllers.trajectory import plan_move
 from nsamt_mj.driveline import ShiftDirection
@@ -25,7 +26,14 @@ from nsamt_mj.interfaces import Controller, Measurements, Observer, TickRecord
 from nsamt_mj.metrics import ContactMetrics, ContactMetricsRecorder
 from nsamt_mj.model import compile_model
 from nsamt_mj.params import Params, dumps
-from nsamt_mj.shift import MAX_SHIFT_DURATION_S, ShiftMetrics, run_shift, shift_initial_state
+from nsamt_mj.shift import (
+    MAX_SHIFT_DURATION_S,
+    RECOVERED_TORQUE_FRACTION,
+    ShiftMetrics,
+    expected_teeth_torque_n_m,
+    run_shift,
+    shift_initial_state,
+)
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import InitialState, make_state
 from nsamt_mj.track import TrackingController, run_tracking, settling_time_s
@@ -201,22 +209,31 @@ def trajectory_end_s(params: Params) -> float:
 
 def shift_summary(job: HilJob, params: Params, cm: ContactMetrics, sequencer: dict | None, duration_s: float,
                   failed: bool, failure: str) -> dict:
-    """The shift metrics of a real-time run, as :meth:`ShiftMetrics.summary` gives them offline.
+    """The shift metrics of a real-time run, as :func:`~nsamt_mj.shift.run_shift` assembles them offline.
 
     The contact metrics ``cm`` are the plant's; the shift time and the relative state at the tips come from the
-    controller's sequencer (``sequencer``: its ``times`` and ``phase``; None when the controller ran elsewhere,
-    then those fields are None).
+    controller's sequencer (``sequencer``: its ``times``, ``phase`` and ``failure``; None when the controller ran
+    elsewhere, then those fields are None).
     """
     nan = np.full(1, np.nan)
+    direction = parse_enum(ShiftDirection, "direction", job.direction)
+    teeth = cm.final_circumferential_torque_n_m
+    recovered = None
     if sequencer is not None:
         times = sequencer["times"]
         done_t = np.where(np.isnan(times.phase_start_s[:, ShiftPhase.DONE]), np.nan, times.torque_recovered_s)
-        shift_time = done_t - params.shift.command_time_s
         tips_w, tips_th = times.tips_delta_omega_rad_per_s, times.tips_delta_theta_rad
         failed = failed or bool(sequencer["phase"][0] == ShiftPhase.FAILED)
-        failure = failure or sequencer["failure"][0] or (
-            "" if np.isfinite(done_t[0]) else f"not finished within {duration_s} s "
-                                              f"(phase {ShiftPhase(int(sequencer['phase'][0])).name})")
+        failure = failure or sequencer["failure"][0]
+        not_done = np.isnan(done_t)
+        if not_done[0] and not failure:
+            failure = f"not finished within {duration_s} s (phase {ShiftPhase(int(sequencer['phase'][0])).name})"
+        expected = expected_teeth_torque_n_m(params, direction)
+        recovered = ~not_done & (teeth >= RECOVERED_TORQUE_FRACTION * expected)
+        if not not_done[0] and not recovered[0]:
+            failure = failure or (f"torque not recovered: the target ring's teeth carry {teeth[0]:.1f} N·m at the "
+                                  f"end, expected {expected:.1f} N·m (T_new·i_new)")
+        shift_time = np.where(recovered, done_t, np.nan) - params.shift.command_time_s
     else:
         shift_time, tips_w, tips_th = nan, nan, nan
     metrics = ShiftMetrics(
@@ -227,7 +244,7 @@ def shift_summary(job: HilJob, params: Params, cm: ContactMetrics, sequencer: di
         engaged=~np.isnan(cm.engaged_s), failed=np.array([failed]), failure_reason=[failure],
         tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
         shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=tips_w, tips_delta_theta_rad=tips_th,
-        predicted_clash=np.zeros(1, bool))
+        predicted_clash=np.zeros(1, bool), torque_recovered=recovered, final_teeth_torque_n_m=teeth)
     return metrics.summary(0)
 
 

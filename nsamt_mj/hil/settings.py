@@ -37,7 +37,8 @@ class LinkSettings:
       controller_phase: the controller's tick within the plant's, as a fraction of the period: the measurement
         sent at the plant's tick is read that much later, its command applied at the plant's next tick.
       spin_s: busy-wait tail before each deadline [s].
-      pin_cpus: run the plant on CPU 0 and the controller on CPU 1 (when there are two).
+      pin_cpus: run the plant on the first CPU and the controller on the second (when there are two); off by
+        default: on a machine shared with other work a pinned process cannot escape a busy CPU.
     """
 
     plant_port: int = DEFAULT_PLANT_PORT
@@ -47,7 +48,7 @@ class LinkSettings:
     real_time_factor: float | None = None
     controller_phase: float = 0.5
     spin_s: float = DEFAULT_SPIN_S
-    pin_cpus: bool = True
+    pin_cpus: bool = False
     faults: Faults = field(default_factory=Faults)
 
     def __post_init__(self) -> None:
