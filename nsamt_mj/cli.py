@@ -27,8 +27,6 @@ PROG = "nsamt-mj"
 DEFAULT_ASSETS = Path("assets")
 DEFAULT_OUT = Path("out")
 DEFAULT_INITIAL_ANGLE_DEG = 5.0
-DASK_CONNECT_TIMEOUT_S = 5.0
-"""How long ``study --executor dask --scheduler ADDR`` waits for the scheduler before it is refused [s]."""
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 """Exit status: success; a check failed or a shift did not engage; bad input (one line naming it); a bug (one line
@@ -243,19 +241,6 @@ def cmd_track(args: argparse.Namespace) -> int:
     return 0
 
 
-def _dask_executor(scheduler: str | None):
-    """(executor, close, name) on Dask; an unreachable scheduler is refused after :data:`DASK_CONNECT_TIMEOUT_S`."""
-    import dask
-
-    from nsamt_mj import study
-
-    with dask.config.set({"distributed.comm.timeouts.connect": f"{DASK_CONNECT_TIMEOUT_S}s"}):
-        try:
-            return study.dask_executor(scheduler)
-        except OSError as exc:  # distributed raises OSError("Timed out trying to connect …") for a missing scheduler
-            raise NsamtError(f"--scheduler {scheduler}: no Dask scheduler reachable ({exc})") from None
-
-
 def cmd_study(args: argparse.Namespace) -> int:
     from nsamt_mj import study
 
@@ -283,7 +268,7 @@ def cmd_study(args: argparse.Namespace) -> int:
             raise ParameterError(f"--out {out}: {path} is in the way of the study's outputs")
     close = None
     if args.executor == "dask":
-        executor, close, name = _dask_executor(args.scheduler)
+        executor, close, name = study.dask_executor(args.scheduler)  # refused after 3 s
     else:
         executor, name = study.local_executor, "local (all cores per batch)"
     try:
@@ -392,8 +377,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--executor", choices=("local", "dask"), default="local",
                    help="local: chunks one after the other, each batch on all cores; dask: chunks on a cluster")
     p.add_argument("--scheduler", default=None, metavar="ADDR",
-                   help="Dask scheduler address (tcp://host:8786; refused after "
-                        f"{DASK_CONNECT_TIMEOUT_S:g} s if unreachable); default: a local cluster of processes")
+                   help="Dask scheduler address (tcp://host:8786; refused after 3 s if unreachable); default: a "
+                        "local cluster of processes")
     p.add_argument("--out", type=Path, default=DEFAULT_OUT / "study", metavar="DIR",
                    help="output folder (created if needed)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")

@@ -417,10 +417,9 @@ class SensorParams(_Group):
         0.0, "edges reach the TCU this long after they happen (their timestamps are exact): the output-to-motor "
              "sample skew of the robustness study [s]", 0.0, 0.01)
     shift_angle_bits_per_rev: int = _p(
-        16, "resolution of the shift shaft's angle sensor per revolution [bit]: magnetic angle sensors give 15-16 "
-            "bit; 14 bit (7.7 µm of sleeve travel per step) makes the ESO + backstepping law chatter between the "
-            "voltage limits and the sleeve fall behind its plan", 8, 24)
-    shift_angle_noise_rad: float = _nonneg(1.0e-5, "rms noise of the shift-shaft angle [rad] (0.0006°)")
+        14, "resolution of the shift shaft's magnetic angle sensor per revolution (GMR/AMR angle sensors "
+            "give 12-15 bit) [bit]", 8, 24)
+    shift_angle_noise_rad: float = _nonneg(5.0e-5, "rms noise of the shift-shaft angle [rad] (0.003°)")
     torque_estimate_noise_n_m: float = _nonneg(
         1.0, "rms noise of the inverter's delivered-torque estimate (from the measured currents) [N·m]")
     can_delay_ticks: int = _p(
@@ -441,7 +440,7 @@ class EnvironmentParams(_Group):
         0.0, "unannounced step of the road load at road_load_step_time_s (a kerb, a gradient, a trailer) [N·m]",
         -1000.0, 1000.0)
     road_load_step_time_s: float = _nonneg(
-        0.18, "time of the road-load step [s]; the default falls into the synchronisation of a default shift")
+        0.06, "time of the road-load step [s]; the default falls into the synchronisation of a default shift")
     road_load_ripple_n_m: float = _nonneg(0.0, "amplitude of a sinusoidal road-load variation (rough road) [N·m]")
     road_load_ripple_frequency_hz: float = _nonneg(12.0, "frequency of the road-load variation [Hz]")
 
@@ -468,11 +467,24 @@ class Params:
         omega = math.sqrt(self.contact.tooth_stiffness_n_per_m / self.sleeve.mass_kg)
         dt_max = 2 * math.pi / omega / 20
         if self.simulation.timestep_s > dt_max:
+            dt_floor = SimulationParams.__dataclass_fields__["timestep_s"].metadata["lo"]
+            stiffness, mass = self.contact.tooth_stiffness_n_per_m, self.sleeve.mass_kg
+            if dt_max < dt_floor:
+                # No valid timestep resolves this contact: name the masses and stiffnesses that can be resolved.
+                resolved = (20 * dt_floor / (2 * math.pi)) ** 2  # m/K at which 20 steps of dt_floor fit a period
+                here = (20 * self.simulation.timestep_s / (2 * math.pi)) ** 2  # the same at this timestep
+                raise ParameterError(
+                    f"sleeve.mass_kg = {mass!r} cannot be resolved with "
+                    f"contact.tooth_stiffness_n_per_m = {stiffness!r}: "
+                    f"its contact period needs a timestep ≤ {dt_max:.3g} s, below the floor of "
+                    f"simulation.timestep_s ({dt_floor:g} s); valid: sleeve.mass_kg ≥ "
+                    f"{stiffness * here * 1.001:.3g} kg at this stiffness and timestep "
+                    f"({stiffness * resolved * 1.001:.3g} kg at the floor), or "
+                    f"contact.tooth_stiffness_n_per_m ≤ {mass / resolved / 1.001:.3g} N/m at this mass")
             raise ParameterError(
                 f"simulation.timestep_s = {self.simulation.timestep_s!r} is too large for "
-                f"contact.tooth_stiffness_n_per_m = {self.contact.tooth_stiffness_n_per_m!r} on "
-                f"sleeve.mass_kg = {self.sleeve.mass_kg!r}: valid range (0, {dt_max:.3g}] s "
-                f"(20 steps per contact period)")
+                f"contact.tooth_stiffness_n_per_m = {stiffness!r} on sleeve.mass_kg = {mass!r}: "
+                f"valid range [{dt_floor:g}, {dt_max:.3g}] s (20 steps per contact period)")
         if self.driveline.gear2_ratio >= self.driveline.gear1_ratio:
             raise ParameterError(
                 f"driveline.gear2_ratio = {self.driveline.gear2_ratio!r} must be smaller than "
