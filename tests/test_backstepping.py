@@ -8,11 +8,12 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+from nominal_plant import NominalPlant
 from scipy.integrate import solve_ivp
 
 from nsamt_mj.controllers.backstepping import BacksteppingGains, backstepping_voltage
 from nsamt_mj.controllers.eso import ExtendedStateObserver
-from nsamt_mj.controllers.nominal import NominalModel, NominalPlant
+from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import ControlParams, ShiftActuatorParams
 

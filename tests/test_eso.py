@@ -7,9 +7,10 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
+from nominal_plant import NominalPlant
 
 from nsamt_mj.controllers.eso import ExtendedStateObserver, continuous_gain
-from nsamt_mj.controllers.nominal import NominalModel, NominalPlant
+from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import ShiftActuatorParams
 

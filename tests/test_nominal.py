@@ -7,8 +7,9 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
+from nominal_plant import NominalPlant, simulate
 
-from nsamt_mj.controllers.nominal import NominalModel, NominalPlant, simulate, zoh
+from nsamt_mj.controllers.nominal import NominalModel, zoh
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import ShiftActuatorParams
 

@@ -9,8 +9,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+from nominal_plant import NominalPlant
 
-from nsamt_mj.controllers.nominal import NominalModel, NominalPlant
+from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.controllers.pid import PIDController, PIDGains, tune_pid
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import ControlParams, ShiftActuatorParams
