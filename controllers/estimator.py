@@ -134,8 +134,17 @@ class Estimate:
     output_cov: np.ndarray
     drive_torque_n_m: np.ndarray
     """the torque the estimator believes the motor delivers at ``time_s`` [N·m]."""
-    road_load_n_m: np.ndarray
-    """road load at the output shaft (magnitude, opposing the motion) [N·m]."""
+    output_inertia_kg_m2: float
+    input_inertia_kg_m2: float
+
+    def road_load_n_m(self, coupled_ratio: np.ndarray | float = 0.0) -> np.ndarray:
+        r"""The road load at the output shaft [N·m] (nsim,), positive opposing the motion, from the output's
+        acceleration and the delivered torque: in neutral (``coupled_ratio`` 0) :math:`-J_{out} a_o`, in a gear of
+        ratio i (the motor drives the output) :math:`i T_m - (J_{out} + i^2 J_{in}) a_o`."""
+        i = np.broadcast_to(np.asarray(coupled_ratio, float), self.time_s.shape)
+        a_o = self.output[:, 2]
+        load = i * self.drive_torque_n_m - (self.output_inertia_kg_m2 + i**2 * self.input_inertia_kg_m2) * a_o
+        return load * np.sign(self.output[:, 1])
 
     def relative(self, ratio: float, input_inertia_kg_m2: float) -> RelativeState:
         r"""Δθ = θ_o − θ_m/i, Δω, and Eq. 20's :math:`\Delta f = a_o − a_m / i` (what the motor does not command)."""
@@ -319,6 +328,5 @@ class DrivelineEstimator:
         xm, pm = self.motor.propagate(self.motor.x, self.motor.p, np.full(n, max(time_s - t_f, 0.0)),
                                       np.stack([i2, i1, np.zeros(n)], axis=1) / self.j_in)
         xo, po = self.output.propagate(self.output.x, self.output.p, np.maximum(time_s - self.output.t, 0.0))
-        road = -self.j_out * xo[:, 2] * np.sign(xo[:, 1])
         return Estimate(np.full(n, time_s), xm, np.sqrt(np.diagonal(pm, axis1=1, axis2=2)), xo,
-                        np.sqrt(np.diagonal(po, axis1=1, axis2=2)), pm, po, torque_now, road)
+                        np.sqrt(np.diagonal(po, axis1=1, axis2=2)), pm, po, torque_now, self.j_out, self.j_in)

@@ -45,7 +45,7 @@ def _trajectory(p: Params, *, ticks: int, lag_scale: float = 1.0, gain: float = 
         rows.append({"t": t, "theta_m": e.motor[:, 0] - th_m, "omega_m": e.motor[:, 1] - w_m,
                      "theta_o": e.output[:, 0] - th_o, "omega_o": e.output[:, 1] - w_o,
                      "d_theta": rel.delta_theta_rad - (th_o - th_m / 1.5), "d_theta_std": rel.delta_theta_std_rad,
-                     "road": e.road_load_n_m - load})
+                     "road": e.road_load_n_m() - load})
         demand = np.full(n, 200.0 * math.copysign(1.0, math.sin(2 * math.pi * t / 0.04)))
         est.command(t, demand)
         ts, o, m, q = [], [], [], []
