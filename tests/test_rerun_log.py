@@ -8,7 +8,12 @@ tooth, so the tips clash) is recorded to a file and read back with ``rr.chunk.Rr
 from __future__ import annotations
 
 import argparse
+import contextlib
 import enum
+import socket
+import subprocess
+import sys
+import time
 from collections import defaultdict
 from pathlib import Path
 
@@ -343,3 +348,26 @@ def test_bad_save_paths_and_missing_viewer(tmp_path):
     with pytest.raises(NsamtError, match=r"no Rerun viewer at rerun\+http://127.0.0.1:1/proxy"):
         rl.Recordings(_parse(["--url", "rerun+http://127.0.0.1:1/proxy"]), connect_timeout_s=0.5)
     assert rl.Recordings(_parse(["--headless"]), default_save=tmp_path / "x.rrd").start("off") is None
+
+
+def test_connect_streams_to_a_running_server(tmp_path):
+    """--url/--connect against a real Rerun gRPC server (`rerun --serve-grpc`, no display needed)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    server = subprocess.Popen([str(Path(sys.executable).with_name("rerun")), "--serve-grpc", "--port", str(port)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            with contextlib.suppress(OSError), socket.create_connection(("127.0.0.1", port), timeout=0.2):
+                break
+            time.sleep(0.1)
+        recordings = rl.Recordings(_parse(["--url", f"rerun+http://127.0.0.1:{port}/proxy"]))
+        assert recordings.sink is rl.Sink.CONNECT
+        rec = recordings.start("connected")
+        rec.log("plots/x", rr.Scalars([1.0]), strict=True)
+        assert recordings.finish() == []  # delivered (flush within the timeout), no file
+    finally:
+        server.terminate()
+        server.wait(timeout=10)
