@@ -127,8 +127,7 @@ def summary_table(r: dict) -> str:
                  [f"{side}: deadline misses / ticks (hit %)",
                   f"{t['deadline_misses']} / {t['ticks']} ({t['deadline_hit_percent']:.2f} %)"
                   if t["ticks"] else "—"]]
-        c = r[side]["counters"]
-        rows.append([f"{side}: " + ", ".join(k.replace("_", " ") for k in c), " / ".join(str(v) for v in c.values())])
+        rows += [[f"{side}: {name.replace('_', ' ')}", str(v)] for name, v in r[side]["counters"].items()]
     if "plant" in r:
         rows.append(["round trip, measurement sent → its command received, p50/p99/max [ms]",
                      _q(r["plant"]["round_trip_ms"])])
@@ -146,7 +145,13 @@ def summary_table(r: dict) -> str:
             rows += [[f"until the tips meet ({c['until_s'] * 1e3:.0f} ms): lag [ms]", f"{c['lag_ms']:.3f}"],
                      ["until the tips meet: max difference, raw / after the lag [mm]",
                       f"{c['max_difference_mm']:.4f} / {c['max_difference_after_lag_mm']:.4f}"]]
-    text = f"{r['job']} ({r['role']}; load average before {r['load_average_before'][0]:.2f})\n"
+    text = f"{r['job']} ({r['role']}; load average before {r['load_average_before'][0]:.2f}"
+    if r.get("load", {}).get("machine_busy_percent") is not None:
+        ld = r["load"]
+        text += (f"; during the ticks the {ld['cpus']} CPUs were {ld['machine_busy_percent']:.0f} % busy: "
+                 f"{ld['this_run_percent']:.0f} % this run (busy-waits included), "
+                 f"{ld['other_work_percent']:.0f} % other work")
+    text += ")\n"
     text += table(rows, ["", "value"])
     if "metrics" in r:
         m = r["metrics"]

@@ -8,6 +8,7 @@ the next deadline is a deadline miss, and the next tick starts at once (it is al
 
 from __future__ import annotations
 
+import os
 import time
 
 import numpy as np
@@ -88,3 +89,40 @@ def quantiles(x: np.ndarray) -> dict[str, float | None]:
     if x.size == 0:
         return {"p50": None, "p99": None, "max": None}
     return {"p50": float(np.percentile(x, 50)), "p99": float(np.percentile(x, 99)), "max": float(np.max(x))}
+
+
+class CpuMeter:
+    """This process's CPU time and the whole machine's busy share between :meth:`start` and :meth:`stop`.
+
+    The machine's share comes from ``/proc/stat`` (all CPUs; None where it does not exist), so what others ran
+    during the run is the machine's share minus this run's processes'.
+    """
+
+    def __init__(self) -> None:
+        self._t0 = self._c0 = 0.0
+        self._m0: tuple[int, int] | None = None
+        self.result: dict = {}
+
+    @staticmethod
+    def _machine() -> tuple[int, int] | None:
+        try:
+            with open("/proc/stat") as f:
+                values = [int(v) for v in f.readline().split()[1:]]
+        except (OSError, ValueError):
+            return None
+        idle = values[3] + (values[4] if len(values) > 4 else 0)
+        return sum(values) - idle, sum(values)
+
+    def start(self) -> None:
+        self._t0, self._c0, self._m0 = time.perf_counter(), time.process_time(), self._machine()
+
+    def stop(self) -> dict:
+        wall = time.perf_counter() - self._t0
+        cpu = time.process_time() - self._c0
+        m1 = self._machine()
+        busy = None
+        if self._m0 is not None and m1 is not None and m1[1] > self._m0[1]:
+            busy = 100.0 * (m1[0] - self._m0[0]) / (m1[1] - self._m0[1])
+        self.result = {"wall_time_s": wall, "cpu_time_s": cpu, "cpu_percent_of_one_core": 100.0 * cpu / wall
+                       if wall > 0 else None, "machine_busy_percent": busy, "cpus": os.cpu_count()}
+        return self.result

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nsamt_mj.hil.clock import TickClock, quantiles
+from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles
 from nsamt_mj.hil.job import HilJob, make_controller, sequencer_summary
 from nsamt_mj.hil.protocol import (
     CONTROL_FIELDS,
@@ -44,6 +44,8 @@ class ControllerOutcome:
     response_us: dict
     sequencer: dict | None
     steps: int
+    cpu: dict
+    """this process's CPU time and the machine's busy share during the ticks (:class:`CpuMeter`)."""
 
 
 def await_plant(link: Link, fingerprint: int, settings: LinkSettings) -> tuple[int, int]:
@@ -90,6 +92,8 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
         epoch, period_ns = await_plant(link, fingerprint, settings)
         clock = TickClock(period_ns * 1e-9, spin_s=settings.spin_s)
         clock.start(epoch + round(settings.controller_phase * period_ns))
+        meter = CpuMeter()
+        meter.start()
         waiting: dict[int, Packet] = {}
         held = None
         last_heard = time.perf_counter() + 0.5
@@ -146,6 +150,7 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
                                f"(controller tick {k})")
             k += 1
         clock.finish()
+        meter.stop()
         stopped = True
         if stop != StopReason.FINISHED:
             why = StopReason(stop).name.lower() if stop in StopReason._value2member_map_ else "unknown reason"
@@ -164,4 +169,4 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
     counters["send_errors"] = link.send_errors
     return ControllerOutcome(clock.stats(), counters, quantiles(np.asarray(compute_ns) * 1e-3),
                              quantiles(np.asarray(latency_ns) * 1e-3), quantiles(np.asarray(response_ns) * 1e-3),
-                             sequencer_summary(controller), counters["steps"])
+                             sequencer_summary(controller), counters["steps"], meter.result)

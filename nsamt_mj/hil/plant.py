@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nsamt_mj.hil.clock import TickClock, quantiles
+from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles
 from nsamt_mj.hil.job import HilJob, Plant, environment
 from nsamt_mj.hil.protocol import (
     CONTROL_FIELDS,
@@ -52,6 +52,8 @@ class PlantOutcome:
     command_latency_us: dict
     run: RunResult
     ticks: int
+    cpu: dict
+    """this process's CPU time and the machine's busy share during the ticks (:class:`CpuMeter`)."""
 
 
 def await_controller(link: Link, fingerprint: int, settings: LinkSettings) -> None:
@@ -95,6 +97,8 @@ class BenchPlantSide:
         self._answered: set[int] = set()
         self.counters = {"measurements_sent": 0, "measurements_dropped_injected": 0, "commands_received": 0,
                          "commands_late": 0, "commands_lost": 0, "commands_superseded": 0,
+                         "commands_applied_1_tick_old": 0, "commands_applied_older": 0,
+                         "commands_applied_ahead_of_the_plant": 0,
                          "malformed_packets": 0, "send_errors": 0}
 
     @property
@@ -144,6 +148,10 @@ class BenchPlantSide:
         oldest = self._pending[0][0] if self._pending else k - 1
         self._answers = {s: p for s, p in self._answers.items() if s >= min(oldest, k - 1)}
         if self._applied is not None:
+            age = k - self._applied.seq
+            key = "commands_applied_1_tick_old" if age == 1 else (
+                "commands_applied_older" if age > 1 else "commands_applied_ahead_of_the_plant")
+            self.counters[key] += 1
             volt, torque = self._applied.payload[:len(CONTROL_FIELDS)]
             self._done[:] = bool(self._applied.flags & FLAG_DONE)
         else:
@@ -220,8 +228,11 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
             if any(p.kind is Kind.HELLO for p in link.wait(0.01)):
                 link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
         bench._last_heard = time.perf_counter()
+        meter = CpuMeter()
+        meter.start()
         result = plant.loop.run(bench, plant.initial, plant.duration_s, [bench])
         clock.finish()
+        meter.stop()
         bench.flush()
         for _ in range(3):
             link.send(Kind.STOP, bench.k, 0.0, (StopReason.FINISHED,))
@@ -238,4 +249,4 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
     bench.counters["send_errors"] = link.send_errors
     return PlantOutcome(real_time_factor, period, clock.stats(), bench.counters,
                         quantiles(np.asarray(bench.rtt_ns) * 1e-6), quantiles(np.asarray(bench.latency_ns) * 1e-3),
-                        result, bench.k)
+                        result, bench.k, meter.result)

@@ -158,13 +158,26 @@ def _run_both(job: HilJob, params: Params, settings: LinkSettings, rtf: float) -
     return {r: payload for r, (_, payload) in results.items()}
 
 
+def load_summary(plant_cpu: dict, controller_cpu: dict | None) -> dict:
+    """How busy the machine was during the ticks [% of all CPUs]: in all, by this run, by other work."""
+    ncpu = plant_cpu.get("cpus") or 1
+    ours = plant_cpu["cpu_percent_of_one_core"] or 0.0
+    if controller_cpu is not None:
+        ours += controller_cpu["cpu_percent_of_one_core"] or 0.0
+    busy = plant_cpu["machine_busy_percent"]
+    ours_share = ours / ncpu
+    return {"cpus": ncpu, "machine_busy_percent": busy, "this_run_percent": ours_share,
+            "other_work_percent": None if busy is None else max(0.0, busy - ours_share)}
+
+
 def _outcome_dict(o: PlantOutcome | ControllerOutcome) -> dict:
     if isinstance(o, PlantOutcome):
         return {"timing": o.timing, "counters": o.counters, "round_trip_ms": o.round_trip_ms,
-                "command_latency_us": o.command_latency_us, "ticks": o.ticks,
+                "command_latency_us": o.command_latency_us, "ticks": o.ticks, "cpu": o.cpu,
                 "failed": bool(o.run.failed[0]), "failure": o.run.failure_reason[0] or None}
     return {"timing": o.timing, "counters": o.counters, "compute_us": o.compute_us,
-            "measurement_latency_us": o.measurement_latency_us, "response_us": o.response_us, "steps": o.steps}
+            "measurement_latency_us": o.measurement_latency_us, "response_us": o.response_us, "steps": o.steps,
+            "cpu": o.cpu}
 
 
 def run_job(job: HilJob, params: Params, settings: LinkSettings, *, role: str = "both", out_dir: Path,
@@ -210,6 +223,7 @@ def run_job(job: HilJob, params: Params, settings: LinkSettings, *, role: str = 
         ctrl_out = None
     result["load_average_after"] = list(os.getloadavg())
     result["plant"] = _outcome_dict(plant_out) | {"pinned_cpu": plant_pinned}
+    result["load"] = load_summary(plant_out.cpu, ctrl_out.cpu if ctrl_out is not None else None)
     off_cols = trace_columns(offline.trace)
     result["comparison"] = {"sleeve_position": compare(off_cols, cols, "sleeve_position_m"),
                             "sleeve_travel_sensor": compare(off_cols, cols, "sleeve_travel_sensor_m")}
