@@ -19,7 +19,7 @@ from nsamt_mj import disturbance, geometry
 from nsamt_mj.controllers.phases import ShiftPhase
 from nsamt_mj.controllers.sequencer import ShiftSequencer, Strategy, parse_enum
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
-from nsamt_mj.controllers.trajectory import plan_move
+from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
 from nsamt_mj.driveline import ShiftDirection
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Controller, Measurements, Observer, TickRecord
@@ -87,10 +87,7 @@ class HilJob:
 def make_controller(job: HilJob, params: Params) -> Controller:
     """The offline run's controller for ``job``, a batch of one."""
     if job.job == "track":
-        layout = geometry.axial_layout(params.teeth)
-        traj = plan_move(np.zeros(1), np.full(1, layout.engaged_m), limits=ShiftActuatorTracker(params, 1).limits,
-                         start_time_s=np.full(1, TRACK_START_S))
-        return TrackingController(params, 1, job.law, traj, np.zeros(1))
+        return TrackingController(params, 1, job.law, track_trajectory(params), np.zeros(1))
     return ShiftSequencer(params, 1, job.strategy, job.direction, job.law)
 
 
@@ -199,12 +196,16 @@ def tracking_metrics(params: Params, trace: Trace | Mapping[str, np.ndarray], tr
             "max_abs_voltage_v": num(float(np.max(np.abs(trace["shift_voltage_v"]))))}
 
 
+def track_trajectory(params: Params) -> SleeveTrajectory:
+    """The tracking job's planned move, neutral → engaged, as :func:`~nsamt_mj.track.run_tracking` plans it."""
+    layout = geometry.axial_layout(params.teeth)
+    return plan_move(np.zeros(1), np.full(1, layout.engaged_m), limits=ShiftActuatorTracker(params, 1).limits,
+                     start_time_s=np.full(1, TRACK_START_S))
+
+
 def trajectory_end_s(params: Params) -> float:
     """End of the tracking job's planned move [s]."""
-    layout = geometry.axial_layout(params.teeth)
-    traj = plan_move(np.zeros(1), np.full(1, layout.engaged_m), limits=ShiftActuatorTracker(params, 1).limits,
-                     start_time_s=np.full(1, TRACK_START_S))
-    return float(traj.end_time_s[0])
+    return float(track_trajectory(params).end_time_s[0])
 
 
 def shift_summary(job: HilJob, params: Params, cm: ContactMetrics, sequencer: dict | None, duration_s: float,

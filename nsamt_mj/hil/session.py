@@ -39,10 +39,11 @@ from nsamt_mj.params import Params
 ROLES = ("both", "plant", "controller")
 REAL_TIME_FACTORS = (1.0, 0.5, 0.25, 0.2, 0.1, 0.05, 0.02, 0.01)
 """The paces offered, fastest first; the plant takes the fastest it can hold."""
-TICK_BUDGET = 0.75
-"""Share of a wall-clock period the plant's work may take at the quantile below (the rest: jitter, load)."""
-TICK_COST_QUANTILE = 99.5
-"""Quantile of the plant's per-tick work [%] that must fit the budget."""
+TICK_BUDGET = 0.8
+"""Share of a wall-clock period the plant's work may take at the quantile below (the rest: wake-up latency)."""
+TICK_COST_QUANTILE = 99.0
+"""Quantile of the plant's per-tick work [%] that must fit the budget: the 99 % of ticks that must meet their
+deadline."""
 
 
 class _Replay:
