@@ -43,11 +43,11 @@ _PLAN_ROUNDS = 3
 class ActiveStrategy:
     """Speed and angle alignment timed to the sleeve (:class:`~nsamt_mj.controllers.strategy.ShiftStrategy`)."""
 
-    def __init__(self, params: Params, nsim: int, geometry_: ShiftGeometry, machine: PhaseMachine,
+    def __init__(self, params: Params, nsim: int, geo: ShiftGeometry, machine: PhaseMachine,
                  tracker: ShiftActuatorTracker, times: ShiftTimes) -> None:
-        self.params, self.nsim, self.geo = params, nsim, geometry_
+        self.params, self.nsim, self.geo = params, nsim, geo
         self.machine, self.tracker, self.times = machine, tracker, times
-        g = geometry_
+        g = geo
         dm, dt = params.drive_motor, params.simulation.control_period_s
         self.planner = EngagementPlanner(tracker.limits, clear_m=g.clear_m, point_b_m=g.tips_m, end_m=g.end_m)
         self.alignment = AlignmentController(g.accel_gain, dm.torque_limit_n_m, dt, nsim, pitch_rad=g.pitch_rad,

@@ -23,9 +23,9 @@ RELEASE_BEFORE_TIPS_M = 0.2e-3
 class ConventionalStrategy:
     """Speed threshold, then push (:class:`~nsamt_mj.controllers.strategy.ShiftStrategy`)."""
 
-    def __init__(self, params: Params, nsim: int, geometry: ShiftGeometry, machine: PhaseMachine,
+    def __init__(self, params: Params, nsim: int, geo: ShiftGeometry, machine: PhaseMachine,
                  tracker: ShiftActuatorTracker, times: ShiftTimes) -> None:
-        self.params, self.nsim, self.geo = params, nsim, geometry
+        self.params, self.nsim, self.geo = params, nsim, geo
         self.machine, self.tracker, self.times = machine, tracker, times
 
     def start_disengage(self, mask: np.ndarray, tick: ShiftTick) -> None:

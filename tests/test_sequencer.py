@@ -306,7 +306,7 @@ def test_the_control_does_not_read_its_event_record():
         if not record:
             seq.machine.observers.clear()
         tracer = TraceRecorder(loop, 0)
-        loop.run(seq, shift_initial_state(P, ShiftDirection.UP, ANGLES[5:6], model), 0.3, [tracer])
+        loop.run(seq, shift_initial_state(P, ShiftDirection.UP, ANGLES[5:6], model), 0.25, [tracer])
         demands.append(tracer.trace()["drive_torque_demand_n_m"])
         assert np.isnan(seq.times.phase_start_s[0, ShiftPhase.ENGAGE]) != record
     np.testing.assert_array_equal(*demands)
