@@ -171,6 +171,9 @@ class Recordings:
                 check_out_file(self.path, option="--save")
             elif self.path.is_dir():
                 raise ParameterError(f"the Rerun file {self.path} is a folder; give --save PATH")
+        if self.sink is Sink.STDOUT and sys.stdout.isatty():
+            raise ParameterError("--stdout writes binary .rrd data and standard output is a terminal; pipe it into a "
+                                 "viewer (… --stdout | rerun -) or save it with --save PATH")
         self.url = getattr(args, "url", None) or DEFAULT_URL
         if self.sink is Sink.CONNECT:
             _probe_viewer(self.url, connect_timeout_s)
