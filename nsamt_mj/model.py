@@ -2,22 +2,24 @@
 
 Bodies and joints (DESIGN.md §3), shaft axis = world z:
 
-- ``output_shaft`` (hinge, vehicle inertia J_out) → ``sleeve`` (slide on the hub splines, Coulomb friction f_s);
+- ``output_shaft`` (hinge, the gearbox side of the half-shafts) → ``sleeve`` (slide on the hub splines, Coulomb
+  friction f_s); ``vehicle`` (hinge, J_out) tied to the output shaft by the ``half_shaft`` tendon, a torsional
+  spring-damper whose length is the twist θ_output − θ_vehicle (positive when driving);
 - ``ring1``, ``ring2`` (hinges): idler gears with their dog rings, each tied to the ``drive_motor`` rotor hinge by a
   joint equality θ_gr,k = θ_m / i_k (the permanently meshed gear pair, rigid);
 - ``shift_shaft`` (hinge) driven by MuJoCo's ``dcmotor`` actuator with Table 1 (R_a, (K_T, K_e), L_a, gear i_s,
   armature J_m, damping b_m, ±V_bat); the fork is a fixed tendon of length x_slv − L·θ_s with stiffness k_fork and
   damping, or (rigid fork) a joint equality x_slv = L·θ_s;
-- every tooth is its own convex mesh geom; sleeve teeth collide only with ring teeth.
+- every sleeve tooth is one convex mesh geom, every ring tooth two (roof and flank, :mod:`nsamt_mj.tooth_contact`);
+  sleeve teeth collide only with ring teeth.
 
 Actuators: ``shift_motor`` (dcmotor, ctrl = terminal voltage [V]), ``drive_motor`` (torque demand [N·m] through a
 first-order lag, the delivered torque is the activation), ``road_load`` (torque on the output shaft [N·m]) and
-``sleeve_disturbance`` (axial force on the sleeve [N], the interference of Sec. 4).
+``sleeve_disturbance`` (axial force on the sleeve [N], the interference of Sec. 4); ``road_load`` acts on the vehicle.
 
-Contact stiffness: MuJoCo's direct solref ``(−k, −b)`` is per unit effective mass, so the physical tooth stiffness K
-[N/m] is calibrated on the sleeve's axial tip impact, k = K/m_slv and b = 2ζ√k. A contact whose effective mass is
-m' (a flank contact between the rotating parts, for instance) then has stiffness K·m'/m_slv and the same natural
-frequency √k and damping ratio ζ: stiffer, but resolved by the same timestep.
+Contact: every tooth contact is a penalty spring-damper in N/m (:mod:`nsamt_mj.tooth_contact`): the roof pieces
+carry K_ax/N each, the flank pieces K_fl each, one contact point per tooth pair (multiccd off). The sleeve's end
+stops keep a per-unit-mass calibration (a hard stop, not a tooth).
 """
 
 from __future__ import annotations
@@ -30,12 +32,13 @@ import mujoco
 import numpy as np
 import trimesh
 
-from nsamt_mj import driveline, geometry
+from nsamt_mj import driveline, geometry, tooth_contact
 from nsamt_mj.params import Params
 from nsamt_mj.sensors import CONTACT_POINTS, NET_CONTACT
 
 SLEEVE_TOOTH_MESH = "sleeve_tooth.stl"
-RING_TOOTH_MESH = "ring_tooth.stl"
+RING_ROOF_MESH = "ring_tooth_roof.stl"
+RING_FLANK_MESH = "ring_tooth_flank.stl"
 MODEL_XML = "nsamt.xml"
 
 # Collision bits: sleeve teeth have contype 1, ring teeth conaffinity 1, nothing else collides.
@@ -44,8 +47,10 @@ _RING_CONTYPE, _RING_CONAFF = 0, 1
 
 # The gear pair and the rigid fork are stiff joint equalities; their time constant only has to be above 2·dt.
 _EQUALITY_TIMECONST_FACTOR = 2.0
+# Impedance of the hub friction row: its creep under a load F below f_s is (1 − d)·F/(m·b) with b = 1/dt.
+_HUB_FRICTION_IMPEDANCE = 0.9999
 
-JOINTS = ("output_shaft", "sleeve", "ring1", "ring2", "drive_motor", "shift_shaft")
+JOINTS = ("output_shaft", "sleeve", "ring1", "ring2", "drive_motor", "shift_shaft", "vehicle")
 ACTUATORS = ("shift_motor", "drive_motor", "road_load", "sleeve_disturbance")
 CONTACT_SLOTS = 8
 """Contacts reported per ring (largest force first) for display."""
@@ -57,8 +62,9 @@ def _stl_bytes(mesh: trimesh.Trimesh) -> bytes:
 
 def mesh_assets(params: Params) -> dict[str, bytes]:
     """The tooth meshes as binary STL files, by file name."""
+    roof, flank = tooth_contact.ring_tooth_pieces(params.teeth)
     return {SLEEVE_TOOTH_MESH: _stl_bytes(geometry.sleeve_tooth_mesh(params.teeth)),
-            RING_TOOTH_MESH: _stl_bytes(geometry.ring_tooth_mesh(params.teeth))}
+            RING_ROOF_MESH: _stl_bytes(roof), RING_FLANK_MESH: _stl_bytes(flank)}
 
 
 def _quat_z(angle: float) -> list[float]:
@@ -101,6 +107,9 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
                               "Euler": mujoco.mjtIntegrator.mjINT_EULER, "RK4": mujoco.mjtIntegrator.mjINT_RK4,
                               "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT}[sim.integrator]
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    # One contact point per tooth pair: each point is one tooth's spring (tooth_contact), so their count must be
+    # the count of touching tooth pairs; it also halves the contact count.
+    spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_MULTICCD
     spec.option.gravity = [0.0, 0.0, 0.0]  # the shaft axis is horizontal in a car; gravity acts on no DOF
     spec.option.o_margin = ct.margin_m
     spec.visual.global_.offwidth = 1280
@@ -113,8 +122,11 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
         spec.add_mesh(name=name.removesuffix(".stl"), file=name)
     spec.assets = assets
 
-    solref = ct.solref(sl.mass_kg)
-    solimp = [ct.impedance, ct.impedance, 0.001, 0.5, 2.0]
+    # The sleeve's end stops: a hard stop calibrated per unit mass on the sleeve (not a tooth contact).
+    k_stop = ct.axial_stiffness_n_per_m / sl.mass_kg
+    stop_solref = [-k_stop, -2.0 * ct.damping_ratio * math.sqrt(k_stop)]
+    stop_solimp = [0.99, 0.99, 0.001, 0.5, 2.0]
+    tooth_solimp = tooth_contact.solimp(ct.impedance)
     eq_solref = [_EQUALITY_TIMECONST_FACTOR * 2 * sim.timestep_s, 1.0]
     # MuJoCo's default equality impedance (0.9, 0.95) would leave the gear mesh visibly soft under load.
     eq_solimp = [0.999, 0.999, 0.001, 0.5, 2.0]
@@ -128,22 +140,24 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     def visual(body: mujoco.MjsBody, **kw) -> None:
         body.add_geom(contype=0, conaffinity=0, group=1, density=0.0, **kw)
 
-    def tooth(body: mujoco.MjsBody, mesh: str, angle: float, flip: bool, z: float, material: str,
-              contype: int, conaffinity: int, index: int) -> None:
+    def tooth(body: mujoco.MjsBody, name: str, mesh: str, angle: float, flip: bool, z: float, material: str,
+              contype: int, conaffinity: int, priority: int) -> mujoco.MjsGeom:
         quat = _quat_z(angle)
         if flip:  # ring 2's teeth point towards -z: the ring tooth turned about its radial axis
             quat = _quat_mul(quat, [0.0, 1.0, 0.0, 0.0])
-        body.add_geom(name=f"{body.name}_tooth{index:02d}", type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh,
-                      pos=[0.0, 0.0, z], quat=quat, material=material, contype=contype, conaffinity=conaffinity,
-                      condim=3, friction=[ct.friction_coefficient, 0.0, 0.0], solref=list(solref),
-                      solimp=solimp, margin=ct.margin_m, density=0.0, group=0)
+        # solref is set once the inverse weights are known (_set_tooth_springs).
+        return body.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh, pos=[0.0, 0.0, z],
+                             quat=quat, material=material, contype=contype, conaffinity=conaffinity, condim=3,
+                             friction=[ct.friction_coefficient, 0.0, 0.0], solimp=tooth_solimp,
+                             margin=ct.margin_m, density=0.0, group=0, priority=priority)
 
     r_i, r_o = t.inner_radius_m, t.outer_radius_m
-    # Output shaft with the vehicle inertia, and the sleeve sliding on it.
+    # Output shaft (the gearbox side of the half-shafts), and the sleeve sliding on it.
     shaft = spec.worldbody.add_body(name="output_shaft")
     shaft.mass = 5.0
     shaft.ipos = [0.0, 0.0, 0.0]
-    shaft.inertia = [dl.output_inertia_kg_m2 / 2, dl.output_inertia_kg_m2 / 2, dl.output_inertia_kg_m2]
+    j_shaft = dl.output_shaft_inertia_kg_m2
+    shaft.inertia = [j_shaft / 2, j_shaft / 2, j_shaft]
     shaft.explicitinertial = True
     shaft.add_joint(name="output_shaft", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
     visual(shaft, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.25 * r_i, 0.09], material="steel")
@@ -156,14 +170,36 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     sleeve.explicitinertial = True
     sleeve.add_joint(name="sleeve", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
                      range=[-layout.stop_m, layout.stop_m], frictionloss=sl.hub_friction_n,
-                     solref_limit=list(solref), solimp_limit=solimp)
+                     solref_limit=stop_solref, solimp_limit=stop_solimp,
+                     # Coulomb: the friction row's reference decays the velocity at 1/dt, faster than any real
+                     # deceleration, so it never pushes with the motion; d0 = 0.9999 leaves a creep of ~1e-8 m/s
+                     # under 0.6·f_s (README, Contact model).
+                     solref_friction=[2.0 * sim.timestep_s, 1.0],
+                     solimp_friction=[_HUB_FRICTION_IMPEDANCE, _HUB_FRICTION_IMPEDANCE, 0.001, 0.5, 2.0])
     visual(sleeve, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[r_o + 0.010, t.sleeve_tooth_length_m / 2 * 0.8],
            material="sleeve", rgba=[0.85, 0.55, 0.15, 0.25])
-    for k, ang in enumerate(geometry.sleeve_tooth_angles_rad(t)):
-        tooth(sleeve, "sleeve_tooth", float(ang), False, 0.0, "sleeve", _SLEEVE_CONTYPE, _SLEEVE_CONAFF, k)
+    sleeve_teeth = [tooth(sleeve, f"sleeve_tooth{k:02d}", "sleeve_tooth", float(ang), False, 0.0, "sleeve",
+                          _SLEEVE_CONTYPE, _SLEEVE_CONAFF, 0)
+                    for k, ang in enumerate(geometry.sleeve_tooth_angles_rad(t))]
     sleeve.add_site(name="sleeve_fork", pos=[0.0, r_o + 0.010, 0.0], size=[0.003, 0, 0])
 
+    # The vehicle behind the half-shafts, on the shaft axis beyond ring 2.
+    vehicle = spec.worldbody.add_body(name="vehicle", pos=[0.0, 0.0, 0.12])
+    vehicle.mass = 10.0
+    vehicle.ipos = [0.0, 0.0, 0.0]
+    vehicle.inertia = [dl.output_inertia_kg_m2 / 2, dl.output_inertia_kg_m2 / 2, dl.output_inertia_kg_m2]
+    vehicle.explicitinertial = True
+    vehicle.add_joint(name="vehicle", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+    visual(vehicle, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.25 * r_i, 0.02], material="steel")
+    visual(vehicle, type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.26 * r_i, 0.004, 0.0205], material="motor")
+    half_shaft = spec.add_tendon(name="half_shaft", stiffness=dl.half_shaft_stiffness_n_m_per_rad,
+                                 springlength=[0.0, 0.0])
+    half_shaft.wrap_joint("output_shaft", 1.0)
+    half_shaft.wrap_joint("vehicle", -1.0)
+
     # Gear rings: ring 1 on the -z side with teeth pointing +z, ring 2 mirrored.
+    roofs: dict[int, list[mujoco.MjsGeom]] = {}
+    flanks: dict[int, list[mujoco.MjsGeom]] = {}
     for k_ring, sign in ((1, -1.0), (2, 1.0)):
         ring = spec.worldbody.add_body(name=f"ring{k_ring}")
         ring.mass = 2.0
@@ -172,9 +208,17 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
         ring.explicitinertial = True
         ring.add_joint(name=f"ring{k_ring}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
         root_z = sign * (layout.ring_tip_z_m + t.ring_tooth_length_m)
+        roofs[k_ring], flanks[k_ring] = [], []
         for k, ang in enumerate(geometry.ring_tooth_angles_rad(t)):
-            tooth(ring, "ring_tooth", float(ang), sign > 0, root_z, f"ring{k_ring}", _RING_CONTYPE,
-                  _RING_CONAFF, k)
+            for piece, geoms in (("roof", roofs[k_ring]), ("flank", flanks[k_ring])):
+                geoms.append(tooth(ring, f"ring{k_ring}_tooth{k:02d}_{piece}", f"ring_tooth_{piece}", float(ang),
+                                   sign > 0, root_z, f"ring{k_ring}", _RING_CONTYPE, _RING_CONAFF, 1))
+            # The flank pieces collide through explicit pairs (_set_tooth_springs), which have their own friction
+            # reference: a geom's friction rows are damped with its contact damping, explicitly in the penalty
+            # limit, and the damping of a physical landing would damp the sleeve's axial slip along the flanks by
+            # N·C_fl·dt/m_slv ≈ 9 of its speed per step: unstable.
+            flanks[k_ring][-1].contype = 0
+            flanks[k_ring][-1].conaffinity = 0
         visual(ring, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[r_o + 0.020, 0.006],
                pos=[0, 0, root_z + sign * 0.006], material=f"ring{k_ring}")
 
@@ -232,7 +276,7 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     drive.ctrllimited = True
     drive.ctrlrange = [-dm.torque_limit_n_m, dm.torque_limit_n_m]
 
-    load = spec.add_actuator(name="road_load", target="output_shaft", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    load = spec.add_actuator(name="road_load", target="vehicle", trntype=mujoco.mjtTrn.mjTRN_JOINT)
     load.set_to_motor()
     dist = spec.add_actuator(name="sleeve_disturbance", target="sleeve", trntype=mujoco.mjtTrn.mjTRN_JOINT)
     dist.set_to_motor()
@@ -247,6 +291,7 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     sensor("drive_motor_torque", mujoco.mjtSensor.mjSENS_ACTUATORFRC, mujoco.mjtObj.mjOBJ_ACTUATOR, "drive_motor")
     if not sl.fork_rigid:
         sensor("fork_deflection", mujoco.mjtSensor.mjSENS_TENDONPOS, mujoco.mjtObj.mjOBJ_TENDON, "fork")
+    sensor("half_shaft_twist", mujoco.mjtSensor.mjSENS_TENDONPOS, mujoco.mjtObj.mjOBJ_TENDON, "half_shaft")
     # Net contact wrench sleeve <- ring (world frame), and the largest individual contacts for display.
     for k_ring in (1, 2):
         spec.add_sensor(name=f"contact_ring{k_ring}", type=mujoco.mjtSensor.mjSENS_CONTACT,
@@ -257,7 +302,80 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
                         objtype=mujoco.mjtObj.mjOBJ_BODY, objname=f"ring{k_ring}",
                         reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
                         intprm=[CONTACT_POINTS.dataspec, 2, CONTACT_SLOTS])
+    _set_tooth_springs(spec, p, sleeve_teeth, roofs, flanks)
     return spec
+
+
+def _joint_inertias(model: mujoco.MjModel) -> dict[str, float]:
+    """Diagonal of the joint-space inertia at qpos0, by joint name [kg·m² or kg]."""
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    full = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, full)
+    return {j: float(full[model.joint(j).dofadr[0], model.joint(j).dofadr[0]]) for j in JOINTS}
+
+
+def _engaged_inertia_kg_m2(inertia: dict[str, float], params: Params, ring: int) -> float:
+    """Ring ``ring`` with the rotor and the other ring through the gear meshes (θ_gr,k = θ_m/i_k), at the ring."""
+    dl = params.driveline
+    ratio = {1: dl.gear1_ratio, 2: dl.gear2_ratio}
+    other = 3 - ring
+    return (inertia[f"ring{ring}"] + inertia["drive_motor"] * ratio[ring] ** 2
+            + inertia[f"ring{other}"] * (ratio[ring] / ratio[other]) ** 2)
+
+
+def flank_effective_mass_kg(model: mujoco.MjModel, params: Params, ring: int) -> float:
+    r"""Circumferential effective mass of ring ``ring``'s engaged flanks at the mean tooth radius [kg].
+
+    From the model's joint-space inertia: the output shaft with the sleeve on one side, the ring's side of the
+    gear meshes on the other, in series, :math:`m = J_a J_b / ((J_a + J_b) r^2)`. The vehicle sits behind the
+    half-shaft, a spring ~1e5 times softer than the flanks, so it does not take part in the flank mode.
+    """
+    inertia = _joint_inertias(model)
+    j_a, j_b = inertia["output_shaft"], _engaged_inertia_kg_m2(inertia, params, ring)
+    r = tooth_contact.mean_tooth_radius_m(params.teeth)
+    return j_a * j_b / ((j_a + j_b) * r**2)
+
+
+def shuffle_inertia_kg_m2(model: mujoco.MjModel, params: Params, ring: int = 1) -> float:
+    """Reduced inertia of the half-shaft mode engaged in ``ring``: the vehicle against the output shaft, sleeve and
+    the ring's side of the gear meshes [kg·m²]; its natural frequency is √(k_hs/J) [rad/s]."""
+    inertia = _joint_inertias(model)
+    j_a = inertia["output_shaft"] + _engaged_inertia_kg_m2(inertia, params, ring)
+    j_v = inertia["vehicle"]
+    return j_a * j_v / (j_a + j_v)
+
+
+def _set_tooth_springs(spec: mujoco.MjSpec, params: Params, sleeve_teeth: list[mujoco.MjsGeom],
+                       roofs: dict[int, list[mujoco.MjsGeom]], flanks: dict[int, list[mujoco.MjsGeom]]) -> None:
+    """Give every tooth piece the solref of its physical spring (tooth_contact) and the half-shaft its damping.
+
+    Both need compiled quantities (body_invweight0, the joint-space inertia), hence a first compile.
+    """
+    ct, dl = params.contact, params.driveline
+    model = spec.compile()
+    inv_weight = {k: float(model.body_invweight0[model.body("sleeve").id, 0]
+                           + model.body_invweight0[model.body(f"ring{k}").id, 0]) for k in (1, 2)}
+    axial = tooth_contact.axial_spring(params)
+    for k in (1, 2):
+        flank = tooth_contact.flank_spring(params, flank_effective_mass_kg(model, params, k))
+        for g in roofs[k]:
+            g.solref = axial.solref(ct.impedance, inv_weight[k])
+        solref = flank.solref(ct.impedance, inv_weight[k])
+        friction = tooth_contact.flank_friction_damping(params).solref(ct.impedance, inv_weight[k])
+        for g in flanks[k]:
+            g.solref = solref
+        for s_geom in sleeve_teeth:
+            for f_geom in flanks[k]:
+                spec.add_pair(geomname1=s_geom.name, geomname2=f_geom.name, condim=3,
+                              friction=[ct.friction_coefficient, ct.friction_coefficient, 0.0, 0.0, 0.0],
+                              solref=solref, solimp=tooth_contact.solimp(ct.impedance), solreffriction=friction,
+                              margin=ct.margin_m)
+    for g in sleeve_teeth:  # never used (the ring pieces have priority); set so the XML is self-consistent
+        g.solref = axial.solref(ct.impedance, inv_weight[2])
+    damping = 2.0 * dl.half_shaft_damping_ratio * math.sqrt(
+        dl.half_shaft_stiffness_n_m_per_rad * shuffle_inertia_kg_m2(model, params))
+    spec.tendon("half_shaft").damping = [damping, 0.0, 0.0]
 
 
 def compile_model(params: Params | None = None) -> mujoco.MjModel:
@@ -301,3 +419,22 @@ class Index:
             adr, dim = int(model.sensor_adr[i]), int(model.sensor_dim[i])
             sensor[model.sensor(i).name] = slice(adr, adr + dim)
         return cls(qpos, qvel, ctrl, act, sensor)
+
+
+def half_shaft_twist_rad(model: mujoco.MjModel, params: Params, drive_torque_n_m: np.ndarray,
+                         engaged_ring: np.ndarray) -> np.ndarray:
+    r"""Twist θ_out − θ_vehicle of the half-shaft accelerating the vehicle steadily, (nsim,) [rad].
+
+    ``engaged_ring`` (nsim,) is 1, 2 or 0 (neutral). Engaged: rigid-body acceleration
+    :math:`α = (T_m i_k − T_{load})/(J_a + J_v)` and half-shaft torque :math:`J_v α + T_{load}` with the default road
+    load, so a state started with it does not excite the shuffle mode. Neutral: untwisted (the half-shaft then
+    carries only J_a/(J_a + J_v) of the road load, 0.2 % of it).
+    """
+    dl = params.driveline
+    inertia = _joint_inertias(model)
+    ratio = np.select([engaged_ring == 1, engaged_ring == 2], [dl.gear1_ratio, dl.gear2_ratio], 0.0)
+    j_gear = np.select([engaged_ring == 1, engaged_ring == 2],
+                       [_engaged_inertia_kg_m2(inertia, params, 1), _engaged_inertia_kg_m2(inertia, params, 2)], 0.0)
+    j_a, j_v = inertia["output_shaft"] + j_gear, inertia["vehicle"]
+    alpha = (drive_torque_n_m * ratio - dl.road_load_n_m) / (j_a + j_v)
+    return np.where(engaged_ring == 0, 0.0, (j_v * alpha + dl.road_load_n_m) / dl.half_shaft_stiffness_n_m_per_rad)

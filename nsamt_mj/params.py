@@ -150,7 +150,9 @@ class SleeveParams(_Group):
     mass_kg: float = _positive(
         0.5, "m_slv; not in the paper. A steel sleeve of ~100 mm outer diameter and ~20 mm width weighs 0.4-0.6 kg")
     hub_friction_n: float = _nonneg(
-        5.0, "f_s, Coulomb sliding friction of the sleeve on the hub splines (Eq. 1); oiled splines, a few N")
+        5.0, "f_s, Coulomb sliding friction of the sleeve on the hub splines (Eq. 1); oiled splines, a few N. "
+             "Modelled as MuJoCo frictionloss with a friction reference decay of 1/dt (solreffriction = (2·dt, 1)) "
+             "and impedance 0.9999, so it sticks below f_s and never pushes with the motion (README, Contact)")
     fork_stiffness_n_per_m: float = _positive(
         5.0e5, "k_fork, shift fork + finger compliance; cast/steel forks measure 1e5-1e6 N/m at the pads")
     fork_damping_ratio: float = _nonneg(0.05, "structural damping ratio of the fork mode (sleeve on fork spring)")
@@ -234,7 +236,17 @@ class DrivelineParams(_Group):
     gear2_ratio: float = _positive(1.5, "i_2 = ω_m/ω_gr2")
     ring_inertia_kg_m2: float = _positive(0.004, "inertia of each idler gear with its dog ring [kg·m²]")
     output_inertia_kg_m2: float = _positive(
-        8.4, "J_out, vehicle at the output shaft: 1500 kg, 0.30 m wheels, final drive 4: 1500·0.3²/4² [kg·m²]")
+        8.4, "J_out, vehicle at the output shaft: 1500 kg, 0.30 m wheels, final drive 4: 1500·0.3²/4² [kg·m²]; "
+             "behind the half-shafts (half_shaft_stiffness_n_m_per_rad)")
+    output_shaft_inertia_kg_m2: float = _positive(
+        0.02, "gearbox side of the half-shafts at the output shaft: output shaft and final-drive pinion (~0.005) "
+              "plus crown wheel and differential (~0.2 kg·m² at the wheels)/4² [kg·m²]; estimate from steel parts")
+    half_shaft_stiffness_n_m_per_rad: float = _positive(
+        760.0, "k_hs, torsional stiffness of both half-shafts seen at the output shaft: solid steel shafts "
+               "Ø 25 mm × 0.5 m, k = G·π·d⁴/(32·L) = 6.1 kN·m/rad each (G = 79.3 GPa, Roark's Formulas for Stress "
+               "and Strain, Table 10.1 case 1), two in parallel at the wheels, /(final drive 4)² [N·m/rad]")
+    half_shaft_damping_ratio: float = _nonneg(
+        0.1, "ζ of the half-shaft (shuffle) mode in gear 1; tyres and bushings make it lightly damped, 0.05-0.2")
     road_load_n_m: float = _nonneg(
         20.0, "T_load at the output shaft: ~270 N rolling + aero at 40 km/h · 0.30 m / 4 [N·m]")
     output_speed_rad_per_s: float = _positive(
@@ -263,27 +275,42 @@ class DriveMotorParams(_Group):
 
 @dataclass(frozen=True)
 class ContactParams(_Group):
-    """Tooth contact. MuJoCo's direct solref stiffness is per unit effective mass (DESIGN.md §3)."""
+    """Tooth contact: every tooth contact is a spring-damper with a physical stiffness in N/m.
+
+    MuJoCo's soft contact is run in its penalty limit (impedance d ≪ 1/N, one contact point per tooth pair, README
+    "Contact model"): each contact then carries f = K_c·penetration + C_c·rate independently of the effective mass
+    and of the other contacts, under a held load as at an impact. The ring teeth are two convex pieces each: the
+    roof (tip land and chamfer) with the axial stiffness and the flank with the flank stiffness.
+    """
 
     _group_name: typing.ClassVar[str] = "contact"
 
-    tooth_stiffness_n_per_m: float = _positive(
-        5.0e7, "K, physical contact stiffness of one tooth contact, calibrated on the sleeve's axial impact "
-               "(tooth bending + contact + sleeve compliance of small dog teeth: 1e7-1e8 N/m)")
+    axial_stiffness_n_per_m: float = _positive(
+        5.0e7, "K_ax, axial stiffness of a ring's tooth roofs with all N teeth touching (tip lands, chamfers) [N/m], "
+               "shared equally by the N contacts. Tooth compression E·A/L of one 3 × 4 × 8 mm steel tooth is "
+               "3e8 N/m (×N in parallel), so the axial path is set by the gear's axial support in series: deep-groove "
+               "ball bearings under light axial load are of the order of 1e7-1e8 N/m (Harris & Kotzalas, "
+               "Rolling Bearing Analysis, 5th ed. 2007). At most 1.2e8 N/m is resolved at dt = 2e-5 s on "
+               "the 0.5 kg sleeve (20 steps per contact period)")
+    flank_stiffness_n_per_m: float = _positive(
+        2.0e7, "K_fl, circumferential stiffness of one engaged tooth pair at its flanks [N/m]: the single-tooth "
+               "stiffness of solid steel spur gears, c' ≈ 14 N/(mm·µm) per unit face width (ISO 6336-1, basic "
+               "rack profile), times the 1.5 mm engaged flank length; the N flanks act in parallel")
     damping_ratio: float = _p(
-        0.5, "ζ of the calibrated axial impact contact: restitution 0.30 (a spring-damper separating at zero force), "
-             "oil-damped steel; "
-             "below 0.5 engaged flanks can fall into a contact-chatter limit cycle at dt = 2e-5 s, depending on how "
-             "they land (experiments/contact_damping_ripple.py)", 0.0, 2.0)
-    friction_coefficient: float = _nonneg(0.1, "μ, lubricated hardened steel on steel")
-    impedance: float = _p(0.99, "solimp d0 = dwidth: near 1 so the contact count does not change the force",
-                          0.0, 1.0, lo_open=True, hi_open=True)
+        0.5, "ζ of the axial contact mode (the sleeve on K_ax): restitution 0.30 (a spring-damper separating at zero "
+             "force), oil-damped steel", 0.0, 2.0)
+    flank_damping_ratio: float = _p(
+        0.5, "ζ of the flank mode (the ring's side of the gear meshes against the output shaft on N·K_fl, ~1 kHz): "
+             "restitution 0.30 as the axial contact; at 0.15 (restitution 0.65) a landing after a torque step "
+             "rattles for tens of ms, at 0.3 it settles to 1.4 % in 5 ms, at 0.5 to 0.02 %", 0.0, 2.0)
+    friction_coefficient: float = _nonneg(
+        0.1, "μ, lubricated hardened steel on steel. Coulomb above a slip of μ·f_n/C, viscous below: C is the "
+             "contact damping at the tip lands and chamfers, 0.5·m_slv/(N·dt) on the flanks (tooth_contact)")
+    impedance: float = _p(
+        1.0e-4, "solimp d0 = dwidth of the tooth contacts: ≪ 1/N so that each contact is an independent spring "
+                "(penalty limit: the undamped tip impact is 0.4 % off v·√(K·m) at 1e-4, 2.6 % at 1e-3, 10 % at "
+                "1e-2)", 0.0, 0.01, lo_open=True)
     margin_m: float = _nonneg(0.0, "collision margin [m]; 0 so contact starts at geometric touch")
-
-    def solref(self, effective_mass_kg: float) -> tuple[float, float]:
-        """(-k, -b) per unit mass so that a contact on ``effective_mass_kg`` has stiffness K and damping ratio ζ."""
-        k = self.tooth_stiffness_n_per_m / effective_mass_kg
-        return (-k, -2.0 * self.damping_ratio * math.sqrt(k))
 
 
 @dataclass(frozen=True)
@@ -463,28 +490,34 @@ class Params:
     environment: EnvironmentParams = field(default_factory=EnvironmentParams)
 
     def __post_init__(self) -> None:
-        # The contact must be resolved in time: at least 20 steps per period of the calibrated impact.
-        omega = math.sqrt(self.contact.tooth_stiffness_n_per_m / self.sleeve.mass_kg)
+        # The contact must be resolved in time: at least 20 steps per period of the axial contact (the sleeve on
+        # K_ax; the flank contacts sit on the far larger driveline inertias).
+        omega = math.sqrt(self.contact.axial_stiffness_n_per_m / self.sleeve.mass_kg)
         dt_max = 2 * math.pi / omega / 20
         if self.simulation.timestep_s > dt_max:
             dt_floor = SimulationParams.__dataclass_fields__["timestep_s"].metadata["lo"]
-            stiffness, mass = self.contact.tooth_stiffness_n_per_m, self.sleeve.mass_kg
+            stiffness, mass = self.contact.axial_stiffness_n_per_m, self.sleeve.mass_kg
             if dt_max < dt_floor:
                 # No valid timestep resolves this contact: name the masses and stiffnesses that can be resolved.
                 resolved = (20 * dt_floor / (2 * math.pi)) ** 2  # m/K at which 20 steps of dt_floor fit a period
                 here = (20 * self.simulation.timestep_s / (2 * math.pi)) ** 2  # the same at this timestep
                 raise ParameterError(
                     f"sleeve.mass_kg = {mass!r} cannot be resolved with "
-                    f"contact.tooth_stiffness_n_per_m = {stiffness!r}: "
+                    f"contact.axial_stiffness_n_per_m = {stiffness!r}: "
                     f"its contact period needs a timestep ≤ {dt_max:.3g} s, below the floor of "
                     f"simulation.timestep_s ({dt_floor:g} s); valid: sleeve.mass_kg ≥ "
                     f"{stiffness * here * 1.001:.3g} kg at this stiffness and timestep "
                     f"({stiffness * resolved * 1.001:.3g} kg at the floor), or "
-                    f"contact.tooth_stiffness_n_per_m ≤ {mass / resolved / 1.001:.3g} N/m at this mass")
+                    f"contact.axial_stiffness_n_per_m ≤ {mass / resolved / 1.001:.3g} N/m at this mass")
             raise ParameterError(
                 f"simulation.timestep_s = {self.simulation.timestep_s!r} is too large for "
-                f"contact.tooth_stiffness_n_per_m = {stiffness!r} on sleeve.mass_kg = {mass!r}: "
+                f"contact.axial_stiffness_n_per_m = {stiffness!r} on sleeve.mass_kg = {mass!r}: "
                 f"valid range [{dt_floor:g}, {dt_max:.3g}] s (20 steps per contact period)")
+        if self.contact.impedance * self.teeth.tooth_count > 0.1:
+            raise ParameterError(
+                f"contact.impedance = {self.contact.impedance!r} is too large for teeth.tooth_count = "
+                f"{self.teeth.tooth_count}: valid range (0, {0.1 / self.teeth.tooth_count:.3g}] (d·N ≤ 0.1, so the N "
+                f"parallel tooth contacts stay independent springs)")
         if self.driveline.gear2_ratio >= self.driveline.gear1_ratio:
             raise ParameterError(
                 f"driveline.gear2_ratio = {self.driveline.gear2_ratio!r} must be smaller than "

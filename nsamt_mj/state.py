@@ -12,7 +12,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from nsamt_mj.model import Index
+from nsamt_mj import geometry
+from nsamt_mj.model import Index, half_shaft_twist_rad
 from nsamt_mj.params import Params
 
 
@@ -54,6 +55,11 @@ def make_state(model: mujoco.MjModel, params: Params, *, sleeve_position_m: np.n
     qvel[:, index.qvel["ring1"]] = w_m / dl.gear1_ratio
     qvel[:, index.qvel["ring2"]] = w_m / dl.gear2_ratio
     qvel[:, index.qvel["sleeve"]] = v
+    # The vehicle behind the half-shaft, twisted as in steady acceleration so the start does not ring the shuffle.
+    layout = geometry.axial_layout(params.teeth)
+    ring = np.where(x >= layout.flanks_overlap_m, 2, np.where(x <= -layout.flanks_overlap_m, 1, 0))
+    qpos[:, index.qpos["vehicle"]] = theta_out - half_shaft_twist_rad(model, params, torque, ring)
+    qvel[:, index.qvel["vehicle"]] = w_out
     qvel[:, index.qvel["shift_shaft"]] = v / sa.finger_length_m
     act[:, index.act["drive_motor"]] = torque
     return InitialState(qpos=qpos, qvel=qvel, act=act)

@@ -8,10 +8,14 @@ analytic reference that does not depend on the simulation code:
    (cot β − μ)/(1 + μ·cot β) with friction;
 3. clash / no clash at ≥ 90 relative angles over one pitch vs the geometric predicate;
 4. the shift actuator without contact: shaft speed step response vs the nominal linear model (a, b, c);
-5. timestep convergence of check 1;
+5. timestep convergence: dt vs dt/2 of the axial and the flank impact and the axial static deflection;
 6. round trip of the parameters into the compiled MjModel (and the committed assets);
 7. one second of shifting-like motion with zero MuJoCo warnings;
-8. engaged flanks transmitting torque: the mean equals the rigid-body value, the ripple is small.
+8. engaged flanks transmitting torque: the mean equals the rigid-body value, the ripple is small;
+9. the contact under load, hub friction and the half-shaft (:mod:`nsamt_mj.contact_checks`): static deflection
+   axial and at the flanks vs F/K, an undamped step load vs 2F, the flank impact vs v·√(K·m_eff), a chamfer slide
+   without contact losses, torque steps on the flanks settling, Coulomb stick and stopping distance, the
+   half-shaft's natural frequency.
 """
 
 from __future__ import annotations
@@ -26,11 +30,11 @@ import mujoco
 import numpy as np
 from mujoco import batch as mjbatch
 
-from nsamt_mj import geometry
-from nsamt_mj.model import Index, compile_model
+from nsamt_mj import contact_checks, geometry, tooth_contact
+from nsamt_mj.model import Index, compile_model, flank_effective_mass_kg
 from nsamt_mj.params import Params
 from nsamt_mj.resources import assets_dir
-from nsamt_mj.sim import contact_wrench
+from nsamt_mj.sim import contact_points, contact_wrench
 from nsamt_mj.state import make_state
 
 
@@ -57,33 +61,6 @@ def _relative_check(name: str, reference: float, simulated: float, tolerance: fl
 # --------------------------------------------------------------------------------------------------- contact forces
 
 
-def sleeve_ring_contact_forces(model: mujoco.MjModel, data: mujoco.MjData, ring: int) -> tuple[float, float]:
-    """(axial, circumferential) force of ``ring`` on the sleeve's teeth [N], summed over the individual contacts.
-
-    Axial is positive pushing the sleeve away from the ring; circumferential is the sum of |f·e_φ| taken at each
-    contact point (the quasi-static chamfer reference is about magnitudes per tooth).
-    """
-    sleeve_id = model.body("sleeve").id
-    ring_id = model.body(f"ring{ring}").id
-    sign = -1.0 if ring == 2 else 1.0
-    axial = circ = 0.0
-    f6 = np.zeros(6)
-    for i in range(data.ncon):
-        c = data.contact[i]
-        b1, b2 = model.geom_bodyid[c.geom1], model.geom_bodyid[c.geom2]
-        if {b1, b2} != {sleeve_id, ring_id}:
-            continue
-        mujoco.mj_contactForce(model, data, i, f6)
-        frame = c.frame.reshape(3, 3)
-        f_world = frame.T @ f6[:3]  # force on geom2 from geom1, world frame
-        if b2 != sleeve_id:
-            f_world = -f_world
-        e_phi = np.array([-c.pos[1], c.pos[0], 0.0]) / math.hypot(c.pos[0], c.pos[1])
-        axial += sign * f_world[2]
-        circ += abs(float(f_world @ e_phi))
-    return axial, circ
-
-
 def kelvin_voigt_peak_factor(damping_ratio: float) -> float:
     r"""max_t F(t)/(m·v·ω) of a linear spring-damper contact hit at speed v (ζ < 1), from its closed-form response.
 
@@ -102,52 +79,53 @@ def kelvin_voigt_peak_factor(damping_ratio: float) -> float:
 def impact_peak_force(params: Params, speed_m_per_s: float = 0.05, timestep_s: float | None = None) -> float:
     """Simulated first peak of the axial force in a head-on tip-land impact of the sleeve on ring 2 [N].
 
-    The shift shaft moves with the sleeve, so the fork is unloaded at the touch. The first peak is the tooth
-    impact; afterwards the shift shaft's large reflected inertia (J_m·i_s²/L² ≈ 800 kg) keeps pushing through the
-    fork spring, a slower, quasi-static force that is not part of this check.
+    Contact only (:func:`~nsamt_mj.contact_checks.contact_only`): no hub friction, the fork a 1 N/m spring, so
+    m_eff is the sleeve's mass. (With the real fork the shift shaft's reflected inertia, J_m·i_s²/L² ≈ 800 kg,
+    keeps pushing through it during the contact and lowers the rebound by ~15 %.)
     """
+    params = contact_checks.contact_only(params)
     if timestep_s is not None:
         params = params.replace(simulation={"timestep_s": timestep_s, "control_period_s": timestep_s})
     model = compile_model(params)
-    data = mujoco.MjData(model)
     layout = geometry.axial_layout(params.teeth)
     gap = 0.02e-3
     state = make_state(model, params, sleeve_position_m=layout.tips_meet_m - gap, output_speed_rad_per_s=0.0,
                        motor_speed_rad_per_s=0.0, relative_angle_ring2_rad=geometry.pitch_rad(params.teeth) / 2,
                        relative_angle_ring1_rad=0.0, sleeve_speed_m_per_s=speed_m_per_s)
-    state.load(model, data)
-    period = 2 * math.pi / math.sqrt(params.contact.tooth_stiffness_n_per_m / params.sleeve.mass_kg)
-    n = int((gap / speed_m_per_s + 2 * period) / model.opt.timestep)
-    peak = 0.0
-    for _ in range(n):
-        mujoco.mj_step(model, data)
-        force = sleeve_ring_contact_forces(model, data, 2)[0]
-        if force < peak:  # past the first maximum
-            break
-        peak = force
-    return peak
+    period = 2 * math.pi / math.sqrt(params.contact.axial_stiffness_n_per_m / params.sleeve.mass_kg)
+    n = int((gap / speed_m_per_s + period) / model.opt.timestep)
+    rec = contact_checks.rollout(model, state, n, {}, ("sensordata",))
+    axial, _ = contact_wrench(rec["sensordata"][0], Index.of(model), 2)
+    return float(np.max(axial))
 
 
 def impact_reference(params: Params, speed_m_per_s: float = 0.05) -> float:
     """v·√(K·m_eff)·f(ζ): m_eff = m_slv (the rings are axially fixed; the fork is 100x softer than the tooth)."""
-    k, m = params.contact.tooth_stiffness_n_per_m, params.sleeve.mass_kg
+    k, m = params.contact.axial_stiffness_n_per_m, params.sleeve.mass_kg
     return speed_m_per_s * math.sqrt(k * m) * kelvin_voigt_peak_factor(params.contact.damping_ratio)
 
 
 def check_impact(params: Params) -> list[Check]:
-    """The stiffness calibration undamped (the literal v·√(K·m_eff)) and at the configured damping ratio."""
-    k, m = params.contact.tooth_stiffness_n_per_m, params.sleeve.mass_kg
-    undamped = params.replace(contact={"damping_ratio": 0.0})
-    checks = [_relative_check("tip impact peak axial force, ζ = 0 [N]", impact_reference(undamped),
-                              impact_peak_force(undamped), 0.10,
-                              f"v = 0.05 m/s, K = {k:g} N/m, m_eff = {m} kg: "
-                              f"v·√(K·m) = {0.05 * math.sqrt(k * m):.1f} N")]
+    """The stiffness calibration undamped (the literal v·√(K·m_eff)), axial and at the flanks, and the restitution
+    at the configured damping ratio."""
+    k, m = params.contact.axial_stiffness_n_per_m, params.sleeve.mass_kg
+    peak, ref = contact_checks.axial_impact(params)
+    checks = [_relative_check("tip impact peak axial force, ζ = 0 [N]", ref, peak, 0.10,
+                              f"v ≈ 0.05 m/s at the touch, K_ax = {k:g} N/m, m_eff = {m} kg: v·√(K·m)")]
+    peak, ref = contact_checks.flank_impact(params)
+    m_fl = flank_effective_mass_kg(compile_model(params), params, 1)
+    checks.append(_relative_check(
+        "flank impact peak force, ζ = 0 [N]", ref, peak, 0.10,
+        f"ring 1's side closing on the engaged flanks at 0.05 m/s: v·√(N·K_fl·m_eff), N·K_fl = "
+        f"{params.teeth.tooth_count * params.contact.flank_stiffness_n_per_m:g} N/m, m_eff = {m_fl:.2f} kg"))
     z = params.contact.damping_ratio
     if 0.0 < z < 1.0:
         # With damping the linear damper's force jumps at the touch, so its peak depends on where within a step the
-        # touch falls (up to ω·dt/2ζ); the restitution, the damping's integral effect, does not.
+        # touch falls (up to ω·dt/2ζ); the restitution, the damping's integral effect, does not. The penalty
+        # contact's damping is explicit, a first-order error in ω·dt: at ζ = 0.5 the restitution is 14 % low at
+        # dt = 2e-5 s (31 steps per period) and 3 % low at 5e-6 s, hence 20 %.
         checks.append(_relative_check(
-            f"tip impact restitution, ζ = {z:g}", kelvin_voigt_restitution(z), impact_restitution(params), 0.10,
+            f"tip impact restitution, ζ = {z:g}", kelvin_voigt_restitution(z), impact_restitution(params), 0.20,
             "linear spring-damper contact separating when its force returns to zero"))
     return checks
 
@@ -168,37 +146,42 @@ def kelvin_voigt_restitution(damping_ratio: float) -> float:
 
 def impact_restitution(params: Params, speed_m_per_s: float = 0.05) -> float:
     """Simulated exit/entry speed of the sleeve in the head-on tip-land impact of :func:`impact_peak_force`."""
+    params = contact_checks.contact_only(params)
     model = compile_model(params)
-    data = mujoco.MjData(model)
     layout = geometry.axial_layout(params.teeth)
     vel = Index.of(model).qvel["sleeve"]
-    make_state(model, params, sleeve_position_m=layout.tips_meet_m - 0.02e-3, output_speed_rad_per_s=0.0,
-               motor_speed_rad_per_s=0.0, relative_angle_ring2_rad=geometry.pitch_rad(params.teeth) / 2,
-               sleeve_speed_m_per_s=speed_m_per_s).load(model, data)
-    entry, before = None, float(data.qvel[vel])
-    for _ in range(int(0.01 / model.opt.timestep)):
-        mujoco.mj_step(model, data)
-        force = sleeve_ring_contact_forces(model, data, 2)[0]
-        if entry is None and force > 0.0:
-            entry = before
-        elif entry is not None and force <= 0.0:
-            return -float(data.qvel[vel]) / entry
-        before = float(data.qvel[vel])
-    return float("nan")
+    state = make_state(model, params, sleeve_position_m=layout.tips_meet_m - 0.02e-3, output_speed_rad_per_s=0.0,
+                       motor_speed_rad_per_s=0.0, relative_angle_ring2_rad=geometry.pitch_rad(params.teeth) / 2,
+                       sleeve_speed_m_per_s=speed_m_per_s)
+    # 2 ms: the contact lasts ~0.3 ms, and with the fork a 1 N/m spring the sleeve does not come back.
+    rec = contact_checks.rollout(model, state, int(0.002 / model.opt.timestep), {}, ("sensordata", "qvel"))
+    axial, _ = contact_wrench(rec["sensordata"][0], Index.of(model), 2)
+    v = rec["qvel"][0, :, vel]
+    touching = np.flatnonzero(axial > 0.0)
+    if len(touching) == 0 or touching[0] == 0 or touching[-1] + 1 >= len(v):
+        return float("nan")
+    return -float(v[touching[-1] + 1]) / float(v[touching[0] - 1])
 
 
-def check_timestep_convergence(params: Params) -> Check:
-    """Halving dt changes the undamped impact peak by < 5 %: the contact period is resolved.
+def check_timestep_convergence(params: Params) -> list[Check]:
+    """Halving dt changes the undamped axial and flank impact peaks and the axial static deflection by < 5 %.
 
     (With damping the linear damper's force jumps at the touch, so its peak depends on where within a step the
     touch falls; the undamped peak is the calibration's own convergence.)
     """
     undamped = params.replace(contact={"damping_ratio": 0.0})
     dt = params.simulation.timestep_s
+    half = params.replace(simulation={"timestep_s": dt / 2, "control_period_s": params.simulation.control_period_s})
     f1 = impact_peak_force(undamped, timestep_s=dt)
     f2 = impact_peak_force(undamped, timestep_s=dt / 2)
-    return _relative_check("impact peak (ζ = 0): dt vs dt/2 [N]", f2, f1, 0.05, f"dt = {dt:g} s: {f1:.2f} N, "
-                           f"dt/2: {f2:.2f} N")
+    g1, g2 = contact_checks.flank_impact(params)[0], contact_checks.flank_impact(params, timestep_s=dt / 2)[0]
+    s1, s2 = contact_checks.axial_load(params)[0], contact_checks.axial_load(half)[0]
+    return [_relative_check("tip impact peak (ζ = 0): dt vs dt/2 [N]", f2, f1, 0.05,
+                            f"dt = {dt:g} s: {f1:.2f} N, dt/2: {f2:.2f} N"),
+            _relative_check("flank impact peak (ζ = 0): dt vs dt/2 [N]", g2, g1, 0.05,
+                            f"dt: {g1:.1f} N, dt/2: {g2:.1f} N"),
+            _relative_check("axial static deflection: dt vs dt/2 [µm]", s2 * 1e6, s1 * 1e6, 0.05,
+                            f"80 N on the tip lands: dt {s1 * 1e6:.4f} µm, dt/2 {s2 * 1e6:.4f} µm")]
 
 
 def chamfer_force_ratio(params: Params, *, friction: float) -> float:
@@ -206,11 +189,14 @@ def chamfer_force_ratio(params: Params, *, friction: float) -> float:
 
     The sleeve is pushed by the shift motor at low voltage; once the chamfers touch, ring 2 (with the rotor and
     ring 1 on the gear meshes) is held back by a constant drive-motor torque and slides away as the chamfers pass
-    each other; the vehicle inertia keeps the sleeve from turning.
+    each other. Forces per contact from the contact sensors' largest contacts (all N teeth carry the same force),
+    circumferential as |f·e_φ|, in a ``mujoco.batch.Batch`` rollout of 1 ms chunks until the ring turns.
     """
-    params = params.replace(contact={"friction_coefficient": friction})
+    # The sleeve's side as heavy as the vehicle (as if the half-shaft were rigid), so that the chamfer turns the
+    # ring and not the sleeve: the slip is then steady and the friction sliding.
+    params = params.replace(contact={"friction_coefficient": friction},
+                            driveline={"output_shaft_inertia_kg_m2": params.driveline.output_inertia_kg_m2})
     model = compile_model(params)
-    data = mujoco.MjData(model)
     idx = Index.of(model)
     t = params.teeth
     layout = geometry.axial_layout(t)
@@ -218,30 +204,38 @@ def chamfer_force_ratio(params: Params, *, friction: float) -> float:
     p = geometry.pitch_rad(t)
     # A sleeve tooth meeting a ring chamfer half way up the face: its flank pushes the ring's face towards -Δθ.
     d2 = 0.5 * (half_window + p / 2) + 0.25 * (p / 2 - half_window)
-    v0 = 0.02
     state = make_state(model, params, sleeve_position_m=layout.tips_meet_m - 0.05e-3, output_speed_rad_per_s=0.0,
-                       motor_speed_rad_per_s=0.0, relative_angle_ring2_rad=d2, sleeve_speed_m_per_s=v0)
-    state.load(model, data)
-    data.ctrl[idx.ctrl["shift_motor"]] = 4.0
-    ring_vel = idx.qvel["ring2"]
-    held = False
-    ratios = []
-    x_end = layout.flanks_overlap_m
-    for _ in range(int(0.2 / model.opt.timestep)):
-        mujoco.mj_step(model, data)
-        axial, circ = sleeve_ring_contact_forces(model, data, 2)
-        if not held and axial > 1.0 and abs(data.qvel[ring_vel]) > 1e-3:
+                       motor_speed_rad_per_s=0.0, relative_angle_ring2_rad=d2, sleeve_speed_m_per_s=0.02)
+    b = mjbatch.Batch(model, 1, nthread=1)
+    b.qpos[:], b.qvel[:], b.act[:] = state.qpos, state.qvel, state.act
+    b.ctrl[:] = 0.0
+    b.ctrl[:, idx.ctrl["shift_motor"]] = 4.0
+    b.forward()
+    chunk = int(1e-3 / model.opt.timestep)
+    records = []
+    for _ in range(int(0.2 / 1e-3)):
+        rec = b.rollout(chunk, record=("sensordata", "qpos", "qvel"))
+        records.append(rec)
+        w_ring = rec["qvel"][0, -1, idx.qvel["ring2"]]
+        if abs(w_ring) > 1e-3:
             # The chamfer has started to turn the ring: from now on hold it back with a constant torque on the
             # rotor against that motion, so the sleeve slides the ring away steadily.
-            data.ctrl[idx.ctrl["drive_motor"]] = -3.0 * math.copysign(1.0, data.qvel[ring_vel])
-            held = True
-        if held and axial > 5.0:
-            ratios.append(circ / axial)
-        if data.qpos[idx.qpos["sleeve"]] >= x_end:
+            b.ctrl[:, idx.ctrl["drive_motor"]] = -3.0 * math.copysign(1.0, w_ring)
             break
-    if len(ratios) < 20:
+    rest = int((0.2 - len(records) * 1e-3) / model.opt.timestep)
+    records.append(b.rollout(rest, record=("sensordata", "qpos", "qvel")))
+    sd = np.concatenate([r["sensordata"][0] for r in records])
+    x = np.concatenate([r["qpos"][0, :, idx.qpos["sleeve"]] for r in records])
+    found, pos, force = contact_points(sd, idx, 2)
+    e_phi = np.stack([-pos[..., 1], pos[..., 0], np.zeros_like(pos[..., 0])], axis=-1)
+    e_phi /= np.maximum(np.linalg.norm(e_phi, axis=-1, keepdims=True), 1e-300)
+    axial = np.sum(np.where(found, -force[..., 2], 0.0), axis=-1)
+    circ = np.sum(np.where(found, np.abs(np.sum(force * e_phi, axis=-1)), 0.0), axis=-1)
+    held = np.arange(len(x)) >= len(records[:-1]) * chunk
+    sliding = held & (axial > 5.0) & (x < layout.flanks_overlap_m)
+    r = circ[sliding] / axial[sliding]
+    if len(r) < 20:
         return float("nan")
-    r = np.asarray(ratios)
     mid = r[len(r) // 5: -len(r) // 5]  # the sliding phase, without the first touch and the run-out
     return float(np.median(mid))
 
@@ -263,8 +257,10 @@ def clash_sweep(params: Params, n_angles: int = 96, *, nthread: int = 0) -> tupl
 
     Returns (angles (n,), simulated clash (n,), predicted clash (n,)). A simulated clash is any sleeve-ring
     contact force above 1 N before the full-width flanks overlap. The angles are offset by half a step so none
-    falls on the window edge by construction of the grid.
+    falls on the window edge by construction of the grid. The sleeve's side is as heavy as the vehicle (a rigid
+    half-shaft), as the predicate assumes a straight push without the sleeve turning.
     """
+    params = params.replace(driveline={"output_shaft_inertia_kg_m2": params.driveline.output_inertia_kg_m2})
     model = compile_model(params)
     p = geometry.pitch_rad(params.teeth)
     layout = geometry.axial_layout(params.teeth)
@@ -355,12 +351,16 @@ def round_trip_errors(params: Params, model: mujoco.MjModel | None = None) -> di
     sa, sl, dl, dm, ct = (params.shift_actuator, params.sleeve, params.driveline, params.drive_motor,
                           params.contact)
     motor, drive = m.actuator("shift_motor"), m.actuator("drive_motor")
-    tooth = m.geom("ring2_tooth00")
-    k = ct.tooth_stiffness_n_per_m / sl.mass_kg
+    roof, flank = m.geom("ring2_tooth00_roof"), m.geom("ring2_tooth00_flank")
+    inv_weight = float(m.body_invweight0[m.body("sleeve").id, 0] + m.body_invweight0[m.body("ring2").id, 0])
+    scale = (1.0 - ct.impedance) * inv_weight
+    axial = tooth_contact.axial_spring(params)
+    flank_spring = tooth_contact.flank_spring(params, flank_effective_mass_kg(m, params, 2))
+    n_teeth = params.teeth.tooth_count
     pairs = {
         "sleeve.mass_kg": (m.body("sleeve").mass[0], sl.mass_kg),
         "sleeve.hub_friction_n": (m.dof_frictionloss[m.joint("sleeve").dofadr[0]], sl.hub_friction_n),
-        "driveline.output_inertia_kg_m2": (m.body("output_shaft").inertia[2], dl.output_inertia_kg_m2),
+        "driveline.output_inertia_kg_m2": (m.body("vehicle").inertia[2], dl.output_inertia_kg_m2),
         "driveline.ring_inertia_kg_m2": (m.body("ring1").inertia[2], dl.ring_inertia_kg_m2),
         "driveline.gear1_ratio": (1.0 / m.equality("gear1_mesh").data[1], dl.gear1_ratio),
         "driveline.gear2_ratio": (1.0 / m.equality("gear2_mesh").data[1], dl.gear2_ratio),
@@ -374,12 +374,19 @@ def round_trip_errors(params: Params, model: mujoco.MjModel | None = None) -> di
         "shift_actuator.motor_constant (sqrt(K_T·K_e))": (motor.gainprm[1], sa.motor_constant),
         "shift_actuator.inductance_h (L/R)": (motor.dynprm[0], sa.inductance_h / sa.resistance_ohm),
         "shift_actuator.supply_voltage_v": (motor.ctrlrange[1], sa.supply_voltage_v),
-        "contact.tooth_stiffness (solref k)": (-tooth.solref[0], k),
-        "contact.damping_ratio (solref b)": (-tooth.solref[1], 2 * ct.damping_ratio * math.sqrt(k)),
-        "contact.friction_coefficient": (tooth.friction[0], ct.friction_coefficient),
-        "contact.impedance": (tooth.solimp[0], ct.impedance),
+        "contact.axial_stiffness_n_per_m (roof solref, N contacts)": (-roof.solref[0] / scale * n_teeth,
+                                                                      ct.axial_stiffness_n_per_m),
+        "contact.damping_ratio (roof solref)": (-roof.solref[1] / scale, axial.damping_n_s_per_m),
+        "contact.flank_stiffness_n_per_m (flank solref)": (-flank.solref[0] / scale, ct.flank_stiffness_n_per_m),
+        "contact.flank_damping_ratio (flank solref)": (-flank.solref[1] / scale, flank_spring.damping_n_s_per_m),
+        "contact.friction_coefficient": (roof.friction[0], ct.friction_coefficient),
+        "contact.impedance": (roof.solimp[0], ct.impedance),
+        "driveline.output_shaft_inertia_kg_m2": (m.body("output_shaft").inertia[2], dl.output_shaft_inertia_kg_m2),
+        "driveline.half_shaft_stiffness_n_m_per_rad": (m.tendon_stiffness[m.tendon("half_shaft").id],
+                                                       dl.half_shaft_stiffness_n_m_per_rad),
         "simulation.timestep_s": (m.opt.timestep, params.simulation.timestep_s),
-        "teeth.tooth_count": (sum(1 for i in range(m.ngeom) if m.geom(i).name.startswith("ring2_tooth")),
+        "teeth.tooth_count": (sum(1 for i in range(m.ngeom) if m.geom(i).name.startswith("ring2_tooth")
+                                  and m.geom(i).name.endswith("_roof")),
                               params.teeth.tooth_count),
     }
     if not sl.fork_rigid:
@@ -461,7 +468,8 @@ def flank_torque(params: Params, drive_torque_n_m: float = 100.0, duration_s: fl
         mujoco.mj_step(model, data)
         torque[i] = contact_wrench(data.sensordata, idx, 1)[1]
     tail = torque[n // 2:]
-    j_out, j_in = output_inertia_kg_m2(params), input_inertia_kg_m2(params)
+    j_out = output_inertia_kg_m2(params) + params.driveline.output_shaft_inertia_kg_m2
+    j_in = input_inertia_kg_m2(params)
     alpha = (drive_torque_n_m * dl.gear1_ratio - dl.road_load_n_m) / (j_out + j_in * dl.gear1_ratio**2)
     return float(np.mean(tail)), float(np.std(tail)), j_out * alpha + dl.road_load_n_m
 
@@ -475,6 +483,62 @@ def check_flanks(params: Params) -> list[Check]:
                                            f"chatter below ζ = 0.5 at this dt (experiments/contact_damping_ripple.py)")]
 
 
+def check_contact_under_load(params: Params) -> list[Check]:
+    """Static deflection axial and at the flanks vs F/K (25 %), an undamped step load vs 2F (10 %)."""
+    n = params.teeth.tooth_count
+    x, _ = contact_checks.axial_load(params)
+    _, peak = contact_checks.axial_load(params, undamped=True, duration_s=0.002)
+    out = [_relative_check("axial static deflection, 80 N on the tip lands [µm]",
+                           80.0 / params.contact.axial_stiffness_n_per_m * 1e6, x * 1e6, 0.25,
+                           f"F/K_ax, K_ax = {params.contact.axial_stiffness_n_per_m:g} N/m over {n} contacts"),
+           _relative_check("axial step load 80 N, ζ = 0: peak force [N]", 160.0, peak, 0.10, "2F")]
+    for torque in (30.0, 100.0):
+        got, ref = contact_checks.flank_static(params, torque)
+        out.append(_relative_check(f"flank static compression, {torque:g} N·m drive torque [µm]", ref * 1e6,
+                                   got * 1e6, 0.25, f"F/K_fl per tooth at the contact radius, K_fl = "
+                                                    f"{params.contact.flank_stiffness_n_per_m:g} N/m"))
+    return out
+
+
+def check_chamfer_slide(params: Params) -> list[Check]:
+    """Chamfer slide with the ring retreating at 2 and 10 mm/s axially: contact every step, force std/mean < 1 %."""
+    out = []
+    for speed in (0.002, 0.01):
+        losses, lost, rel_std, mean = contact_checks.chamfer_slide(params, speed)
+        out.append(Check(f"chamfer slide at {speed * 1e3:g} mm/s: steps without contact (count)", 0.0,
+                         float(lost), 0.0, lost == 0, f"80 N held; single-step losses {losses}"))
+        out.append(Check(f"chamfer slide at {speed * 1e3:g} mm/s: axial force std/mean (relative)", 0.0, rel_std,
+                         0.01, rel_std <= 0.01, f"mean {mean:.2f} N"))
+    return out
+
+
+def check_torque_steps(params: Params) -> list[Check]:
+    """Drive-torque steps of 30 and 200 N·m on engaged flanks landing from 1e-4, 0.1 and 0.5 of the backlash:
+    ripple < 1 % from 5 ms after the landing."""
+    return [Check(f"torque step {r['drive_torque_n_m']:g} N·m, gap {r['gap_fraction']:g} backlash: ripple "
+                  f"(relative)", 0.0, r["ripple"], 0.01, r["ripple"] <= 0.01,
+                  f"landing at {r['landing_s'] * 1e3:.2f} ms, peak {r['peak_flank_torque_n_m']:.0f} N·m, mean "
+                  f"{r['mean_flank_torque_n_m']:.1f} N·m 5-20 ms after it")
+            for r in contact_checks.torque_steps(params)]
+
+
+def check_hub_friction(params: Params) -> list[Check]:
+    """Coulomb hub friction: stick under 0.6·f_s, stopping distance, never along the motion."""
+    r = contact_checks.hub_friction(params)
+    return [Check("hub friction: creep under 0.6·f_s in 0.2 s [mm]", 0.0, r["creep_m"] * 1e3, 0.01,
+                  r["creep_m"] * 1e3 < 0.01, "limit 0.01 mm"),
+            _relative_check("hub friction: stopping distance from 0.1 m/s against −10 N [mm]",
+                            r["stop_reference_m"] * 1e3, r["stop_m"] * 1e3, 0.05, "v²/(2·(10 N + f_s)/m)"),
+            Check("hub friction: largest force along the motion [N]", 0.0, r["push_with_motion_n"], 0.0,
+                  r["push_with_motion_n"] <= 0.0, "> 0 would push with the motion")]
+
+
+def check_half_shaft(params: Params) -> Check:
+    got, ref = contact_checks.half_shaft_frequency(params)
+    return _relative_check("half-shaft natural frequency, sleeve in neutral [rad/s]", ref, got, 0.02,
+                           "√(k/J_red)·√(1 − ζ²), J_red: output shaft + sleeve with the vehicle")
+
+
 CHECKS: dict[str, Callable[[Params], Check | list[Check]]] = {
     "impact": check_impact,
     "chamfer": lambda p: [check_chamfer(p, 0.0), check_chamfer(p, p.contact.friction_coefficient or 0.1)],
@@ -484,6 +548,11 @@ CHECKS: dict[str, Callable[[Params], Check | list[Check]]] = {
     "round_trip": lambda p: check_round_trip(p, assets_dir()),
     "warnings": check_warnings,
     "flanks": check_flanks,
+    "contact_load": check_contact_under_load,
+    "chamfer_slide": check_chamfer_slide,
+    "torque_steps": check_torque_steps,
+    "hub_friction": check_hub_friction,
+    "half_shaft": check_half_shaft,
 }
 
 

@@ -6,11 +6,13 @@ import mujoco
 import numpy as np
 import pytest
 
+from nsamt_mj import contact_checks
 from nsamt_mj import geometry as G
 from nsamt_mj.model import MODEL_XML, compile_model, mesh_assets, write_assets
 from nsamt_mj.params import Params
 from nsamt_mj.resources import assets_dir
 from nsamt_mj.state import make_state
+from nsamt_mj.tooth_contact import ring_tooth_pieces
 from nsamt_mj.validation import round_trip_errors
 
 ASSETS = assets_dir()
@@ -21,12 +23,70 @@ def model():
     return compile_model()
 
 
-def test_one_convex_mesh_geom_per_tooth(model):
+def test_one_convex_mesh_geom_per_sleeve_tooth_and_two_per_ring_tooth(model):
     n = Params().teeth.tooth_count
-    for body in ("sleeve", "ring1", "ring2"):
+    for body, pieces in (("sleeve", 1), ("ring1", 2), ("ring2", 2)):
         teeth = [i for i in range(model.ngeom) if model.geom_bodyid[i] == model.body(body).id
                  and model.geom_type[i] == mujoco.mjtGeom.mjGEOM_MESH]
-        assert len(teeth) == n
+        assert len(teeth) == pieces * n
+
+
+def test_ring_tooth_pieces_are_convex_and_make_up_the_tooth():
+    t = Params().teeth
+    roof, flank = ring_tooth_pieces(t)
+    whole = G.ring_tooth_mesh(t)
+    assert roof.is_convex and flank.is_convex
+    assert roof.volume + flank.volume == pytest.approx(whole.volume, rel=1e-9)
+    assert flank.bounds[1][2] < roof.bounds[1][2] == pytest.approx(whole.bounds[1][2])
+    # The roof piece is narrower than the flanks at its base, so an engaged flank never touches it.
+    assert roof.bounds[1][1] < flank.bounds[1][1] - 1e-4
+
+
+def test_one_contact_point_per_tooth_pair_and_the_ring_pieces_set_the_contact(model):
+    assert model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_MULTICCD
+    for k in (1, 2):
+        assert model.geom(f"ring{k}_tooth00_roof").priority[0] > model.geom("sleeve_tooth00").priority[0]
+        flank = model.geom(f"ring{k}_tooth00_flank")
+        assert flank.contype[0] == flank.conaffinity[0] == 0  # collides through its explicit pairs only
+    p = Params()
+    assert model.geom("ring2_tooth00_roof").solimp[0] == p.contact.impedance
+    assert model.npair == 2 * p.teeth.tooth_count**2
+    np.testing.assert_array_equal(model.pair_friction[:, 0], p.contact.friction_coefficient)
+    np.testing.assert_array_equal(model.pair_solref, model.geom_solref[model.pair_geom2])
+
+
+def test_penalty_contact_stiffness_is_per_contact_in_newtons_per_metre():
+    # Static load on the tip lands: F/K_ax whatever the impedance below 1/N (the statics are exact at any d).
+    for d in (1e-4, 1e-3):
+        x, _ = contact_checks.axial_load(Params().replace(contact={"impedance": d}), 40.0, duration_s=0.01)
+        assert x == pytest.approx(40.0 / Params().contact.axial_stiffness_n_per_m, rel=0.01)
+
+
+def test_half_shaft_joins_output_shaft_and_vehicle(model):
+    p = Params()
+    tendon = model.tendon("half_shaft")
+    assert model.tendon_stiffness[tendon.id] == p.driveline.half_shaft_stiffness_n_m_per_rad
+    assert model.actuator_trnid[model.actuator("road_load").id, 0] == model.joint("vehicle").id
+    assert model.body("vehicle").inertia[2] == p.driveline.output_inertia_kg_m2
+
+
+def test_engaged_start_is_twisted_for_steady_acceleration():
+    # Started engaged under drive torque, the half-shaft does not ring: the twist stays within 1 % of its start.
+    p = Params()
+    m = compile_model(p)
+    d = mujoco.MjData(m)
+    layout = G.axial_layout(p.teeth)
+    state = make_state(m, p, sleeve_position_m=-layout.engaged_m, output_speed_rad_per_s=100.0,
+                       motor_speed_rad_per_s=100.0 * p.driveline.gear1_ratio, drive_torque_n_m=40.0,
+                       relative_angle_ring1_rad=-G.engagement_half_window_rad(p.teeth))
+    state.load(m, d)
+    d.ctrl[m.actuator("drive_motor").id] = 40.0
+    d.ctrl[m.actuator("road_load").id] = -p.driveline.road_load_n_m
+    twist0 = d.sensor("half_shaft_twist").data[0]
+    assert twist0 > 0.0
+    for _ in range(2500):
+        mujoco.mj_step(m, d)
+        assert d.sensor("half_shaft_twist").data[0] == pytest.approx(twist0, rel=0.01)
 
 
 def test_only_sleeve_teeth_and_ring_teeth_can_collide(model):
@@ -41,7 +101,8 @@ def test_only_sleeve_teeth_and_ring_teeth_can_collide(model):
 
 
 @pytest.mark.parametrize("override", [{}, {"teeth": {"tooth_count": 18}, "sleeve": {"mass_kg": 0.8},
-                                           "contact": {"tooth_stiffness_n_per_m": 2e7, "damping_ratio": 0.3},
+                                           "contact": {"axial_stiffness_n_per_m": 2e7, "damping_ratio": 0.3,
+                                                       "flank_stiffness_n_per_m": 5e7},
                                            "driveline": {"gear1_ratio": 3.0}},
                                       {"sleeve": {"fork_rigid": True}}])
 def test_compiled_fields_equal_parameters(override):

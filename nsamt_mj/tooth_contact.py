@@ -1,0 +1,113 @@
+r"""Tooth contact as physical springs: the ring tooth's two convex pieces and each contact's solver parameters.
+
+MuJoCo solves every contact row from :math:`(A + R)\,f = a_\text{ref} - a_0` with the regulariser
+:math:`R = (1-d)/d \cdot \hat A`, where :math:`\hat A` is the compile-time approximation of the constraint-space
+inverse inertia (``body_invweight0`` of the two bodies, a model constant) and, in the direct solref format,
+:math:`a_\text{ref} = -(\text{stiffness}\,r + \text{damping}\,\dot r)/d` (``doc/modeling.rst``, "Solver parameters").
+With an impedance :math:`d \ll 1/N` for N parallel contacts, R dominates A and each contact becomes an independent
+penalty spring-damper
+
+.. math:: f = \frac{\text{stiffness}\cdot r + \text{damping}\cdot \dot r}{(1-d)\,\hat A},
+
+so ``stiffness = K_c·(1−d)·Â`` gives a contact of K_c [N/m] whatever its effective mass, under a held load as at an
+impact. The statics hold exactly at any d; the dynamics need d·N ≪ 1 (measured: the undamped impact is 0.7 % short at
+d = 1e-3, 10 % at 1e-2). One contact point per tooth pair (multiccd off) makes the count of springs the count of
+touching tooth pairs.
+
+The ring tooth is split into a roof piece (tip land and chamfer, axial stiffness) and a flank piece (the straight
+flanks, flank stiffness); the roof pieces have the higher geom priority, so their parameters set the contact. The
+flank pieces collide through explicit pairs with every sleeve tooth, for their own friction damping
+(:func:`flank_friction_damping`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+
+from nsamt_mj import geometry
+from nsamt_mj.params import Params, TeethParams
+
+ROOF_BASE_ABOVE_FLANK_M = 1.0e-4
+"""The roof piece starts this far above the chamfer's base, where it is narrower than the flanks by
+η·tan β_dog per side (0.17 mm at 60°): an engaged flank then never touches the roof piece (flank deflections stay far
+below that), and the last η of the chamfer belongs to the flank piece [m]."""
+
+SOLIMP_WIDTH_M = 0.001
+"""solimp width; with d0 = dwidth the impedance does not depend on the penetration, so it has no effect."""
+
+
+def _hull(section: list[tuple[float, float]], teeth: TeethParams) -> trimesh.Trimesh:
+    pts = np.array([(x, y, z) for x in (teeth.inner_radius_m, teeth.outer_radius_m) for (y, z) in section])
+    hull = trimesh.convex.convex_hull(pts)
+    assert hull.is_watertight and hull.is_convex
+    return hull
+
+
+def ring_tooth_pieces(teeth: TeethParams) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
+    """(roof, flank): the ring tooth of :func:`~nsamt_mj.geometry.ring_tooth_mesh` as two convex pieces whose union
+    is that tooth, in its frame (root at z = 0, tip at z = +L_ring) [m]."""
+    w, length = teeth.ring_tooth_width_m, teeth.ring_tooth_length_m
+    h = geometry.chamfer_height_m(w, teeth)
+    z_base = length - h
+    eta = min(ROOF_BASE_ABOVE_FLANK_M, 0.5 * h)
+    half, land = w / 2, teeth.tip_land_width_m / 2
+    w_eta = half - eta * math.tan(teeth.chamfer_angle_rad)
+    flank = _hull([(-half, 0.0), (half, 0.0), (half, z_base), (w_eta, z_base + eta), (-w_eta, z_base + eta),
+                   (-half, z_base)], teeth)
+    roof = _hull([(-w_eta, z_base + eta), (w_eta, z_base + eta), (-land, length), (land, length)], teeth)
+    return roof, flank
+
+
+@dataclass(frozen=True)
+class ContactSpring:
+    """One tooth contact's physical stiffness [N/m] and damping [N·s/m]."""
+
+    stiffness_n_per_m: float
+    damping_n_s_per_m: float
+
+    def solref(self, impedance: float, inverse_weight: float) -> list[float]:
+        """Direct-format solref that realises this spring with impedance d and Â = ``inverse_weight`` [1/kg]."""
+        scale = (1.0 - impedance) * inverse_weight
+        return [-self.stiffness_n_per_m * scale, -self.damping_n_s_per_m * scale]
+
+
+def solimp(impedance: float) -> list[float]:
+    """Constant impedance d (d0 = dwidth)."""
+    return [impedance, impedance, SOLIMP_WIDTH_M, 0.5, 2.0]
+
+
+def axial_spring(params: Params) -> ContactSpring:
+    r"""Roof contacts: K_ax shared by the N teeth; damping for ζ on the sleeve's axial mode,
+    :math:`C = 2ζ\sqrt{K_{ax} m_{slv}}/N`."""
+    ct, n = params.contact, params.teeth.tooth_count
+    k = ct.axial_stiffness_n_per_m
+    return ContactSpring(k / n, 2.0 * ct.damping_ratio * math.sqrt(k * params.sleeve.mass_kg) / n)
+
+
+def flank_spring(params: Params, effective_mass_kg: float) -> ContactSpring:
+    r"""Flank contacts: K_fl per tooth pair; damping for ζ_fl on the flank mode of the N flanks in parallel on the
+    circumferential effective mass m at the tooth radius, :math:`C = 2ζ_{fl}\sqrt{N K_{fl} m}/N`."""
+    ct, n = params.contact, params.teeth.tooth_count
+    k = ct.flank_stiffness_n_per_m
+    return ContactSpring(k, 2.0 * ct.flank_damping_ratio * math.sqrt(n * k * effective_mass_kg) / n)
+
+
+FLANK_SLIP_DECAY_PER_STEP = 0.5
+"""Fraction of the sleeve's axial slip speed along loaded flanks that their friction removes per step below
+saturation. In the penalty limit a contact's friction force is C_f·v, explicit, so N·C_f·dt/m_slv must stay below
+1; at 0.5 the friction is Coulomb above v = μ·f_n/C_f (20 mm/s at 100 N per tooth)."""
+
+
+def flank_friction_damping(params: Params) -> ContactSpring:
+    """The flank pairs' friction damping per contact (the stiffness is unused by friction) [N·s/m]."""
+    n = params.teeth.tooth_count
+    return ContactSpring(1.0, FLANK_SLIP_DECAY_PER_STEP * params.sleeve.mass_kg / (n * params.simulation.timestep_s))
+
+
+def mean_tooth_radius_m(teeth: TeethParams) -> float:
+    """Radius at which a flank force is taken to act for the flank mode's mass and the checks [m]."""
+    return 0.5 * (teeth.inner_radius_m + teeth.outer_radius_m)
