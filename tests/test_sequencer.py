@@ -291,22 +291,20 @@ def test_both_strategies_implement_the_strategy_protocol():
             assert list(inspect.signature(getattr(cls, name)).parameters) == list(sig.parameters), (cls, name)
 
 
-def test_the_control_does_not_read_its_event_record():
-    """A sequencer whose phase entries and events are not recorded commands exactly the same shift."""
+def test_the_control_does_not_read_its_event_record(active):
+    """A sequencer whose phase entries and events are not recorded commands exactly the same shift (as the
+    recorded one of the batch: a simulation does not depend on its batch)."""
     from nsamt_mj.controllers.sequencer import ShiftSequencer
     from nsamt_mj.model import compile_model
     from nsamt_mj.shift import shift_initial_state
     from nsamt_mj.sim import ClosedLoop, TraceRecorder
 
     model = compile_model(P)
-    demands = []
-    for record in (True, False):
-        loop = ClosedLoop(model, P, 1)
-        seq = ShiftSequencer(P, 1, Strategy.ACTIVE)
-        if not record:
-            seq.machine.observers.clear()
-        tracer = TraceRecorder(loop, 0)
-        loop.run(seq, shift_initial_state(P, ShiftDirection.UP, ANGLES[5:6], model), 0.25, [tracer])
-        demands.append(tracer.trace()["drive_torque_demand_n_m"])
-        assert np.isnan(seq.times.phase_start_s[0, ShiftPhase.ENGAGE]) != record
-    np.testing.assert_array_equal(*demands)
+    loop = ClosedLoop(model, P, 1)
+    seq = ShiftSequencer(P, 1, Strategy.ACTIVE)
+    seq.machine.observers.clear()
+    tracer = TraceRecorder(loop, 0)
+    loop.run(seq, shift_initial_state(P, ShiftDirection.UP, ANGLES[:1], model), 0.25, [tracer])
+    assert np.isnan(seq.times.phase_start_s[0, ShiftPhase.ENGAGE]) and active.phase_start_s[0, ShiftPhase.ENGAGE] < 0.25
+    demand = tracer.trace()["drive_torque_demand_n_m"]
+    np.testing.assert_array_equal(demand, active.trace["drive_torque_demand_n_m"][:len(demand)])
