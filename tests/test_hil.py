@@ -171,3 +171,14 @@ def test_a_different_job_on_the_other_side_is_refused(params):
         ctrl.close()
         link.close()
     assert errors and "different job" in errors[0]
+
+
+def test_the_command_reports_a_missing_peer_in_one_line(capsys):
+    from nsamt_mj.cli import main
+
+    plant, ctrl = _free_ports()
+    code = main(["hil", "--role", "controller", "--peer-timeout", "0.5", "--plant-port", str(plant),
+                 "--controller-port", str(ctrl)])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "no plant appeared" in err and "Traceback" not in err and len(err.strip().splitlines()) == 1

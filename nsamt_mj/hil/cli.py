@@ -6,13 +6,11 @@ import argparse
 import json
 import math
 import sys
+import textwrap
 from pathlib import Path
 
-from nsamt_mj import params as params_mod
-from nsamt_mj.hil.job import HilJob
 from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
-from nsamt_mj.hil.session import ROLES, run_job
-from nsamt_mj.hil.settings import Faults, LinkSettings
+from nsamt_mj.hil.settings import ROLES, Faults, LinkSettings
 from nsamt_mj.tables import table
 
 DEFAULT_OUT = Path("out") / "hil"
@@ -20,7 +18,7 @@ DEFAULT_OUT = Path("out") / "hil"
 
 def add_hil_options(p: argparse.ArgumentParser) -> None:
     """The options of ``nsamt-mj hil`` (also used by experiments/hil_realtime_vs_offline.py)."""
-    p.add_argument("--config", type=Path, default=None,
+    p.add_argument("--config", type=Path, default=None, metavar="FILE",
                    help="partial TOML file overriding the defaults (see `nsamt-mj config dump`)")
     p.add_argument("--role", choices=ROLES, default="both",
                    help="both: start the plant and the controller process; plant/controller: only this side "
@@ -33,34 +31,43 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--initial-angle-deg", type=float, default=5.0,
                    help="shift only: relative angle sleeve − target ring at the start, 0 = aligned")
     p.add_argument("--law", choices=("backstepping", "pid"), default="backstepping", help="tracking law")
-    p.add_argument("--rtf", type=float, default=None,
+    p.add_argument("--rtf", type=float, default=None, metavar="F",
                    help="real-time factor (simulated / wall time, ≤ 1); default: the fastest the plant can hold, "
                         "measured before the run")
-    p.add_argument("--duration", type=float, default=None, help="cut the run off after this simulated time [s]")
-    p.add_argument("--plant-port", type=int, default=DEFAULT_PLANT_PORT, help="UDP port of the plant on 127.0.0.1")
-    p.add_argument("--controller-port", type=int, default=DEFAULT_CONTROLLER_PORT,
+    p.add_argument("--duration", type=float, default=None, metavar="S",
+                   help="cut the run off after this simulated time [s]")
+    p.add_argument("--plant-port", type=int, default=DEFAULT_PLANT_PORT, metavar="PORT",
+                   help="UDP port of the plant on 127.0.0.1")
+    p.add_argument("--controller-port", type=int, default=DEFAULT_CONTROLLER_PORT, metavar="PORT",
                    help="UDP port of the controller on 127.0.0.1")
-    p.add_argument("--peer-timeout", type=float, default=20.0, help="wait this long for the other side [s]")
-    p.add_argument("--lost-timeout", type=float, default=2.0,
+    p.add_argument("--peer-timeout", type=float, default=20.0, metavar="S",
+                   help="wait this long for the other side [s]")
+    p.add_argument("--lost-timeout", type=float, default=2.0, metavar="S",
                    help="report the other side lost after this long without a packet during the run [s]")
-    p.add_argument("--phase", type=float, default=0.5,
+    p.add_argument("--phase", type=float, default=0.5, metavar="FRACTION",
                    help="the controller's tick within the plant's period, as a fraction of it")
-    p.add_argument("--spin-us", type=float, default=200.0, help="busy-wait before each deadline [µs]")
+    p.add_argument("--spin-us", type=float, default=200.0, metavar="US", help="busy-wait before each deadline [µs]")
     p.add_argument("--pin", action="store_true",
                    help="pin the plant to the first CPU and the controller to the second (best on an idle machine)")
     p.add_argument("--inject-drop", type=int, action="append", default=[], metavar="TICK",
                    help="fault injection: the plant does not send the measurement of this tick (repeatable)")
     p.add_argument("--inject-late", type=int, action="append", default=[], metavar="TICK",
                    help="fault injection: the controller stalls 2.5 periods at this tick (repeatable)")
-    p.add_argument("--out", type=Path, default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})")
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT, metavar="DIR", help="output folder (created if needed)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
 
 
 def add_hil_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
     """Add ``hil`` to the command line's subparsers."""
-    p = subparsers.add_parser("hil", help="real-time run: controller process at 1 kHz, MuJoCo plant process, UDP; "
-                                          "compared with the offline run (Fig. 14)")
+    p = subparsers.add_parser(
+        "hil", help="real-time run: controller process at 1 kHz, MuJoCo plant process, UDP; vs offline (Fig. 14)",
+        description=textwrap.fill(
+            "Real-time run (Fig. 14): the offline run's controller in its own process at a fixed rate of "
+                    "1 kHz in simulated time, the MuJoCo plant in another, paced at the real-time factor it can hold "
+                    "(measured first, or --rtf), talking over UDP on 127.0.0.1; compared with the offline run of the "
+                    "same job. Writes into --out: hil_<job>.json and hil_<job>.png (sleeve position, real time vs "
+                    "offline). Exit status 2 if the other side does not appear or is lost.", 100))
     add_hil_options(p)
     p.set_defaults(func=cmd_hil)
     return p
@@ -75,7 +82,10 @@ def settings_from_args(args: argparse.Namespace) -> LinkSettings:
                                       late_controller_ticks=frozenset(args.inject_late)))
 
 
-def jobs_from_args(args: argparse.Namespace) -> list[HilJob]:
+def jobs_from_args(args: argparse.Namespace) -> list:
+    """The :class:`~nsamt_mj.hil.job.HilJob` s of the arguments (a shift per strategy)."""
+    from nsamt_mj.hil.job import HilJob
+
     if args.job == "track":
         return [HilJob("track", law=args.law, duration_s=args.duration)]
     strategies = ("active", "conventional") if args.strategy == "both" else (args.strategy,)
@@ -85,6 +95,11 @@ def jobs_from_args(args: argparse.Namespace) -> list[HilJob]:
 
 def run_from_args(args: argparse.Namespace) -> dict[str, dict]:
     """Every job of the arguments, one after the other; results by job name."""
+    from nsamt_mj import params as params_mod
+    from nsamt_mj.hil.session import run_job
+    from nsamt_mj.outputs import check_out_dir
+
+    check_out_dir(args.out)
     p = params_mod.load(args.config)
     settings = settings_from_args(args)
     return {job.name: run_job(job, p, settings, role=args.role, out_dir=args.out, figures_on=not args.no_figures)

@@ -32,11 +32,10 @@ from nsamt_mj.hil.job import (
 )
 from nsamt_mj.hil.plant import PlantOutcome, run_plant
 from nsamt_mj.hil.protocol import HilError, job_fingerprint
-from nsamt_mj.hil.settings import LinkSettings
+from nsamt_mj.hil.settings import ROLES, LinkSettings
 from nsamt_mj.interfaces import Commands, Measurements
 from nsamt_mj.params import Params
 
-ROLES = ("both", "plant", "controller")
 REAL_TIME_FACTORS = (1.0, 0.5, 0.25, 0.2, 0.1, 0.05, 0.02, 0.01)
 """The paces offered, fastest first; the plant takes the fastest it can hold."""
 TICK_BUDGET = 0.8

@@ -9,6 +9,9 @@ from nsamt_mj.errors import ParameterError
 from nsamt_mj.hil.clock import DEFAULT_SPIN_S
 from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
 
+ROLES = ("both", "plant", "controller")
+"""Which side(s) a command runs: both (two spawned processes), or one of them (the other started separately)."""
+
 
 @dataclass(frozen=True)
 class Faults:
