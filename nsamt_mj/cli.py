@@ -19,6 +19,7 @@ from pathlib import Path
 
 from nsamt_mj import params as params_mod
 from nsamt_mj.errors import NsamtError, ParameterError
+from nsamt_mj.hil.cli import add_hil_parser
 from nsamt_mj.outputs import check_out_dir, staging_dir
 from nsamt_mj.tables import table
 
@@ -383,6 +384,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="output folder (created if needed)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.set_defaults(func=cmd_study)
+
+    add_hil_parser(sub)
     return parser
 
 
