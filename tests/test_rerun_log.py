@@ -30,7 +30,6 @@ from nsamt_mj.interfaces import Commands, RunResult
 from nsamt_mj.model import JOINTS, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.rerun import sinks
-from nsamt_mj.rerun.poses import joint_column
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import make_state
 
@@ -120,26 +119,20 @@ def _vectors(column: pa.Array | pa.ChunkedArray) -> np.ndarray:
     return vectors.flatten().to_numpy(zero_copy_only=False).astype(float).reshape(len(vectors), -1)
 
 
-def test_body_poses_equal_mujoco_kinematics(model):
-    rng = np.random.default_rng(7)
-    qpos = rng.uniform(-4.0, 4.0, (6, model.nq))
-    qpos[:, model.joint("sleeve").qposadr[0]] *= 1e-3
-    poses = rl.body_poses(model, {j: qpos[:, model.joint(j).qposadr[0]] for j in JOINTS})
-    data = mujoco.MjData(model)
-    for i in range(len(qpos)):
-        data.qpos[:] = qpos[i]
-        mujoco.mj_kinematics(model, data)
-        for body, (pos, quat) in poses.items():
-            b = model.body(body).id
-            np.testing.assert_allclose(pos[i], data.xpos[b], atol=1e-14)
-            np.testing.assert_allclose(quat[i], data.xquat[b], atol=1e-14)
-
-
-def test_body_poses_bad_names(model):
-    with pytest.raises(ParameterError, match="no body 'flywheel'; bodies are: output_shaft"):
-        rl.body_poses(model, {j: np.zeros(1) for j in JOINTS}, bodies=("flywheel",))
-    with pytest.raises(ParameterError, match="joint position of 'output_shaft' missing"):
-        rl.body_poses(model, {"sleeve": np.zeros(1)}, bodies=("sleeve",))
+def test_logged_poses_are_mujocos(single, model):
+    """Every body's logged transform is the pose MuJoCo recorded in the rollout (xpos, xquat), at every step."""
+    path, _, trace, _ = single
+    tables, _ = _read(path)
+    for body in rl.BODIES:
+        b = model.body(body).id
+        table = tables[f"/world/{body}"]
+        quat = _vectors(table.column("Transform3D:quaternion"))[:, [3, 0, 1, 2]]
+        np.testing.assert_allclose(quat, trace["body_quaternion_wxyz"][:, b], atol=1e-7)  # float32 in the file
+        if "Transform3D:translation" in table.column_names:
+            np.testing.assert_allclose(_vectors(table.column("Transform3D:translation")),
+                                       trace["body_position_m"][:, b], atol=1e-9)
+        else:
+            assert not np.any(trace["body_position_m"][:, b]), body
 
 
 def test_entities_and_one_row_per_physics_step(single):
@@ -210,8 +203,9 @@ def test_logged_poses_place_the_meshes_where_mujoco_collides(single, model):
     tables, static = _read(path)
     k = result.steps - 1  # the last step, sleeve pressed on ring 2
     data = mujoco.MjData(model)
-    for j in JOINTS:
-        data.qpos[model.joint(j).qposadr[0]] = trace[joint_column(model, j)][k]
+    for j in JOINTS:  # the poses are those of the state the step starts from: the one after step k − 1
+        unit = "m" if j == "sleeve" else "rad"
+        data.qpos[model.joint(j).qposadr[0]] = trace[f"{j}_position_{unit}"][k - 1]
     mujoco.mj_kinematics(model, data)
     for body in ("sleeve", "ring2"):
         table = tables[f"/world/{body}"]

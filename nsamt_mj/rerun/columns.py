@@ -23,9 +23,9 @@ import rerun as rr
 
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import TickRecord
-from nsamt_mj.model import JOINTS
 from nsamt_mj.rerun.entities import (
     ARROW_SCALE_M_PER_N,
+    BODIES,
     PHASE_ENTITY,
     RINGS,
     SERIES,
@@ -33,8 +33,7 @@ from nsamt_mj.rerun.entities import (
     contact_entity,
     series_entity,
 )
-from nsamt_mj.rerun.poses import body_poses, joint_column, xyzw
-from nsamt_mj.rerun.scene import log_static
+from nsamt_mj.rerun.scene import log_static, xyzw
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder, trace_columns
 
 
@@ -52,7 +51,7 @@ class ColumnLogger:
 
     Args:
       recording: the stream to send to.
-      model: the compiled model the columns come from (kinematics).
+      model: the compiled model the columns come from (body ids).
       phase_names: names of the ``phase`` signal's values (an ``IntEnum`` class or a mapping); unknown values are
         shown as numbers.
       arrow_scale_m_per_n: drawn arrow length per newton of contact force [m/N].
@@ -66,11 +65,17 @@ class ColumnLogger:
         self.recording, self.model = recording, model
         self.phase_names = _phase_names(phase_names)
         self.arrow_scale_m_per_n = float(arrow_scale_m_per_n)
-        self.joint_columns = {j: joint_column(model, j) for j in JOINTS}
+        self._body_ids = {b: model.body(b).id for b in BODIES}
         # Bodies that stay at the origin (the shafts and rings) get rotation-only transforms: every byte per step
-        # counts (DESIGN.md §4). Probed at two joint configurations, so a body moved by any joint keeps it.
-        probe = body_poses(model, {j: np.array([0.7, -1.3]) for j in JOINTS})
-        self._translated = {b: bool(np.any(pos)) for b, (pos, _) in probe.items()}
+        # counts (DESIGN.md §4). Probed by MuJoCo's kinematics at two joint configurations, so a body moved by any
+        # joint keeps its translation.
+        data = mujoco.MjData(model)
+        moved = np.zeros(model.nbody, bool)
+        for q in (0.7, -1.3):
+            data.qpos[:] = q
+            mujoco.mj_kinematics(model, data)
+            moved |= np.any(data.xpos != 0.0, axis=1)
+        self._translated = {b: bool(moved[i]) for b, i in self._body_ids.items()}
         self._last_phase: int | None = None
         self._named: set[str] = set()
 
@@ -87,9 +92,11 @@ class ColumnLogger:
         times = [rr.TimeColumn("sim_time", duration=nanos.astype("timedelta64[ns]")),
                  rr.TimeColumn("step", sequence=np.asarray(columns["step"], np.int64))]
 
-        poses = body_poses(self.model, {j: columns[c] for j, c in self.joint_columns.items()})
-        for body, (pos, quat) in poses.items():
-            tf = rr.Transform3D.columns(translation=pos if self._translated[body] else None, quaternion=xyzw(quat))
+        # MuJoCo's own body poses, recorded by the rollout at the state each step starts from, like the contacts.
+        positions, quaternions = columns["body_position_m"], columns["body_quaternion_wxyz"]  # (n, nbody, 3 | 4)
+        for body, b in self._body_ids.items():
+            tf = rr.Transform3D.columns(translation=positions[:, b] if self._translated[body] else None,
+                                        quaternion=xyzw(quaternions[:, b]))
             rec.send_columns(body_entity(body), times, tf, strict=True)
 
         for ring in RINGS:

@@ -5,9 +5,9 @@ Entity tree (SI units: metres, newtons, newton-metres, seconds, volts, amperes; 
 
 - ``world``: ``ViewCoordinates.RIGHT_HAND_Z_UP``;
 - ``world/{body}`` for ``output_shaft, sleeve, ring1, ring2, drive_motor, shift_shaft``: the body's world pose per
-  step (``Transform3D``: a rotation, and a translation for the bodies off the origin, the sleeve, drive motor and
-  shift shaft); ``world/{body}/teeth`` the body's tooth meshes exactly as MuJoCo collides them,
-  ``world/{body}/visual/{k}`` its visual geoms (static);
+  step (``Transform3D`` of MuJoCo's ``xpos``/``xquat`` as the rollout records them: a rotation, and a translation
+  for the bodies off the origin, the sleeve, drive motor and shift shaft); ``world/{body}/teeth`` the body's tooth
+  meshes exactly as MuJoCo collides them, ``world/{body}/visual/{k}`` its visual geoms (static);
 - ``world/contacts/ring{k}``: the found contact slots of ring k on the sleeve per step, ``Points3D`` at the contact
   points and ``Arrows3D`` of the force on the sleeve scaled by ``arrow_scale_m_per_n``;
 - ``plots/actuator/*``, ``plots/sync/*``, ``plots/contact/*``: the time series (:data:`SERIES`);

@@ -20,7 +20,22 @@ from nsamt_mj.rerun.entities import (
     contact_entity,
     series_entity,
 )
-from nsamt_mj.rerun.poses import quat_rotate, xyzw
+
+
+def quat_rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """v rotated by the unit wxyz quaternions q: v (3,) or (n, 3), q (4,) or (n, 4)."""
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    vx, vy, vz = v[..., 0], v[..., 1], v[..., 2]
+    # t = 2 u × v, v' = v + w t + u × t (u the vector part)
+    tx, ty, tz = 2.0 * (y * vz - z * vy), 2.0 * (z * vx - x * vz), 2.0 * (x * vy - y * vx)
+    return np.stack([vx + w * tx + y * tz - z * ty, vy + w * ty + z * tx - x * tz,
+                     vz + w * tz + x * ty - y * tx], axis=-1)
+
+
+def xyzw(quat_wxyz: np.ndarray) -> np.ndarray:
+    """Rerun's quaternion order (x, y, z, w) of MuJoCo's (w, x, y, z), (..., 4)."""
+    return quat_wxyz[..., [1, 2, 3, 0]]
+
 
 _CONTACT_POINT_RADIUS_M = 4.0e-4
 _ARROW_RADIUS_M = 2.0e-4
