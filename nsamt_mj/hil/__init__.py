@@ -1,8 +1,27 @@
-"""Real-time software-in-the-loop run (the paper's 1 kHz dSPACE check, Sec. 5.1, Fig. 14, without a bench).
+"""Real-time software-in-the-loop run: the paper's 1 kHz dSPACE check (Sec. 5.1, Fig. 14), without a bench.
 
-The controller process runs the offline closed loop's controller objects at a fixed 1 kHz wall-clock rate; the
-plant process runs the same MuJoCo closed loop (a batch of one) paced in real time, or at the real-time factor it can
-hold; they talk over loopback UDP with fixed-layout packets (:mod:`~nsamt_mj.hil.protocol`). The run is compared
-with the offline run of the same job (:mod:`~nsamt_mj.hil.compare`). Entry point: ``nsamt-mj hil``
-(:mod:`~nsamt_mj.hil.cli`).
+Two processes, started by ``nsamt-mj hil`` (``multiprocessing``, spawn) or one at a time (``--role``), in either
+order:
+
+- the controller process (:mod:`~nsamt_mj.hil.controller`) steps the offline run's own controller object
+  (:class:`~nsamt_mj.track.TrackingController` or :class:`~nsamt_mj.controllers.sequencer.ShiftSequencer`, built by
+  :func:`~nsamt_mj.hil.job.make_controller`) once per tick on the measurement of the plant's tick;
+- the plant process (:mod:`~nsamt_mj.hil.plant`) runs the offline closed loop (:class:`~nsamt_mj.sim.ClosedLoop`,
+  a batch of one) with the same initial state and observers, paced in wall-clock time.
+
+Both tick on absolute deadlines (:mod:`~nsamt_mj.hil.clock`) of period T/f, T = 1 ms of simulated time and f the
+real-time factor (1 when the plant can hold real time; else the fastest pace it can hold, measured by replaying the
+offline run's controls). The controller's ticks sit half a period after the plant's. At its tick k the plant sends
+the measurements of t_k and applies the newest command: on time, the answer to tick k−1 (the bench's one tick of
+computation delay). Packets (:mod:`~nsamt_mj.hil.protocol`) are fixed-layout UDP datagrams on 127.0.0.1 with
+sequence numbers and kernel receive stamps. Late, lost and stale packets, deadline misses, jitter and round trips
+are counted and reported, never fatal; a peer that does not appear or goes silent is a :class:`HilError` after a
+timeout; a stop packet (also on Ctrl-C) ends the other side.
+
+The run is compared with the offline one (:mod:`~nsamt_mj.hil.compare`): sleeve position overlaid (Fig. 14), the
+lag as the best time shift, the difference with and without it, and the job's metrics side by side.
 """
+
+from nsamt_mj.hil.protocol import HilError
+
+__all__ = ["HilError"]
