@@ -95,6 +95,11 @@ def test_shift_json(capsys, tmp_path):
     assert 0 < active["shift_time_s"] <= 0.350
     assert 0 < active["engagement_time_s"] < active["shift_time_s"]
     assert active["tracking_rms_mm"] <= 0.05
+    assert active["torque_recovered"] is True
+    # Numbers as numbers, in the order the phases start; every quantity's key ends in its unit.
+    starts = list(active["phase_start_ms"].values())
+    assert all(isinstance(t, float) for t in starts) and starts == sorted(starts)
+    assert not [k for k in active if k.endswith(("_nm", "_ms_str"))]
     written = json.loads((tmp_path / "shift_up_metrics.json").read_text())
     for key in SHIFT_KEYS:
         assert written["active"][key] == active[key], key
