@@ -27,16 +27,30 @@ def _layers() -> list[list[str]]:
     return [[m.strip().strip("()") for m in layer.replace("|", ":").split(":")] for layer in contract["layers"]]
 
 
+def _source_folder(package: str) -> Path:
+    """Where setuptools takes ``package`` from: the longest ``package-dir`` prefix, then the rest of the name."""
+    mapping = PYPROJECT["tool"]["setuptools"]["package-dir"]
+    prefix = max((p for p in mapping if package == p or package.startswith(p + ".")), key=len)
+    return ROOT / mapping[prefix] / Path(*package[len(prefix):].lstrip(".").split(".") if package != prefix else ())
+
+
 @pytest.fixture(scope="module")
 def installed_layout(tmp_path_factory) -> Path:
-    """The package's sources laid out as the wheel installs them."""
+    """The package's sources laid out as the wheel installs them: each listed package's modules, nothing else."""
     root = tmp_path_factory.mktemp("site")
-    for package, folder in PYPROJECT["tool"]["setuptools"]["package-dir"].items():
+    for package in PYPROJECT["tool"]["setuptools"]["packages"]:
         dest = root.joinpath(*package.split("."))
         dest.mkdir(parents=True, exist_ok=True)
-        for src in (ROOT / folder).glob("*.py"):
+        for src in _source_folder(package).glob("*.py"):
             shutil.copy2(src, dest / src.name)
     return root
+
+
+def test_every_source_folder_is_a_listed_package():
+    """A subpackage missing from ``[tool.setuptools] packages`` would be left out of the wheel."""
+    listed = {_source_folder(p).resolve() for p in PYPROJECT["tool"]["setuptools"]["packages"]}
+    folders = {f.parent.resolve() for top in ("nsamt_mj", "controllers") for f in (ROOT / top).rglob("*.py")}
+    assert not folders - listed, f"source folders that the wheel would leave out: {sorted(folders - listed)}"
 
 
 def _run(code: str, site: Path) -> subprocess.CompletedProcess:
