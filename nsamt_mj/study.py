@@ -50,6 +50,9 @@ METRIC_TYPES: dict[str, pa.DataType] = {
 METRIC_COLUMNS = tuple(METRIC_TYPES)
 INPUTS = ("initial_angle_rad", "output_speed_rad_per_s", "road_load_n_m")
 """The per-shift inputs a spec can distribute (``[inputs]``); everything else is a parameter (``[parameters]``)."""
+BACKLASH = "backlash_rad"
+"""Derived column: the clash-free window of Δθ pushing straight in, 2·(p/2 − clash half-angle) [rad], of each
+row's geometry (a geometry sweep's clash rate is plotted against it)."""
 CHUNK_ERROR = "chunk error"
 SCHEDULER_TIMEOUT_S = 3.0
 """How long the Dask executor waits for a scheduler before it gives up [s]."""
@@ -350,11 +353,13 @@ def plan_study(params: Params, spec: StudySpec) -> StudyPlan:
         except ParameterError as exc:
             values = ", ".join(f"{k} = {v!r}" for k, v in zip(varied, key, strict=True))
             raise ParameterError(f"study spec: sample {members[0]} ({values}): {exc}") from None
+    pitch, backlash = np.empty(n), np.empty(n)
+    for key, members in groups.items():
+        pitch[members] = geometry.pitch_rad(group_params[key].teeth)
+        backlash[members] = 2 * geometry.engagement_half_window_rad(group_params[key].teeth)
     if angle_fraction is not None:
-        pitch = np.empty(n)
-        for key, members in groups.items():
-            pitch[members] = geometry.pitch_rad(group_params[key].teeth)
         cols["initial_angle_rad"] = angle_fraction * pitch
+    cols[BACKLASH] = backlash
 
     for name in INPUTS:
         if not np.all(np.isfinite(cols[name])):
@@ -365,7 +370,7 @@ def plan_study(params: Params, spec: StudySpec) -> StudyPlan:
         raise ParameterError("study spec: road_load_n_m must be ≥ 0 for every sample; valid range [0, inf)")
 
     chunks = []
-    input_names = ["sample", *varied, *INPUTS]
+    input_names = ["sample", *varied, *INPUTS, BACKLASH]
     for strategy in spec.strategies:
         k = 0
         for key, members in groups.items():
@@ -378,7 +383,7 @@ def plan_study(params: Params, spec: StudySpec) -> StudyPlan:
     fields = [pa.field("sample", pa.int64()), pa.field("strategy", pa.string()), pa.field("direction", pa.string()),
               pa.field("chunk", pa.string()),
               *(pa.field(c, _arrow_type(cols[c])) for c in varied),
-              *(pa.field(c, pa.float64()) for c in INPUTS),
+              *(pa.field(c, pa.float64()) for c in (*INPUTS, BACKLASH)),
               *(pa.field(c, t) for c, t in METRIC_TYPES.items()),
               pa.field("failure_reason", pa.string()), pa.field("events", pa.string())]
     return StudyPlan(spec, params, chunks, pa.schema(fields), len(groups))
@@ -746,7 +751,10 @@ def study_job(params: Params, spec: StudySpec, *, out_dir: str | Path, executor:
     if figures_on:
         from nsamt_mj import figures
 
+        varied = list(spec.parameters)
+        if any(name.startswith("teeth.") for name in varied):
+            varied.append(BACKLASH)
         summ["figures"] = [str(p) for p in figures.study_figures(
-            result.table, out, params=params, direction=spec.direction, varied=list(spec.parameters))]
+            result.table, out, params=params, direction=spec.direction, varied=varied)]
     (out / "study_summary.json").write_text(json.dumps(summ, indent=2))
     return result, summ

@@ -94,16 +94,16 @@ def test_active_shifts_of_a_study_engage_without_clash(full):
                                                                            "active-00001.parquet"]
 
 
-@pytest.mark.parametrize("kill", [KeyboardInterrupt, RuntimeError])
-def test_resume_after_an_interruption_gives_the_same_table(full, tmp_path, kill):
-    def dies_after_the_first_chunk(chunks):
+def test_resume_after_an_interruption_gives_the_same_table(full, tmp_path):
+    def killed_after_the_first_chunk(chunks):
         for i, chunk in enumerate(chunks):
             if i == 1:
-                raise kill("killed")
+                raise KeyboardInterrupt
             yield i, run_chunk(chunk)
 
-    with pytest.raises(StudyInterrupted, match=r"after 1 of 2 chunks.*--resume"):
-        run_study(P, SPEC, executor=dies_after_the_first_chunk, out_dir=tmp_path)
+    with pytest.raises(StudyInterrupted, match=r"interrupted after 1 of 2 chunks.*--resume") as info:
+        run_study(P, SPEC, executor=killed_after_the_first_chunk, out_dir=tmp_path)
+    assert info.value.by_user
     assert [p.name for p in (tmp_path / "chunks").iterdir()] == ["active-00000.parquet"]
     assert not (tmp_path / "study.parquet").exists()
     resumed = run_study(P, SPEC, out_dir=tmp_path, resume=True)
@@ -112,6 +112,16 @@ def test_resume_after_an_interruption_gives_the_same_table(full, tmp_path, kill)
     with pytest.raises(ParameterError, match="another spec"):
         run_study(P, StudySpec(samples=3, seed=8, strategies=("active",), chunk_size=2), out_dir=tmp_path,
                   resume=True)
+
+
+def test_an_executor_error_stops_the_study_with_its_reason(tmp_path):
+    def broken(chunks):
+        raise RuntimeError("worker lost")
+        yield
+
+    with pytest.raises(StudyInterrupted, match="stopped by RuntimeError: worker lost after 0 of 2") as info:
+        run_study(P, SPEC, executor=broken, out_dir=tmp_path)
+    assert not info.value.by_user
 
 
 def test_the_table_does_not_depend_on_chunking_or_executor(full):
@@ -183,7 +193,9 @@ def test_a_geometry_sweep_builds_one_model_per_geometry(monkeypatch, tmp_path):
     assert summ["totals"]["models"] == 2
     names = {p.rsplit("/", 1)[-1] for p in summ["figures"]}
     assert {"study_peak_axial_force.png", "study_shiftability_map.png", "study_time_cdfs.png",
-            "study_clash_vs_teeth_tooth_count.png"} <= names
+            "study_clash_vs_teeth_tooth_count.png", "study_clash_vs_backlash_rad.png"} <= names
+    backlash = result.table["backlash_rad"].to_pylist()
+    assert backlash[0] > backlash[1] > 0  # fewer teeth of the same width: more backlash
 
 
 def _never_run(*args, **kwargs):
@@ -228,6 +240,24 @@ def test_progress_lines_say_shifts_per_second_and_eta():
     lines = out.getvalue().splitlines()
     assert lines[0].startswith("study: 4/10 shifts (40 %)") and "shifts/s" in lines[0] and "ETA" in lines[0]
     assert lines[-1].startswith("study: 10/10")
+
+
+def test_study_command_refuses_a_bad_spec_and_reports_ctrl_c(tmp_path, capsys, monkeypatch):
+    spec = tmp_path / "spec.toml"
+    spec.write_text('[parameters]\n"teeth.no_such_field" = 1.0\n')
+    assert main(["study", "--spec", str(spec), "--out", str(tmp_path / "a")]) == 2
+    assert "teeth.no_such_field" in capsys.readouterr().err
+    assert main(["study", "--resume", str(tmp_path / "nothing"), "--progress", "off"]) == 2
+    assert "not a study folder" in capsys.readouterr().err
+
+    def interrupted(chunk):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr("nsamt_mj.study.run_chunk", interrupted)
+    assert main(["study", "--samples", "1", "--strategy", "active", "--out", str(tmp_path / "b"),
+                 "--progress", "off"]) == 130
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "interrupted after 0 of 1 chunks" in err[0] and "--resume" in err[0]
 
 
 def test_study_command_writes_parquet_and_json(tmp_path, capsys):
