@@ -351,8 +351,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("study", help="Monte Carlo shift study: random angle, speed difference and road load",
                        description=_wrap("Monte Carlo shift study: random initial angle, shift speed and road load per "
-                                   "sample, every strategy on the same samples. Writes into --out: study.parquet "
-                                   "and study_summary.json."))
+                                   "sample (or a --spec over any parameter), every strategy on the same samples. "
+                                   "Writes into --out: chunks/ (each finished chunk), study.parquet, "
+                                   "study_summary.json and the study_*.png figures."))
     _add_config(p)
     p.add_argument("--spec", type=Path, default=None, metavar="FILE",
                    help="study spec (TOML): strategies, direction, samples, seed and distributions over the inputs "
