@@ -47,6 +47,9 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--phase", type=float, default=0.5, metavar="FRACTION",
                    help="the controller's tick within the plant's period, as a fraction of it")
     p.add_argument("--spin-us", type=float, default=200.0, metavar="US", help="busy-wait before each deadline [µs]")
+    p.add_argument("--rt-priority", type=int, default=None, metavar="N",
+                   help="run both sides' ticks under SCHED_FIFO at priority N (1-99): fewer missed deadlines on a "
+                        "busy machine, at the expense of everything else running on it")
     p.add_argument("--pin", action="store_true",
                    help="pin the plant to the first CPU and the controller to the second (best on an idle machine)")
     p.add_argument("--inject-drop", type=int, action="append", default=[], metavar="TICK",
@@ -77,7 +80,7 @@ def settings_from_args(args: argparse.Namespace) -> LinkSettings:
     return LinkSettings(plant_port=args.plant_port, controller_port=args.controller_port,
                         peer_timeout_s=args.peer_timeout, lost_timeout_s=args.lost_timeout,
                         real_time_factor=args.rtf, controller_phase=args.phase, spin_s=args.spin_us * 1e-6,
-                        pin_cpus=args.pin,
+                        pin_cpus=args.pin, rt_priority=args.rt_priority,
                         faults=Faults(drop_measurements=frozenset(args.inject_drop),
                                       late_controller_ticks=frozenset(args.inject_late)))
 

@@ -8,8 +8,10 @@ the next deadline is a deadline miss, and the next tick starts at once (it is al
 
 from __future__ import annotations
 
+import contextlib
 import os
 import time
+from collections.abc import Iterator
 
 import numpy as np
 
@@ -126,3 +128,46 @@ class CpuMeter:
         self.result = {"wall_time_s": wall, "cpu_time_s": cpu, "cpu_percent_of_one_core": 100.0 * cpu / wall
                        if wall > 0 else None, "machine_busy_percent": busy, "cpus": os.cpu_count()}
         return self.result
+
+
+def _threads() -> list[int]:
+    """This process's thread ids (the scheduling policy is per thread: MuJoCo's batch workers too)."""
+    try:
+        return [int(t) for t in os.listdir("/proc/self/task")]
+    except OSError:
+        return [0]
+
+
+@contextlib.contextmanager
+def realtime_priority(priority: int | None) -> Iterator[str]:
+    """Run the block with every thread of this process under ``SCHED_FIFO`` at ``priority`` (1–99; None:
+    unchanged), then restore each thread's policy.
+
+    Yields what was granted ("SCHED_FIFO 10", "not requested", or why not). The kernel's real-time throttling
+    (``/proc/sys/kernel/sched_rt_runtime_us``) still leaves other work a share of each CPU.
+    """
+    if priority is None:
+        yield "not requested"
+        return
+    if not hasattr(os, "sched_setscheduler"):
+        yield "not available on this system"
+        return
+    old = {}
+    try:
+        for tid in _threads():
+            old[tid] = (os.sched_getscheduler(tid), os.sched_getparam(tid))
+            os.sched_setscheduler(tid, os.SCHED_FIFO, os.sched_param(priority))
+    except OSError as exc:
+        _restore(old)
+        yield f"refused: {exc.strerror}"
+        return
+    try:
+        yield f"SCHED_FIFO {priority} ({len(old)} threads)"
+    finally:
+        _restore(old)
+
+
+def _restore(old: dict[int, tuple[int, os.sched_param]]) -> None:
+    for tid, (policy, param) in old.items():
+        with contextlib.suppress(OSError):  # a thread that has ended
+            os.sched_setscheduler(tid, policy, param)

@@ -10,12 +10,13 @@ next deadline (a late controller catches up, tick by tick: its commands then arr
 
 from __future__ import annotations
 
+import contextlib
 import time
 from dataclasses import dataclass
 
 import numpy as np
 
-from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles
+from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles, realtime_priority
 from nsamt_mj.hil.job import HilJob, make_controller, sequencer_summary
 from nsamt_mj.hil.protocol import (
     CONTROL_FIELDS,
@@ -88,11 +89,13 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
     received: set[int] = set()
     period_sim = params.simulation.control_period_s
     stopped = False
+    priority = contextlib.ExitStack()
     try:
         epoch, period_ns = await_plant(link, fingerprint, settings)
         clock = TickClock(period_ns * 1e-9, spin_s=settings.spin_s)
         clock.start(epoch + round(settings.controller_phase * period_ns))
         meter = CpuMeter()
+        granted = priority.enter_context(realtime_priority(settings.rt_priority))
         meter.start()
         waiting: dict[int, Packet] = {}
         held = None
@@ -151,6 +154,8 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
             k += 1
         clock.finish()
         meter.stop()
+        meter.result["scheduling"] = granted
+        priority.close()
         stopped = True
         if stop != StopReason.FINISHED:
             why = StopReason(stop).name.lower() if stop in StopReason._value2member_map_ else "unknown reason"
@@ -160,6 +165,7 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
         stopped = True
         raise
     finally:
+        priority.close()
         if not stopped:
             link.send(Kind.STOP, 0, 0.0, (StopReason.ERROR,))
         link.close()

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles
+from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles, realtime_priority
 from nsamt_mj.hil.job import HilJob, Plant, environment
 from nsamt_mj.hil.protocol import (
     CONTROL_FIELDS,
@@ -229,10 +229,12 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
                 link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
         bench._last_heard = time.perf_counter()
         meter = CpuMeter()
-        meter.start()
-        result = plant.loop.run(bench, plant.initial, plant.duration_s, [bench])
-        clock.finish()
-        meter.stop()
+        with realtime_priority(settings.rt_priority) as granted:
+            meter.start()
+            result = plant.loop.run(bench, plant.initial, plant.duration_s, [bench])
+            clock.finish()
+            meter.stop()
+        meter.result["scheduling"] = granted
         bench.flush()
         for _ in range(3):
             link.send(Kind.STOP, bench.k, 0.0, (StopReason.FINISHED,))

@@ -40,6 +40,8 @@ class LinkSettings:
       controller_phase: the controller's tick within the plant's, as a fraction of the period: the measurement
         sent at the plant's tick is read that much later, its command applied at the plant's next tick.
       spin_s: busy-wait tail before each deadline [s].
+      rt_priority: run each side's ticks under SCHED_FIFO at this priority (1–99; None: the normal scheduler).
+        It takes CPU time from everything else on the machine; opt-in.
       pin_cpus: run the plant on the first CPU and the controller on the second (when there are two); off by
         default: on a machine shared with other work a pinned process cannot escape a busy CPU.
     """
@@ -52,6 +54,7 @@ class LinkSettings:
     controller_phase: float = 0.5
     spin_s: float = DEFAULT_SPIN_S
     pin_cpus: bool = False
+    rt_priority: int | None = None
     faults: Faults = field(default_factory=Faults)
 
     def __post_init__(self) -> None:
@@ -63,6 +66,8 @@ class LinkSettings:
             raise ParameterError(f"real_time_factor = {self.real_time_factor!r}; valid range (0, 1]")
         if not 0.05 <= self.controller_phase <= 0.95:
             raise ParameterError(f"controller_phase = {self.controller_phase!r}; valid range [0.05, 0.95]")
+        if self.rt_priority is not None and not 1 <= self.rt_priority <= 99:
+            raise ParameterError(f"rt_priority = {self.rt_priority!r}; valid range [1, 99]")
         for name in ("plant_port", "controller_port"):
             v = getattr(self, name)
             if not 0 <= v <= 65535:
