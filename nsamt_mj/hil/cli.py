@@ -120,6 +120,8 @@ def cmd_hil(args: argparse.Namespace) -> int:
     else:
         for r in results.values():
             print(summary_table(r))
+            for w in r.get("warnings", []):
+                print(f"warning: {w}")
             if "figure" in r:
                 print(f"figure: {r['figure']}")
         print(f"results: {args.out}/hil_*.json")

@@ -158,6 +158,20 @@ def _run_both(job: HilJob, params: Params, settings: LinkSettings, rtf: float) -
     return {r: payload for r, (_, payload) in results.items()}
 
 
+def warnings(result: dict) -> list[str]:
+    """What makes a run's comparison meaningless or weak, in words."""
+    out = []
+    t = result["plant"]["timing"]
+    if t["ticks"] and t["deadline_misses"] > 0.01 * t["ticks"]:
+        out.append(f"the plant missed {t['deadline_misses']} of {t['ticks']} deadlines at "
+                   f"{result['real_time_factor']:g}× real time: it could not hold this pace (the controller ran "
+                   f"on without it); a lower --rtf, or the measured pace (no --rtf), compares timing instead")
+    c = result.get("controller", {}).get("timing")
+    if c and c["ticks"] and c["deadline_misses"] > 0.01 * c["ticks"]:
+        out.append(f"the controller missed {c['deadline_misses']} of {c['ticks']} deadlines")
+    return out
+
+
 def load_summary(plant_cpu: dict, controller_cpu: dict | None) -> dict:
     """How busy the machine was during the ticks [% of all CPUs]: in all, by this run, by other work."""
     ncpu = plant_cpu.get("cpus") or 1
@@ -224,6 +238,7 @@ def run_job(job: HilJob, params: Params, settings: LinkSettings, *, role: str = 
     result["load_average_after"] = list(os.getloadavg())
     result["plant"] = _outcome_dict(plant_out) | {"pinned_cpu": plant_pinned}
     result["load"] = load_summary(plant_out.cpu, ctrl_out.cpu if ctrl_out is not None else None)
+    result["warnings"] = warnings(result)
     off_cols = trace_columns(offline.trace)
     result["comparison"] = {"sleeve_position": compare(off_cols, cols, "sleeve_position_m"),
                             "sleeve_travel_sensor": compare(off_cols, cols, "sleeve_travel_sensor_m")}
