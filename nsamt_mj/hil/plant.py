@@ -140,8 +140,8 @@ class BenchPlantSide:
             raise HilError(f"the controller stopped answering: nothing for {self.settings.lost_timeout_s:g} s "
                            f"(plant tick {k}, t = {t:.3f} s)")
         newest = max(self._answers) if self._answers else None
-        if k > 0 and newest != k - 1:
-            self.counters["commands_late"] += 1
+        if k > 0 and (newest is None or newest < k - 1):
+            self.counters["commands_late"] += 1  # the answer to the last tick is not there: the older one is held
         self._forward()
         if newest is not None and (self._applied is None or newest > self._applied.seq):
             self._applied = self._answers[newest]
