@@ -46,7 +46,7 @@ METRIC_TYPES: dict[str, pa.DataType] = {
     "peak_loaded_axial_force_n": pa.float64(), "peak_circumferential_torque_n_m": pa.float64(),
     "clash_events": pa.int64(), "engaged": pa.bool_(), "failed": pa.bool_(), "tracking_rms_mm": pa.float64(),
     "shift_energy_j": pa.float64(), "tips_delta_omega_rad_per_s": pa.float64(), "tips_delta_theta_rad": pa.float64(),
-    "predicted_clash": pa.bool_()}
+    "predicted_clash": pa.bool_(), "physics_steps": pa.int64()}
 METRIC_COLUMNS = tuple(METRIC_TYPES)
 INPUTS = ("initial_angle_rad", "output_speed_rad_per_s", "road_load_n_m")
 """The per-shift inputs a spec can distribute (``[inputs]``); everything else is a parameter (``[parameters]``)."""
@@ -404,8 +404,9 @@ def run_chunk(chunk: Chunk) -> dict[str, list]:
                         trace_sim=None, output_speed_rad_per_s=np.asarray(rows["output_speed_rad_per_s"]),
                         road_load_n_m=np.asarray(rows["road_load_n_m"]))
         m = run.metrics
+        steps = np.rint(run.run.end_time_s / params.simulation.timestep_s).astype(np.int64)
         for col in METRIC_COLUMNS:
-            values = np.asarray(getattr(m, col))
+            values = steps if col == "physics_steps" else np.asarray(getattr(m, col))
             rows[col] = [v.item() if np.isfinite(v) else None for v in values.astype(float)] \
                 if values.dtype.kind == "f" else values.tolist()
         rows["failure_reason"] = [r or None for r in m.failure_reason]
@@ -537,6 +538,8 @@ class StudyResult:
     """chunks simulated by this call (the others were found on disk when resuming)."""
     shifts_run: int = 0
     """rows of the chunks simulated by this call."""
+    steps_run: int = 0
+    """physics steps of the chunks simulated by this call."""
     models: int = 1
     out_dir: Path | None = None
     notes: list[str] = field(default_factory=list)
@@ -665,7 +668,9 @@ def run_study(params: Params, spec: StudySpec, *, executor: Executor | None = No
     table = pa.concat_tables([done[i] for i in range(len(plan.chunks))]).sort_by(
         [("strategy", "ascending"), ("sample", "ascending")])
     shifts_run = sum(len(plan.chunks[i].rows["sample"]) for i in todo)
-    result = StudyResult(table, spec, wall, executor_name, len(plan.chunks), len(todo), shifts_run, plan.models, out)
+    steps_run = sum(int(pc.sum(done[i]["physics_steps"]).as_py() or 0) for i in todo)
+    result = StudyResult(table, spec, wall, executor_name, len(plan.chunks), len(todo), shifts_run, steps_run,
+                         plan.models, out)
     if out is not None:
         _write_atomic(table.replace_schema_metadata(_metadata(plan, **{"nsamt_mj.executor": executor_name})),
                       out / "study.parquet")
@@ -709,7 +714,8 @@ def totals(result: StudyResult) -> dict[str, Any]:
     return {"shifts": result.table.num_rows, "failed": result.failed_rows, "failed_chunks": result.failed_chunks,
             "chunks": result.chunks, "chunks_run": result.chunks_run, "models": result.models,
             "wall_time_s": result.wall_time_s,
-            "shifts_run": result.shifts_run,
+            "shifts_run": result.shifts_run, "physics_steps_run": result.steps_run,
+            "physics_steps_per_second": result.steps_run / result.wall_time_s if result.wall_time_s > 0 else None,
             "shifts_per_second": result.shifts_run / result.wall_time_s if result.wall_time_s > 0 else None,
             "executor": result.executor}
 
@@ -731,7 +737,8 @@ def summary_table(summ: Mapping[str, Any], strategies: Sequence[str]) -> str:
         for reason, count in summ[s]["failure_reasons"].items():
             lines.append(f"{s}: {count} × {reason}")
     t = summ["totals"]
-    rate = f" ({t['shifts_per_second']:.2f} shifts/s)" if t["shifts_per_second"] else ""
+    rate = (f" ({t['shifts_per_second']:.2f} shifts/s, {t['physics_steps_per_second'] / 1e3:.1f} k physics "
+            f"steps/s)") if t["shifts_per_second"] else ""
     lines.append(f"{t['shifts']} shifts ({t['failed']} failed, {t['failed_chunks']} failed chunks) from "
                  f"{t['models']} model(s); {t['chunks_run']} of {t['chunks']} chunks run in {t['wall_time_s']:.1f} s"
                  f"{rate} on {t['executor']}")

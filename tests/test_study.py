@@ -80,6 +80,8 @@ def test_active_shifts_of_a_study_engage_without_clash(full):
     t = full.table.to_pydict()
     assert t["engaged"] == [True] * 3 and t["failed"] == [False] * 3
     assert all(c == 0 for c in t["clash_events"])
+    dt = P.simulation.timestep_s
+    assert all(0.2 / dt < n < 1.0 / dt for n in t["physics_steps"])  # a shift takes a few hundred ms
     s = summary(full)["active"]
     assert s["samples"] == 3 and s["engaged"] == 3 and s["clashes"] == 0 and s["failed"] == 0
     median = s["shift_time_s"]["median"]
