@@ -87,6 +87,9 @@ class Distribution:
     - ``list``: ``{dist = "list", values = [...]}``, the values in order, repeated (sample i gets values[i % n]);
     - ``grid``: ``{dist = "grid", values = [...]}``, every value crossed with every value of the other grids; each
       grid point gets all ``samples`` draws of the random distributions.
+
+    Rows run in one batch only when they share every parameter: a continuous distribution over a parameter gives
+    every sample a model of its own (a batch of one); a grid or a list keeps the batches large.
     """
 
     kind: str
@@ -324,8 +327,8 @@ def plan_study(params: Params, spec: StudySpec) -> StudyPlan:
     cols: dict[str, np.ndarray] = {"sample": np.arange(n)}
     for j, name in enumerate(grids):
         cols[name] = np.repeat(np.asarray([pt[j] for pt in points]), spec.samples)
-    # Fixed draw order (angle fraction, speed, load, then the parameters by name): the default spec reproduces the
-    # samples of earlier versions of this module for the same seed.
+    # A fixed draw order (angle, speed, load, then the parameters by name): adding a distribution over a parameter
+    # does not change the inputs drawn for the same seed.
     angle_fraction = None
     if "initial_angle_rad" in spec.inputs:
         cols["initial_angle_rad"] = spec.inputs["initial_angle_rad"].draw(rng, n).astype(float)
@@ -640,6 +643,9 @@ def run_study(params: Params, spec: StudySpec, *, executor: Executor | None = No
                 f = out / "chunks" / f"{c.chunk_id}.parquet"
                 if f.exists():
                     done[i] = pq.read_table(f, schema=plan.schema)
+        else:  # a new study replaces the folder's old one: its chunks must not be resumed into this one
+            for f in (out / "chunks").glob("*.parquet"):
+                f.unlink()
         (out / "study_spec.json").write_text(json.dumps(plan.spec.to_dict(), indent=2))
         (out / "params.toml").write_text(params_mod.dumps(plan.params))
     todo = [i for i in range(len(plan.chunks)) if i not in done]
