@@ -243,7 +243,7 @@ def run_job(job: HilJob, params: Params, settings: LinkSettings, *, role: str = 
     result["comparison"] = {"sleeve_position": compare(off_cols, cols, "sleeve_position_m"),
                             "sleeve_travel_sensor": compare(off_cols, cols, "sleeve_travel_sensor_m")}
     if job.job == "shift":
-        # Up to the tips meeting the contact decides, and a small difference in the relative angle there can change
+        # From the tips meeting on the contact decides, and a small difference in the relative angle there changes
         # the engagement: the lag is clearest in the travel before.
         tips = tips_meet_time_s(job, params, off_cols)
         if tips is not None:
