@@ -21,7 +21,7 @@ import numpy as np
 
 from nsamt_mj import geometry
 from nsamt_mj.controllers.sequencer import ShiftPhase
-from nsamt_mj.driveline import tracking_error_m
+from nsamt_mj.driveline import sleeve_travel_m, tracking_error_m
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.sim import Trace
@@ -172,8 +172,8 @@ def shift_panels(runs: Mapping[str, ShiftRun], out_dir: Path, *, params: Params,
             t = _ms(tr)
             ax.plot(t, tr["signal/sleeve_reference_m"] * 1e3, color=col, ls="--", zorder=z,
                     label=f"{name}: plan x_ref")
-            ax.plot(t, tr["shift_shaft_position_rad"] * finger * 1e3, color=col, lw=1.6, alpha=0.6, zorder=z,
-                    label=f"{name}: L·θ_s (shift-shaft sensor)")
+            ax.plot(t, sleeve_travel_m(finger, tr["shift_shaft_position_rad"]) * 1e3, color=col, lw=1.6, alpha=0.6,
+                    zorder=z, label=f"{name}: L·θ_s (shift-shaft sensor)")
             ax.plot(t, tr["sleeve_position_m"] * 1e3, color="k" if name == "active" else col, ls=":", lw=1.0,
                     zorder=z + 0.5, label=f"{name}: x_slv (true sleeve, incl. fork deflection)")
         each(ax, f, loc="best")
@@ -205,8 +205,8 @@ def tracking_panels(traces: Mapping[str, Trace], out_dir: Path, *, finger_length
         first = next(iter(traces.values()))
         ax.plot(_ms(first), first["signal/sleeve_reference_m"] * 1e3, color="k", ls="--", label="planned")
         for name, tr in traces.items():
-            ax.plot(_ms(tr), finger_length_m * tr["shift_shaft_position_rad"] * 1e3, color=_COLORS.get(name),
-                    label=name)
+            ax.plot(_ms(tr), sleeve_travel_m(finger_length_m, tr["shift_shaft_position_rad"]) * 1e3,
+                    color=_COLORS.get(name), label=name)
         ax.set(title="(a) sleeve trajectory tracking", xlabel="t [ms]", ylabel="L·θ_s [mm]")
 
     def b(ax: plt.Axes) -> None:
