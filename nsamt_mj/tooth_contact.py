@@ -15,7 +15,7 @@ d = 1e-3, 10 % at 1e-2). One contact point per tooth pair (multiccd off) makes t
 touching tooth pairs.
 
 The ring tooth is split into a roof piece (tip land and chamfer, axial stiffness) and a flank piece (the straight
-flanks, flank stiffness); the roof pieces have the higher geom priority, so their parameters set the contact. The
+flanks); the roof pieces have the higher geom priority, so their parameters set the contact. The
 flank pieces collide through explicit pairs with every sleeve tooth, for their own friction damping
 (:func:`flank_friction_damping`).
 """
@@ -31,10 +31,12 @@ import trimesh
 from nsamt_mj import geometry
 from nsamt_mj.params import Params, TeethParams
 
-ROOF_BASE_ABOVE_FLANK_M = 1.0e-4
-"""The roof piece starts this far above the chamfer's base, where it is narrower than the flanks by
-η·tan β_dog per side (0.17 mm at 60°): an engaged flank then never touches the roof piece (flank deflections stay far
-below that), and the last η of the chamfer belongs to the flank piece [m]."""
+ROOF_BAND_M = 1.0e-4
+"""The roof piece reaches this far below the chamfer's base as a full-width band [m]. The flank piece, below it, then
+has no edge on the chamfer: a sleeve chamfer sliding off the ring's chamfer touches roof only, and every contact of
+the flank piece has a circumferential normal. (A flank-piece contact with an axial normal would put the flank
+mode's damping on the 0.5 kg sleeve, explicitly: N·C_fl·dt/m_slv ≈ 9 per step, unstable.) An engaged flank touches
+both pieces at the same depth, so their stiffnesses add up (:func:`flank_piece_spring`)."""
 
 SOLIMP_WIDTH_M = 0.001
 """solimp width; with d0 = dwidth the impedance does not depend on the penetration, so it has no effect."""
@@ -51,14 +53,12 @@ def ring_tooth_pieces(teeth: TeethParams) -> tuple[trimesh.Trimesh, trimesh.Trim
     """(roof, flank): the ring tooth of :func:`~nsamt_mj.geometry.ring_tooth_mesh` as two convex pieces whose union
     is that tooth, in its frame (root at z = 0, tip at z = +L_ring) [m]."""
     w, length = teeth.ring_tooth_width_m, teeth.ring_tooth_length_m
-    h = geometry.chamfer_height_m(w, teeth)
-    z_base = length - h
-    eta = min(ROOF_BASE_ABOVE_FLANK_M, 0.5 * h)
+    z_base = length - geometry.chamfer_height_m(w, teeth)
+    z_cut = z_base - min(ROOF_BAND_M, 0.5 * z_base)
     half, land = w / 2, teeth.tip_land_width_m / 2
-    w_eta = half - eta * math.tan(teeth.chamfer_angle_rad)
-    flank = _hull([(-half, 0.0), (half, 0.0), (half, z_base), (w_eta, z_base + eta), (-w_eta, z_base + eta),
-                   (-half, z_base)], teeth)
-    roof = _hull([(-w_eta, z_base + eta), (w_eta, z_base + eta), (-land, length), (land, length)], teeth)
+    flank = _hull([(-half, 0.0), (half, 0.0), (half, z_cut), (-half, z_cut)], teeth)
+    roof = _hull([(-half, z_cut), (half, z_cut), (half, z_base), (-half, z_base), (-land, length), (land, length)],
+                 teeth)
     return roof, flank
 
 
@@ -89,11 +89,20 @@ def axial_spring(params: Params) -> ContactSpring:
 
 
 def flank_spring(params: Params, effective_mass_kg: float) -> ContactSpring:
-    r"""Flank contacts: K_fl per tooth pair; damping for ζ_fl on the flank mode of the N flanks in parallel on the
+    r"""An engaged tooth pair's flank: K_fl; damping for ζ_fl on the flank mode of the N flanks in parallel on the
     circumferential effective mass m at the tooth radius, :math:`C = 2ζ_{fl}\sqrt{N K_{fl} m}/N`."""
     ct, n = params.contact, params.teeth.tooth_count
     k = ct.flank_stiffness_n_per_m
     return ContactSpring(k, 2.0 * ct.flank_damping_ratio * math.sqrt(n * k * effective_mass_kg) / n)
+
+
+def flank_piece_spring(params: Params, effective_mass_kg: float) -> ContactSpring:
+    """The flank piece's contact: :func:`flank_spring` less the roof band's contact in parallel with it. Neither
+    goes below zero: an undamped flank keeps the band's damping (ζ ≈ 0.03 on the default flank mode), and with few
+    teeth, when K_ax/N exceeds K_fl, the flank is as stiff as the band alone."""
+    pair, band = flank_spring(params, effective_mass_kg), axial_spring(params)
+    return ContactSpring(max(pair.stiffness_n_per_m - band.stiffness_n_per_m, 0.0),
+                         max(pair.damping_n_s_per_m - band.damping_n_s_per_m, 0.0))
 
 
 FLANK_SLIP_DECAY_PER_STEP = 0.5

@@ -355,7 +355,7 @@ def round_trip_errors(params: Params, model: mujoco.MjModel | None = None) -> di
     inv_weight = float(m.body_invweight0[m.body("sleeve").id, 0] + m.body_invweight0[m.body("ring2").id, 0])
     scale = (1.0 - ct.impedance) * inv_weight
     axial = tooth_contact.axial_spring(params)
-    flank_spring = tooth_contact.flank_spring(params, flank_effective_mass_kg(m, params, 2))
+    flank_spring = tooth_contact.flank_piece_spring(params, flank_effective_mass_kg(m, params, 2))
     n_teeth = params.teeth.tooth_count
     pairs = {
         "sleeve.mass_kg": (m.body("sleeve").mass[0], sl.mass_kg),
@@ -377,7 +377,8 @@ def round_trip_errors(params: Params, model: mujoco.MjModel | None = None) -> di
         "contact.axial_stiffness_n_per_m (roof solref, N contacts)": (-roof.solref[0] / scale * n_teeth,
                                                                       ct.axial_stiffness_n_per_m),
         "contact.damping_ratio (roof solref)": (-roof.solref[1] / scale, axial.damping_n_s_per_m),
-        "contact.flank_stiffness_n_per_m (flank solref)": (-flank.solref[0] / scale, ct.flank_stiffness_n_per_m),
+        "contact.flank_stiffness_n_per_m (flank and band solref)": (
+            (-flank.solref[0] - roof.solref[0]) / scale, max(ct.flank_stiffness_n_per_m, axial.stiffness_n_per_m)),
         "contact.flank_damping_ratio (flank solref)": (-flank.solref[1] / scale, flank_spring.damping_n_s_per_m),
         "contact.friction_coefficient": (roof.friction[0], ct.friction_coefficient),
         "contact.impedance": (roof.solimp[0], ct.impedance),

@@ -37,9 +37,11 @@ def test_ring_tooth_pieces_are_convex_and_make_up_the_tooth():
     whole = G.ring_tooth_mesh(t)
     assert roof.is_convex and flank.is_convex
     assert roof.volume + flank.volume == pytest.approx(whole.volume, rel=1e-9)
-    assert flank.bounds[1][2] < roof.bounds[1][2] == pytest.approx(whole.bounds[1][2])
-    # The roof piece is narrower than the flanks at its base, so an engaged flank never touches it.
-    assert roof.bounds[1][1] < flank.bounds[1][1] - 1e-4
+    assert roof.bounds[1][2] == pytest.approx(whole.bounds[1][2])
+    # The flank piece ends below the chamfer, under the roof's full-width band: it has no edge on the chamfer.
+    chamfer_base = t.ring_tooth_length_m - G.chamfer_height_m(t.ring_tooth_width_m, t)
+    assert flank.bounds[1][2] == pytest.approx(roof.bounds[0][2])
+    assert flank.bounds[1][2] < chamfer_base - 5e-5
 
 
 def test_one_contact_point_per_tooth_pair_and_the_ring_pieces_set_the_contact(model):
