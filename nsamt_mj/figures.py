@@ -255,7 +255,9 @@ def study_figures(table, out_dir: Path, *, params: Params, direction: str, varie
                   prefix: str = "study") -> list[Path]:
     """The figures of a Monte Carlo study table (:mod:`nsamt_mj.study`): peak axial force distributions per
     strategy, the clash rate over (initial angle, Δω) as a shiftability map, engagement- and shift-time CDFs, and
-    for each varied parameter in ``varied`` the clash and not-engaged rates against it.
+    for each varied parameter in ``varied`` the clash and not-engaged rates against it, beside the analytic
+    straight-push reference 1 − backlash/pitch (column ``blocked_fraction``) and the conventional strategy's
+    geometric predicate at the measured tip state (column ``predicted_clash``).
 
     Δω is the speed difference the drive motor must remove at the shift, ω_out·(1 − i_old/i_new) [rad/s]; failed
     rows are left out of the force, time and clash plots and counted in the not-engaged rate.
@@ -343,6 +345,14 @@ def study_figures(table, out_dir: Path, *, params: Params, direction: str, varie
                     label=f"{s}: clash rate ({int(counts.sum())} shifts)")
             ax.plot(centres, miss, "s--", color=_COLORS.get(s), zorder=_strategy_zorder(s), alpha=0.7,
                     label=f"{s}: not engaged (failed or blocked)")
+        if "blocked_fraction" in table.column_names:
+            blocked = _column(table, "blocked_fraction")
+            ref = [np.nanmean(blocked[groups == k]) if np.any(groups == k) else np.nan for k in keys]
+            ax.plot(centres, ref, "k--", lw=1.0, label="analytic, straight push at Δω = 0: 1 − backlash/pitch")
+        if "predicted_clash" in table.column_names and "conventional" in by:
+            m = by["conventional"] & ~failed
+            pred, _ = _rate_with_counts(_column(table, "predicted_clash")[m] > 0, groups[m], keys)
+            ax.plot(centres, pred, "k:", lw=1.0, label="conventional: geometric predicate at the measured tip state")
         ax.set(title=f"clash and not-engaged rate against {name}", xlabel=name, ylabel="fraction of shifts",
                ylim=(-0.03, 1.03))
         ax.grid(alpha=0.3)

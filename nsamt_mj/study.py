@@ -53,6 +53,10 @@ INPUTS = ("initial_angle_rad", "output_speed_rad_per_s", "road_load_n_m")
 BACKLASH = "backlash_rad"
 """Derived column: the clash-free window of Δθ pushing straight in, 2·(p/2 − clash half-angle) [rad], of each
 row's geometry (a geometry sweep's clash rate is plotted against it)."""
+BLOCKED = "blocked_fraction"
+"""Derived column: 1 − backlash/pitch, the fraction of initial angles at which a straight push at Δω = 0 meets a
+tooth (the analytic clash probability of a blind push; a speed difference while the sleeve crosses the tip and
+chamfer zone adds |Δω|·t_cross/pitch)."""
 CHUNK_ERROR = "chunk error"
 SCHEDULER_TIMEOUT_S = 3.0
 """How long the Dask executor waits for a scheduler before it gives up [s]."""
@@ -363,6 +367,7 @@ def plan_study(params: Params, spec: StudySpec) -> StudyPlan:
     if angle_fraction is not None:
         cols["initial_angle_rad"] = angle_fraction * pitch
     cols[BACKLASH] = backlash
+    cols[BLOCKED] = 1.0 - backlash / pitch
 
     for name in INPUTS:
         if not np.all(np.isfinite(cols[name])):
@@ -373,7 +378,7 @@ def plan_study(params: Params, spec: StudySpec) -> StudyPlan:
         raise ParameterError("study spec: road_load_n_m must be ≥ 0 for every sample; valid range [0, inf)")
 
     chunks = []
-    input_names = ["sample", *varied, *INPUTS, BACKLASH]
+    input_names = ["sample", *varied, *INPUTS, BACKLASH, BLOCKED]
     for strategy in spec.strategies:
         k = 0
         for key, members in groups.items():
@@ -386,7 +391,7 @@ def plan_study(params: Params, spec: StudySpec) -> StudyPlan:
     fields = [pa.field("sample", pa.int64()), pa.field("strategy", pa.string()), pa.field("direction", pa.string()),
               pa.field("chunk", pa.string()),
               *(pa.field(c, _arrow_type(cols[c])) for c in varied),
-              *(pa.field(c, pa.float64()) for c in (*INPUTS, BACKLASH)),
+              *(pa.field(c, pa.float64()) for c in (*INPUTS, BACKLASH, BLOCKED)),
               *(pa.field(c, t) for c, t in METRIC_TYPES.items()),
               pa.field("failure_reason", pa.string()), pa.field("events", pa.string())]
     return StudyPlan(spec, params, chunks, pa.schema(fields), len(groups))

@@ -56,6 +56,7 @@ def test_study_figures_draw_a_table_with_failures_and_a_varied_parameter(tmp_pat
         "output_speed_rad_per_s": rng.uniform(60, 160, n).tolist(),
         "engagement_time_s": rng.uniform(0.08, 0.15, n).tolist(), "shift_time_s": rng.uniform(0.28, 0.38, n).tolist(),
         "teeth.tooth_count": ([18, 24] * 20), "contact.friction_coefficient": rng.uniform(0.05, 0.2, n).tolist(),
+        "blocked_fraction": ([0.4, 0.57] * 20), "predicted_clash": rng.integers(0, 2, n).astype(bool).tolist(),
     })
     paths = figures.study_figures(table, tmp_path, params=P, direction="up",
                                   varied=["teeth.tooth_count", "contact.friction_coefficient"])
