@@ -303,7 +303,43 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
                         reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
                         intprm=[CONTACT_POINTS.dataspec, 2, CONTACT_SLOTS])
     _set_tooth_springs(spec, p, sleeve_teeth, roofs, flanks)
+    _collide_subset(spec, p, sleeve_teeth, [*roofs[1], *roofs[2], *flanks[1], *flanks[2]])
     return spec
+
+
+def colliding_sleeve_teeth(params: Params) -> int:
+    """How many sleeve teeth collide: ``simulation.colliding_sleeve_teeth`` rounded up to a divisor of the tooth
+    count (evenly spaced, so the contacts of a ring stay rotationally symmetric); 0 or ≥ the tooth count: all."""
+    n, want = params.teeth.tooth_count, params.simulation.colliding_sleeve_teeth
+    if want == 0 or want >= n:
+        return n
+    return next(k for k in range(want, n + 1) if n % k == 0)
+
+
+def _collide_subset(spec: mujoco.MjSpec, params: Params, sleeve_teeth: list[mujoco.MjsGeom],
+                    ring_pieces: list[mujoco.MjsGeom]) -> None:
+    """Only every (N/n)-th sleeve tooth collides (:func:`colliding_sleeve_teeth`), the others are drawn only.
+
+    Every tooth contact is an independent spring-damper (penalty limit) and all tooth pairs of a ring touch alike
+    (the teeth are identical and evenly spaced), so scaling each contact's stiffness, damping and friction damping
+    (the direct solref is linear in both) by N/n keeps the ring's summed force, torque and friction as with all N.
+    """
+    n_all, n = params.teeth.tooth_count, colliding_sleeve_teeth(params)
+    if n == n_all:
+        return
+    share, step = n_all / n, n_all // n
+    off = {g.name for k, g in enumerate(sleeve_teeth) if k % step}
+    for g in sleeve_teeth:
+        if g.name in off:
+            g.contype, g.conaffinity = 0, 0
+    for pair in list(spec.pairs):
+        if pair.geomname1 in off or pair.geomname2 in off:
+            spec.delete(pair)
+        else:
+            pair.solref = [share * v for v in pair.solref]
+            pair.solreffriction = [share * v for v in pair.solreffriction]
+    for g in ring_pieces:
+        g.solref = [share * v for v in g.solref]
 
 
 def _joint_inertias(model: mujoco.MjModel) -> dict[str, float]:

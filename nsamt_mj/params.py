@@ -323,6 +323,11 @@ class SimulationParams(_Group):
                            1e-7, 1e-3)
     control_period_s: float = _p(1.0e-3, "controller tick [s]: the paper's 1 kHz HIL rate", 1e-5, 0.1)
     integrator: str = _p("implicitfast", "MuJoCo integrator", choices=("implicitfast", "Euler", "RK4", "implicit"))
+    colliding_sleeve_teeth: int = _p(
+        0, "sleeve teeth that collide, evenly spaced (the others are drawn only), with each contact's spring scaled "
+           "so the ring's summed force and torque are unchanged; rounded up to a divisor of teeth.tooth_count. "
+           "0: all teeth for single shifts and recordings, 3 in studies (4-5x fewer contacts per step); "
+           "≥ tooth_count: all", 0, 1000)
 
     @property
     def substeps(self) -> int:
