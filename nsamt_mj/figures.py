@@ -257,7 +257,8 @@ def study_figures(table, out_dir: Path, *, params: Params, direction: str, varie
     strategy, the clash rate over (initial angle, Δω) as a shiftability map, engagement- and shift-time CDFs, and
     for each varied parameter in ``varied`` the clash and not-engaged rates against it, beside the analytic
     straight-push reference 1 − backlash/pitch (column ``blocked_fraction``) and the conventional strategy's
-    geometric predicate at the measured tip state (column ``predicted_clash``).
+    geometric predicate at the measured tip state (column ``predicted_clash``), and its robustness curves: median
+    and p95 of the peak axial force and of the shift time against it.
 
     Δω is the speed difference the drive motor must remove at the shift, ω_out·(1 − i_old/i_new) [rad/s]; failed
     rows are left out of the force, time and clash plots and counted in the not-engaged rate.
@@ -358,4 +359,21 @@ def study_figures(table, out_dir: Path, *, params: Params, direction: str, varie
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
         paths.append(save(fig, out_dir / f"{prefix}_clash_vs_{name.replace('.', '_')}.png"))
+
+        # Robustness: how the engagement's peak force and the shift time move with the parameter.
+        fig, axes = plt.subplots(1, 2, figsize=(11, 3.6))
+        for ax, col, scale, label in ((axes[0], "peak_axial_force_n", 1.0, "peak axial force [N]"),
+                                      (axes[1], "shift_time_s", 1e3, "shift time [ms]")):
+            values = _column(table, col) * scale
+            for s in strategies:
+                m = by[s] & ~failed & np.isfinite(values)
+                qs = np.array([np.percentile(values[m & (groups == k)], (50, 95)) if np.any(m & (groups == k))
+                               else (np.nan, np.nan) for k in keys])
+                ax.plot(centres, qs[:, 0], "o-", color=_COLORS.get(s), zorder=_strategy_zorder(s),
+                        label=f"{s}: median")
+                ax.plot(centres, qs[:, 1], "^:", color=_COLORS.get(s), zorder=_strategy_zorder(s), label=f"{s}: p95")
+            ax.set(title=f"{label.split(' [')[0]} against {name}", xlabel=name, ylabel=label)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7)
+        paths.append(save(fig, out_dir / f"{prefix}_robustness_vs_{name.replace('.', '_')}.png"))
     return paths

@@ -62,5 +62,7 @@ def test_study_figures_draw_a_table_with_failures_and_a_varied_parameter(tmp_pat
                                   varied=["teeth.tooth_count", "contact.friction_coefficient"])
     names = sorted(p.name for p in paths)
     assert names == ["study_clash_vs_contact_friction_coefficient.png", "study_clash_vs_teeth_tooth_count.png",
-                     "study_peak_axial_force.png", "study_shiftability_map.png", "study_time_cdfs.png"]
+                     "study_peak_axial_force.png", "study_robustness_vs_contact_friction_coefficient.png",
+                     "study_robustness_vs_teeth_tooth_count.png", "study_shiftability_map.png",
+                     "study_time_cdfs.png"]
     assert all(p.stat().st_size > 0 for p in paths)
