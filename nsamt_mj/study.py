@@ -62,6 +62,10 @@ SCHEDULER_TIMEOUT_S = 3.0
 """How long the Dask executor waits for a scheduler before it gives up [s]."""
 PROGRESS_PERIOD_S = 10.0
 """Interval of the plain progress lines when the output is not a terminal [s]."""
+STUDY_COLLIDING_SLEEVE_TEETH = 3
+"""Sleeve teeth that collide in a study when the parameters leave ``simulation.colliding_sleeve_teeth`` at 0
+(automatic): the rings' summed contact forces are those of all teeth (tests/test_collision_subset.py) at a quarter
+of the physics per shift."""
 
 
 class StudyInterrupted(NsamtError):
@@ -408,6 +412,8 @@ def run_chunk(chunk: Chunk) -> dict[str, list]:
     rows["chunk"] = [chunk.chunk_id] * n
     try:
         params = params_mod.from_dict(tomllib.loads(chunk.params_toml))
+        if params.simulation.colliding_sleeve_teeth == 0:
+            params = params.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH})
         run = run_shift(params, chunk.strategy, np.asarray(rows["initial_angle_rad"]), direction=chunk.direction,
                         trace_sim=None, output_speed_rad_per_s=np.asarray(rows["output_speed_rad_per_s"]),
                         road_load_n_m=np.asarray(rows["road_load_n_m"]))
