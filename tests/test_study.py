@@ -57,7 +57,8 @@ def test_distributions_and_grids_expand_as_documented():
     spec = StudySpec(samples=2, seed=0, strategies=("conventional",), chunk_size=8, parameters={
         "teeth.tooth_count": Distribution("grid", (18, 24)),
         "contact.friction_coefficient": Distribution("list", (0.05, 0.1, 0.2)),
-        "shift_actuator.resistance_ohm": Distribution("normal", (P.shift_actuator.resistance_ohm, 0.0))},
+        "shift_actuator.resistance_ohm": Distribution("normal", (P.shift_actuator.resistance_ohm, 0.0)),
+        "sensors.resolver_latency_s": Distribution("fixed", (0.0,))},
         inputs={"road_load_n_m": Distribution("fixed", (10.0,))})
     plan = plan_study(P, spec)
     rows = _inputs(plan)
