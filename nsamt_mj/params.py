@@ -305,7 +305,7 @@ class ContactParams(_Group):
              "rattles for tens of ms, at 0.3 it settles to 1.4 % in 5 ms, at 0.5 to 0.02 %", 0.0, 2.0)
     friction_coefficient: float = _nonneg(
         0.1, "μ, lubricated hardened steel on steel. Coulomb above a slip of μ·f_n/C, viscous below: C is the "
-             "contact damping at the tip lands and chamfers, 0.5·m_slv/(N·dt) on the flanks (tooth_contact)")
+             "contact damping at the tip lands and chamfers, m_slv/(N·40 µs) on the flanks (tooth_contact)")
     impedance: float = _p(
         1.0e-4, "solimp d0 = dwidth of the tooth contacts: ≪ 1/N so that each contact is an independent spring "
                 "(penalty limit: the undamped tip impact is 0.4 % off v·√(K·m) at 1e-4, 2.6 % at 1e-3, 10 % at "

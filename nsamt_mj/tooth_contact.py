@@ -105,16 +105,17 @@ def flank_piece_spring(params: Params, effective_mass_kg: float) -> ContactSprin
                          max(pair.damping_n_s_per_m - band.damping_n_s_per_m, 0.0))
 
 
-FLANK_SLIP_DECAY_PER_STEP = 0.5
-"""Fraction of the sleeve's axial slip speed along loaded flanks that their friction removes per step below
-saturation. In the penalty limit a contact's friction force is C_f·v, explicit, so N·C_f·dt/m_slv must stay below
-1; at 0.5 the friction is Coulomb above v = μ·f_n/C_f (20 mm/s at 100 N per tooth)."""
+FLANK_SLIP_TIME_CONSTANT_S = 4.0e-5
+"""Time constant at which the flanks' friction stops the sleeve's axial slip along loaded flanks below saturation
+[s]: C_f = m_slv/(N·τ). In the penalty limit a contact's friction force is C_f·v, explicit, so N·C_f·dt/m_slv =
+dt/τ must stay below 1 (0.5 at dt = 2e-5 s; the contact-period check refuses dt above 3.1e-5 s). A time constant,
+not a per-step fraction, so the friction does not change with dt; Coulomb above v = μ·f_n/C_f (20 mm/s at 100 N per
+tooth), below it a loaded sleeve creeps."""
 
 
 def flank_friction_damping(params: Params) -> ContactSpring:
     """The flank pairs' friction damping per contact (the stiffness is unused by friction) [N·s/m]."""
-    n = params.teeth.tooth_count
-    return ContactSpring(1.0, FLANK_SLIP_DECAY_PER_STEP * params.sleeve.mass_kg / (n * params.simulation.timestep_s))
+    return ContactSpring(1.0, params.sleeve.mass_kg / (params.teeth.tooth_count * FLANK_SLIP_TIME_CONSTANT_S))
 
 
 def mean_tooth_radius_m(teeth: TeethParams) -> float:

@@ -480,8 +480,7 @@ def check_flanks(params: Params) -> list[Check]:
     return [_relative_check("engaged flanks: transmitted torque vs rigid bodies [N·m]", ref, mean, 0.01,
                             "gear 1, 100 N·m drive torque, 20 N·m road load"),
             Check("engaged flanks: torque ripple std/mean (relative)", 0.0, std / abs(mean), 0.01,
-                  std / abs(mean) <= 0.01, f"contact damping ratio ζ = {params.contact.damping_ratio}; contact "
-                                           f"chatter below ζ = 0.5 at this dt (experiments/contact_damping_ripple.py)")]
+                  std / abs(mean) <= 0.01, f"flank damping ratio ζ_fl = {params.contact.flank_damping_ratio}")]
 
 
 def check_contact_under_load(params: Params) -> list[Check]:
