@@ -449,9 +449,11 @@ class SensorParams(_Group):
         0.0, "edges reach the TCU this long after they happen (their timestamps are exact): the output-to-motor "
              "sample skew of the robustness study [s]", 0.0, 0.01)
     shift_angle_bits_per_rev: int = _p(
-        14, "resolution of the shift shaft's magnetic angle sensor per revolution (GMR/AMR angle sensors "
-            "give 12-15 bit) [bit]", 8, 24)
-    shift_angle_noise_rad: float = _nonneg(5.0e-5, "rms noise of the shift-shaft angle [rad] (0.003°)")
+        18, "resolution of the shift shaft's angle sensor per revolution [bit]: an absolute magnetic encoder "
+            "(17-20 bit). The ESO + backstepping law at its default gains needs it: with 14 bit (7.7 µm of sleeve "
+            "per step) it chatters between the voltage limits and the sleeve falls 20 ms behind its plan, with 16 "
+            "bit it lags 0.2-0.3 mm (robustness study)", 8, 24)
+    shift_angle_noise_rad: float = _nonneg(5.0e-6, "rms noise of the shift-shaft angle [rad] (0.0003°)")
     torque_estimate_noise_n_m: float = _nonneg(
         1.0, "rms noise of the inverter's delivered-torque estimate (from the measured currents) [N·m]")
     can_delay_ticks: int = _p(
@@ -472,7 +474,7 @@ class EnvironmentParams(_Group):
         0.0, "unannounced step of the road load at road_load_step_time_s (a kerb, a gradient, a trailer) [N·m]",
         -1000.0, 1000.0)
     road_load_step_time_s: float = _nonneg(
-        0.06, "time of the road-load step [s]; the default falls into the synchronisation of a default shift")
+        0.18, "time of the road-load step [s]; the default falls into the synchronisation of a default shift")
     road_load_ripple_n_m: float = _nonneg(0.0, "amplitude of a sinusoidal road-load variation (rough road) [N·m]")
     road_load_ripple_frequency_hz: float = _nonneg(12.0, "frequency of the road-load variation [Hz]")
 
