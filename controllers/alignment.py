@@ -73,12 +73,12 @@ class AlignmentStatus:
     """the command output [N·m]."""
 
 
-def _lag_decay(elapsed: np.ndarray, tau: float) -> np.ndarray:
-    """exp(−elapsed/τ), 0 for τ = 0."""
-    if tau == 0.0:
-        return np.zeros_like(elapsed)
-    with np.errstate(over="ignore"):  # a tiny τ: the ratio overflows to inf and the decay is exactly 0
-        return np.exp(-np.maximum(elapsed, 0.0) / tau)
+def _lag_decay(elapsed: np.ndarray, tau: np.ndarray | float) -> np.ndarray:
+    """exp(−elapsed/τ), 0 where τ = 0 (τ a scalar or per simulation)."""
+    tau = np.asarray(tau, float)
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):  # a tiny τ: the decay is exactly 0
+        e = np.exp(-np.maximum(elapsed, 0.0) / tau)
+    return np.where(tau > 0.0, e, 0.0)
 
 
 class AlignmentController:
@@ -91,16 +91,17 @@ class AlignmentController:
        :math:`y = \Delta\theta + \tau_T\Delta\omega - \text{target}` and
        :math:`z = \Delta\omega - g\tau_T T_a + \tau_T\Delta f` obey exactly :math:`\dot y = z`,
        :math:`\dot z = -g T_d + \Delta f` (constant Δf): a double integrator in the *demand*, without lag.
-       :math:`T_a` is not measured: an internal model of the lag, driven by the controller's own demands, supplies
-       it (``initial_torque_n_m`` of :meth:`plan` when the motor was torqued before). (y, z) = (0, 0) with
+       :math:`T_a` is the inverter's delivered-torque estimate where the caller passes it (``delivered_torque_n_m``
+       of :meth:`command`); otherwise an internal model of the lag, driven by the controller's own demands,
+       supplies it (``initial_torque_n_m`` of :meth:`plan` when the motor was torqued before). (y, z) = (0, 0) with
        :math:`T_a` at its equilibrium :math:`\Delta f/g` is (Δω, Δθ) = (0, target); the plan therefore ends
        ``lag_settle_time_constants``·τ_T before the arrival and the regulator lets :math:`T_a` settle meanwhile
        (4 time constants leave e^-4 = 1.8 % of the last arc's τ_T·A in Δω: ≤ 0.1 rad/s at A = 2.6e3 rad/s²).
     2. **Disturbance.** The planned acceleration u is bounded by g·T_max − |Δf| and the demand is
        :math:`T_d = (\Delta f - u)/g`, so the known Δf is cancelled and :math:`|T_d| \le T_{max}` always holds.
     3. **Plan.** Least-peak fixed-time profile (:func:`fixed_time_to_target`) to the locked gap, applied as its mean
-       over the coming tick (zero-order hold that gives the planned z exactly at the next tick). In the last tick
-       before the plan's end every plan that ends within the tick has the same mean, −z/dt. If no profile meets the
+       over the coming tick (zero-order hold that gives the planned z exactly at the next tick). From the last tick
+       before the plan's end on the hold regulator (5.) takes over, without a deadbeat step. If no profile meets the
        arrival within the limit, the time-optimal profile is applied instead; when that misses the arrival by more
        than one tick the mode is LATE (the status says so and gives the earliest arrival, so the caller can stretch
        the sleeve trajectory).
@@ -146,6 +147,9 @@ class AlignmentController:
         self.lag_settle_time_constants = float(_nonneg("lag_settle_time_constants", lag_settle_time_constants))
         self.settle_time_s = self.lag_settle_time_constants * self.torque_time_constant_s
         n = self.nsim
+        # The lag the controller works with, per simulation: τ_T until an estimate of the real one is set.
+        self._tau = np.full(n, self.torque_time_constant_s)
+        self._profile_accel = np.zeros(n)
         self._planned = np.zeros(n, dtype=bool)
         self._t_arrival = np.full(n, np.nan)
         self._locked = np.zeros(n, dtype=bool)
@@ -183,9 +187,28 @@ class AlignmentController:
             raise ParameterError(f"sims has dtype {m.dtype} and shape {m.shape}; expected bool ({self.nsim},)")
         return m
 
+    def set_torque_time_constant(self, tau_s: ArrayLike, sims: ArrayLike | None = None) -> None:
+        """Work with the lag τ [s] (() or (nsim,), ≥ 0) for ``sims`` from now on: an estimate of how late the
+        real motor is, in place of ``torque_time_constant_s``."""
+        tau = self._sim_array("tau_s", tau_s)
+        if np.any(tau < 0):
+            raise ParameterError(f"tau_s = {float(tau.min())!r} is out of range; valid range [0, inf)")
+        m = self._mask(sims)
+        self._tau = np.where(m, tau, self._tau)
+
+    @property
+    def torque_lag_s(self) -> np.ndarray:
+        """The lag the controller works with, per simulation [s] (nsim,)."""
+        return self._tau.copy()
+
+    @property
+    def _settle(self) -> np.ndarray:
+        """The plan ends this long before the arrival, per simulation [s]."""
+        return self.lag_settle_time_constants * self._tau
+
     def _torque_at(self, t: np.ndarray) -> np.ndarray:
         """Delivered torque of the lag model at times t [s], (nsim,)."""
-        e = _lag_decay(t - self._t_model, self.torque_time_constant_s)
+        e = _lag_decay(t - self._t_model, self._tau)
         return self._demand + (self._torque - self._demand) * e
 
     def _effective_limit(self, disturbance: np.ndarray) -> np.ndarray:
@@ -195,7 +218,7 @@ class AlignmentController:
 
     def _lag_free(self, omega: np.ndarray, theta: np.ndarray, torque: np.ndarray,
                   disturbance: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        tau = self.torque_time_constant_s
+        tau = self._tau
         return theta + tau * omega, omega - self.accel_gain * tau * torque + tau * disturbance
 
     # ---------------------------------------------------------------------------------------------------------
@@ -255,10 +278,10 @@ class AlignmentController:
         y, z = self._lag_free(omega, theta, self._torque_at(t_now), df)
         p = np.full(self.nsim, self.pitch_rad)
         best = _best_gap(z, y, np.full(self.nsim, self.theta_aligned_rad), p, self._effective_limit(df))
-        return t_now + best.time_s + self.settle_time_s
+        return t_now + best.time_s + self._settle
 
     def command(self, t_now: ArrayLike, omega: ArrayLike, delta_theta: ArrayLike,
-                disturbance_accel: ArrayLike) -> np.ndarray:
+                disturbance_accel: ArrayLike, *, delivered_torque_n_m: ArrayLike | None = None) -> np.ndarray:
         """Drive-motor torque demand for the tick starting at ``t_now``, held for dt.
 
         Args:
@@ -267,6 +290,9 @@ class AlignmentController:
             delta_theta: measured Δθ = θ_slv − θ_gr [rad], wrapped or continuous, () or (nsim,).
             disturbance_accel: estimate of Δf [rad/s²], () or (nsim,); e.g. −T_load/J_out (the road load
                 decelerates the output shaft and with it the sleeve).
+            delivered_torque_n_m: the delivered torque at ``t_now`` as measured (the inverter's estimate, brought
+                to t_now) [N·m], () or (nsim,); it replaces the internal lag model in the lag-free coordinates,
+                so a lag that differs from τ_T is seen instead of assumed. None: the lag model.
 
         Returns:
             torque demand T_d [N·m], (nsim,), within ±T_max (positive T_d decelerates Δω, Eq. 20); 0 where IDLE.
@@ -289,13 +315,15 @@ class AlignmentController:
         increment = 0.5 * (omega + self._omega) * (t_now - self._t_meas)
         unwrapped = self._theta + increment + wrap_angle(raw - self._raw - increment, p)
         theta = np.where(self._fresh, raw, unwrapped)
-        torque = self._torque_at(t_now)
+        torque = self._torque_at(t_now) if delivered_torque_n_m is None else np.clip(
+            self._sim_array("delivered_torque_n_m", delivered_torque_n_m), -self.torque_limit_n_m,
+            self.torque_limit_n_m)
         limit = self._effective_limit(df)
         y_abs, z = self._lag_free(omega, theta, torque, df)
 
         active = self._planned
         remaining = np.where(active, self._t_arrival - t_now, np.nan)
-        tau_plan = np.where(active, self._t_arrival - self.settle_time_s - t_now, 0.0)
+        tau_plan = np.where(active, self._t_arrival - self._settle - t_now, 0.0)
         pre = active & (tau_plan > h)
         term = active & (tau_plan > 0) & ~pre
         post = active & ~pre & ~term
@@ -329,9 +357,12 @@ class AlignmentController:
 
         optimal = _min_time(z, y, limit).profile(limit)
         u_fixed = _mean_accel(fixed.profile, h)
-        u_term = -z / h
         w = self.hold_bandwidth_rad_per_s
         u_hold = -w * w * y - 2.0 * w * z
+        # The last tick of the plan ends it (−z/dt), but no harder than the profile it ends: an unbounded deadbeat
+        # step would turn any error of the lag-free state (a lag or torque unlike the model) into a kick of Δω at
+        # the tips.
+        u_term = np.clip(-z / h, -self._profile_accel, self._profile_accel)
         u = np.where(pre, u_fixed, np.where(term, u_term, u_hold))
         within = np.where(pre, fixed.feasible, np.abs(u) <= limit)
         u = np.where(within, u, _mean_accel(optimal, h))
@@ -347,7 +378,7 @@ class AlignmentController:
         peak = np.where(~within, limit, np.where(pre, fixed.profile.accel, np.abs(u)))
 
         # One-step prediction through the exact lag and zero-order hold: the integrals of the delivered torque.
-        tau = self.torque_time_constant_s
+        tau = self._tau
         e = _lag_decay(np.full(n, h), tau)
         gap = torque - demand
         i1 = demand * h + gap * tau * (1.0 - e)
@@ -358,10 +389,11 @@ class AlignmentController:
         self.status = AlignmentStatus(
             mode=mode, remaining_time_s=remaining, gap_index=k, target_delta_theta_rad=target,
             peak_accel_rad_per_s2=np.where(active, peak, 0.0), feasible=active & on_time,
-            earliest_arrival_s=t_now + best.time_s + self.settle_time_s, predicted_omega_rad_per_s=omega_next,
+            earliest_arrival_s=t_now + best.time_s + self._settle, predicted_omega_rad_per_s=omega_next,
             predicted_delta_theta_rad=theta_next, torque_estimate_n_m=torque, torque_demand_n_m=demand)
 
         self._k = np.where(active, k, self._k)
+        self._profile_accel = np.where(pre, fixed.profile.accel, np.where(active, self._profile_accel, 0.0))
         self._locked |= active
         self._fresh[:] = False
         self._t_meas, self._raw, self._omega, self._theta = t_now, raw, omega, theta

@@ -40,6 +40,13 @@ MOTOR_JERK_DENSITY = 2.0e7
 OUTPUT_JERK_DENSITY = 2.0e4
 """q of the output side's lumped acceleration [rad²/s⁵]: a 100 N·m road-load step on J_out = 8.4 kg·m²
 (12 rad/s²) followed within ≈ 10 ms."""
+LAG_FORGETTING = 0.95
+"""Forgetting factor per report of the torque-lag fit (≈ 20 reports, 20 ms, of memory)."""
+LAG_MIN_GAP_N_M = 10.0
+"""Reports count for the lag fit only where the delivered torque is this far from the demand [N·m]: above the
+estimate's noise."""
+LAG_RANGE = (0.25, 8.0)
+"""The fitted lag stays within these multiples of the nominal one."""
 IDEAL_NOISE = 1e-9
 """Standard deviation given to exact samples (ideal mode) so the filter follows them [rad, rad/s]."""
 
@@ -211,6 +218,11 @@ class DrivelineEstimator:
         self._demand: list[np.ndarray] = []
         self._report_t = -math.inf
         self._report = np.zeros(nsim)
+        self.torque_lag_s = np.full(nsim, self.tau)
+        """the motor's torque lag fitted to the inverter's reports [s] (nsim,): how late the real motor runs."""
+        # Least squares of the one-report decay a = exp(−h/τ): sums of x·y and x² (prior: the nominal lag).
+        self._lag_sxx = np.full(nsim, LAG_MIN_GAP_N_M**2 * 4)
+        self._lag_sxy = self._lag_sxx * math.exp(-self.period / self.tau)
 
     # ------------------------------------------------------------------------------------------ torque belief
     def command(self, time_s: float, demand_n_m: np.ndarray) -> None:
@@ -242,10 +254,11 @@ class DrivelineEstimator:
             seg = min(end, t_b) - t
             if seg <= 0:
                 seg = t_b - t
-            e = math.exp(-seg / self.tau)
+            tau = self.torque_lag_s
+            e = np.exp(-seg / tau)
             gap = torque - demand
-            int1 = demand * seg + gap * self.tau * (1 - e)
-            int2 = demand * seg**2 / 2 + gap * self.tau * (seg - self.tau * (1 - e))
+            int1 = demand * seg + gap * tau * (1 - e)
+            int2 = demand * seg**2 / 2 + gap * tau * (seg - tau * (1 - e))
             rest = t_b - (t + seg)
             second += int2 + int1 * rest
             first += int1
@@ -296,6 +309,8 @@ class DrivelineEstimator:
                 self.motor.update(1, r.motor_speed_rad_per_s, IDEAL_NOISE**2, ones)
         t_q = float(r.drive_torque_time_s[0])
         if t_q > self._report_t:
+            if not self.ideal:
+                self._fit_lag(t_q, r.drive_torque_n_m)
             self._report_t, self._report = t_q, r.drive_torque_n_m.copy()
         # Output side: every delivered edge in time order (the angle of its tooth at the edge's time).
         for j in range(r.output_time_s.shape[1]):
@@ -309,6 +324,23 @@ class DrivelineEstimator:
             self.output.update(0, np.where(valid, r.output_angle_rad[:, j], 0.0), var, valid)
             if self.ideal:
                 self.output.update(1, np.where(valid, r.output_speed_rad_per_s[:, j], 0.0), IDEAL_NOISE**2, valid)
+
+    def _fit_lag(self, t_q: float, torque_q: np.ndarray) -> None:
+        """Update the lag fit with the report (t_q, torque_q) after the previous one, under the demand sent
+        between them."""
+        h = t_q - self._report_t
+        if not (0 < h < 3 * self.period) or not self._demand:
+            return
+        demand, _ = self._demand_at(self._report_t + 0.5 * h)
+        x = self._report - demand
+        y = torque_q - demand
+        use = np.abs(x) > LAG_MIN_GAP_N_M
+        lam = LAG_FORGETTING
+        self._lag_sxx = np.where(use, lam * self._lag_sxx + x * x, self._lag_sxx)
+        self._lag_sxy = np.where(use, lam * self._lag_sxy + x * y, self._lag_sxy)
+        a = np.clip(self._lag_sxy / self._lag_sxx, 1e-6, 1 - 1e-6)
+        lo, hi = LAG_RANGE
+        self.torque_lag_s = np.clip(-h / np.log(a), lo * self.tau, hi * self.tau)
 
     def _torque_from_report(self, t: float) -> np.ndarray:
         """The delivered torque at t ≥ the last report's time, from that report through the nominal lag."""

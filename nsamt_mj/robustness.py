@@ -35,7 +35,7 @@ from nsamt_mj.model import Index, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.sensor_models import SensorModels, StepAngles, Truth
 from nsamt_mj.shift import shift_initial_state
-from nsamt_mj.sim import ClosedLoop
+from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 
 
 class SensedShiftController:
@@ -109,6 +109,9 @@ class SensedShiftController:
         self.sequencer.road_load_n_m = np.where(neutral, measured, self.params.driveline.road_load_n_m)
         self.road_load_estimate_n_m = est.road_load_n_m(self._coupled_ratio())
         self.delta_theta_std_rad = rel.delta_theta_std_rad
+        lag = getattr(self.sequencer.strategy_impl, "set_motor_lag", None)
+        if lag is not None:
+            lag(self.estimator.torque_lag_s)
         cmd = self.sequencer.step(seen)
         self.estimator.command(t, cmd.drive_torque_demand_n_m)
         env = self.environment.controls(t, meas.output_speed_rad_per_s)
@@ -130,13 +133,15 @@ class RobustnessResult:
     """command → torque recovered (NaN if not finished)."""
     failed: np.ndarray
     failure_reason: list[str]
+    trace: Trace | None = None
+    """the per-step trace of simulation ``trace_sim`` (None if not asked for)."""
 
 
 def run_sensed_shift(params: Params, strategy: str, initial_angle_rad: Sequence[float] | np.ndarray, *,
                      direction: ShiftDirection | str = ShiftDirection.UP,
                      output_speed_rad_per_s: np.ndarray | float | None = None,
                      road_load_n_m: np.ndarray | float | None = None, nthread: int = 0,
-                     duration_s: float = 1.0) -> RobustnessResult:
+                     duration_s: float = 1.0, trace_sim: int | None = None) -> RobustnessResult:
     """One batch of shifts, one per initial angle, through sensors and estimator on the true plant."""
     direction = ShiftDirection(direction)
     angles = np.atleast_1d(np.asarray(initial_angle_rad, float))
@@ -155,7 +160,8 @@ def run_sensed_shift(params: Params, strategy: str, initial_angle_rad: Sequence[
     contact = ContactMetricsRecorder(loop, params, direction.target_ring,
                                      clash_threshold_n=params.shift.clash_force_threshold_n,
                                      engaged_m=seq.xi_engaged)
-    result = loop.run(ctrl, initial, duration_s, [ctrl, contact])
+    tracer = TraceRecorder(loop, trace_sim) if trace_sim is not None else None
+    result = loop.run(ctrl, initial, duration_s, [ctrl, contact, *([tracer] if tracer else [])])
     cm = contact.result()
     done = seq.phase == ShiftPhase.DONE
     shift_time = np.where(done, seq.times.torque_recovered_s - params.shift.command_time_s, np.nan)
@@ -163,4 +169,4 @@ def run_sensed_shift(params: Params, strategy: str, initial_angle_rad: Sequence[
     for i in np.flatnonzero(~done):
         reasons[i] = reasons[i] or f"not finished (phase {ShiftPhase(int(seq.phase[i])).name})"
     return RobustnessResult(cm.clash_events, cm.peak_axial_force_n, cm.peak_circumferential_torque_n_m, shift_time,
-                            ~done, reasons)
+                            ~done, reasons, tracer.trace() if tracer else None)
