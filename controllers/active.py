@@ -13,25 +13,35 @@ from __future__ import annotations
 import numpy as np
 
 from nsamt_mj import geometry
-from nsamt_mj.controllers.alignment import AlignmentController, AlignmentMode
+from nsamt_mj.controllers.alignment import AlignmentController
 from nsamt_mj.controllers.phases import PhaseMachine, ShiftPhase
 from nsamt_mj.controllers.shift_plan import EngagementPlanner
 from nsamt_mj.controllers.shift_times import ShiftTimes
 from nsamt_mj.controllers.strategy import ShiftGeometry, ShiftTick
+from nsamt_mj.controllers.takeup import BacklashTakeup
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker
 from nsamt_mj.errors import InfeasibleRequestError
 from nsamt_mj.params import Params
 
-TAKEUP_TIME_S = 0.025
-"""Planned duration of the backlash take-up after the flanks overlap [s]."""
-TAKEUP_PRELOAD_RAD = 0.0
-"""The take-up target relative to the flank contact [rad]: exactly on it, which the hold regulator approaches
-exponentially (a target past it is hit at the plan's final speed, one short of it is closed by the torque ramp:
-both measured to double the circumferential peak)."""
-TAKEUP_TOLERANCE_RAD = 1e-3
-"""Take-up counts as landed within this angle of its target [rad] (0.06°)."""
+TAKEUP_TORQUE_LIMIT_N_M = 60.0
+"""The backlash take-up's torque bound [N·m]: a quarter of the motor's, so the ring speeds up gently."""
+TAKEUP_OVERREACH_RAD = 1.5e-3
+"""The take-up aims this far past the geometric flank [rad]: the flanks touch up to 0.8 mrad beyond the half
+window (measured), and aiming past them keeps the ring creeping at the contact speed until they do."""
+TAKEUP_TOLERANCE_RAD = 3e-4
+"""Take-up counts as landed within this angle of the driving flank [rad] (0.017°) ..."""
+TAKEUP_NEAR_RAD = 3.5e-3
+"""... or after creeping for TAKEUP_CREEP_S within this angle of it [rad] (the estimate's noise hides contact)"""
+TAKEUP_CREEP_S = 0.012
+"""[s]: the contact speed closes TAKEUP_NEAR_RAD in 10 ms."""
 TAKEUP_SPEED_TOLERANCE_RAD_PER_S = 0.3
-"""... and below this relative speed [rad/s]."""
+"""... at a relative speed below this [rad/s] (not bouncing off it)."""
+TIPS_STALL_M = 0.05e-3
+"""In the engagement, a sleeve this far behind its plan [m] ..."""
+TIPS_STALL_SPEED_FRACTION = 0.3
+"""... and moving at less than this fraction of the planned speed ..."""
+TIPS_STALL_TICKS = 2
+"""... for this many ticks has met the ring's tips: the hold lets go so the chamfers can finish the alignment."""
 TAKEUP_TIMEOUT_S = 0.06
 """The torque recovery starts at the latest this long after the take-up began [s]."""
 TAKEUP_MIN_LEAD_S = 0.002
@@ -53,11 +63,13 @@ class ActiveStrategy:
         self.alignment = AlignmentController(g.accel_gain, dm.torque_limit_n_m, dt, nsim, pitch_rad=g.pitch_rad,
                                              theta_aligned_rad=geometry.ALIGNED_RELATIVE_ANGLE_RAD,
                                              torque_time_constant_s=dm.torque_time_constant_s)
-        # Backlash take-up: a second alignment controller whose "aligned" angle is the driving flank.
+        # Backlash take-up: a closing-speed loop onto the driving flank.
         half = geometry.engagement_half_window_rad(params.teeth)
-        self.takeup = AlignmentController(g.accel_gain, dm.torque_limit_n_m, dt, nsim, pitch_rad=g.pitch_rad,
-                                          theta_aligned_rad=-half - TAKEUP_PRELOAD_RAD,
-                                          torque_time_constant_s=dm.torque_time_constant_s)
+        self.takeup = BacklashTakeup(g.accel_gain, TAKEUP_TORQUE_LIMIT_N_M, -half - TAKEUP_OVERREACH_RAD)
+        self._let_go = np.zeros(nsim, bool)
+        self._near_since = np.full(nsim, np.nan)
+        self._xi_prev = np.zeros(nsim)
+        self._stalled_ticks = np.zeros(nsim, int)
         self.arrival_s = np.full(nsim, np.nan)
         """planned arrival of the sleeve's tips at the target ring [s] (NaN: not planned or refused)."""
         self._late_noted = np.zeros(nsim, bool)
@@ -129,42 +141,56 @@ class ActiveStrategy:
 
     def start_synchronize(self, mask: np.ndarray, tick: ShiftTick) -> None:
         lim = self.params.drive_motor.torque_limit_n_m
-        self.alignment.plan(tick.t, np.where(mask, self.arrival_s, tick.t),
+        # The sleeve can clear the old ring later than planned (it lagged its plan): the arrival is then in the
+        # past, the alignment runs late from the start and the online stretch re-times the sleeve.
+        self.alignment.plan(tick.t, np.where(mask, np.fmax(self.arrival_s, tick.t), tick.t),
                             initial_torque_n_m=np.clip(tick.delivered_torque_n_m, -lim, lim), sims=mask)
 
     def drive_torque(self, tick: ShiftTick, demand: np.ndarray) -> np.ndarray:
         t, xi, d_omega, d_theta, d_f = tick.t, tick.xi, tick.d_omega, tick.d_theta, tick.d_f
+        lim = self.params.drive_motor.torque_limit_n_m
+        delivered = np.clip(tick.delivered_torque_n_m, -lim, lim)
         ph = self.machine.phase
         on = (ph == ShiftPhase.SYNCHRONIZE) | ((ph == ShiftPhase.ENGAGE) & ~self._taking_up)
         if on.any():
-            cmd = self.alignment.command(t, d_omega, d_theta, d_f)
+            cmd = self.alignment.command(t, d_omega, d_theta, d_f, delivered_torque_n_m=delivered)
             demand = np.where(on, cmd, demand)
             st = self.alignment.status
             late = on & ~st.feasible & (ph == ShiftPhase.SYNCHRONIZE)
             if late.any():
                 self._stretch_online(late, t, st.earliest_arrival_s)
-                demand = np.where(late, self.alignment.command(t, d_omega, d_theta, d_f), demand)
+                demand = np.where(late, self.alignment.command(t, d_omega, d_theta, d_f,
+                                                               delivered_torque_n_m=delivered), demand)
         # Backlash take-up: once the full-width flanks overlap, the drive motor turns the ring onto the sleeve's
         # driving flank (Δθ = −half window) and lands there with zero relative speed, so the torque recovery
         # loads closed flanks instead of slamming the ring through the backlash (a clunk of kN·m).
+        # Once the tips touch (the sleeve stalls behind its plan) the hold lets go: the chamfers finish the
+        # alignment on a free ring instead of the motor holding it against them.
+        engaging = (ph == ShiftPhase.ENGAGE) & ~self._taking_up
+        if engaging.any():
+            ref = self.geo.direction.sign * self.tracker.trajectory.sample(t)[:, :2]
+            speed = (xi - self._xi_prev) / self.params.simulation.control_period_s
+            stalled = engaging & (ref[:, 0] - xi > TIPS_STALL_M) & (speed < TIPS_STALL_SPEED_FRACTION * ref[:, 1])
+            self._stalled_ticks = np.where(stalled, self._stalled_ticks + 1, 0)
+            self._let_go |= self._stalled_ticks >= TIPS_STALL_TICKS
+            demand = np.where(engaging & self._let_go, 0.0, demand)
+        self._xi_prev = xi.copy()
         start = (ph == ShiftPhase.ENGAGE) & ~self._taking_up & (xi >= self.geo.flanks_m)
         if start.any():
             self.alignment.release(start)
-            lim = self.params.drive_motor.torque_limit_n_m
-            self.takeup.plan(t, t, initial_torque_n_m=np.clip(tick.delivered_torque_n_m, -lim, lim), sims=start)
-            earliest = self.takeup.earliest_arrival(t, d_omega, d_theta, d_f)
-            arrival = np.maximum(earliest + TAKEUP_MIN_LEAD_S, t + TAKEUP_TIME_S)
-            self.takeup.plan(t, arrival, sims=start)
+            self.takeup.start(start, d_omega)
             self._taking_up |= start
             self._takeup_start[start] = t[start]
         taking = self._taking_up & (ph == ShiftPhase.ENGAGE)
         if taking.any():
-            cmd = self.takeup.command(t, d_omega, d_theta, d_f)
-            demand = np.where(taking, cmd, demand)
-            st = self.takeup.status
-            landed = (st.mode == AlignmentMode.HOLD) & (
-                np.abs(st.target_delta_theta_rad - d_theta) < TAKEUP_TOLERANCE_RAD) & (
-                np.abs(d_omega) < TAKEUP_SPEED_TOLERANCE_RAD_PER_S)
+            wrapped = geometry.wrap_relative_angle(d_theta, self.params.teeth)
+            dt = self.params.simulation.control_period_s
+            lead = self.alignment.torque_lag_s + dt
+            demand = np.where(taking, self.takeup.command(d_omega, wrapped, d_f, dt=dt, lead_s=lead), demand)
+            gap = self.takeup.gap_rad(wrapped)
+            near = taking & (gap < TAKEUP_NEAR_RAD) & (np.abs(d_omega) < TAKEUP_SPEED_TOLERANCE_RAD_PER_S)
+            self._near_since = np.where(near, np.fmin(self._near_since, t), np.nan)
+            landed = near & ((gap < TAKEUP_TOLERANCE_RAD) | (t - self._near_since >= TAKEUP_CREEP_S))
             self._takeup_done |= taking & (landed | (t - self._takeup_start > TAKEUP_TIMEOUT_S))
         tips = (ph == ShiftPhase.SYNCHRONIZE) & (xi >= self.geo.tips_m)
         self.times.mark("tips_meet_s", tips, t)
@@ -196,6 +222,20 @@ class ActiveStrategy:
         ids = np.flatnonzero(can)
         arrival = earliest[ids] + self.params.shift.alignment_margin_s
         arrival = np.maximum(arrival, self.planner.earliest_arrival_s(ref[ids], t[ids]))
+        # A request the planner cannot meet fails that simulation with its reason, never the batch.
+        bad = np.zeros(len(ids), bool)
+        for j in range(len(ids)):
+            try:
+                self.planner.plan(ref[ids[j]:ids[j] + 1], t[ids[j]:ids[j] + 1], arrival[j:j + 1], np.full(1, s))
+            except InfeasibleRequestError as exc:
+                bad[j] = True
+                fail = np.zeros(self.nsim, bool)
+                fail[ids[j]] = True
+                self.machine.fail(fail, t, f"the drive motor is late and the sleeve cannot be re-timed: {exc}")
+        if bad.all():
+            return
+        can[ids[bad]] = False
+        ids, arrival = ids[~bad], arrival[~bad]
         plan = self.planner.plan(ref[ids], t[ids], arrival, np.full(len(ids), s))
         self.tracker.follow_rows(plan.trajectory, ids)
         old = self.arrival_s[ids].copy()
@@ -205,9 +245,13 @@ class ActiveStrategy:
                                    f"(disturbance or model error)" for a, o in zip(plan.arrival_time_s, old,
                                                                                      strict=True)])
 
+    def set_motor_lag(self, tau_s: np.ndarray) -> None:
+        """Plan with the drive motor's torque lag τ [s] (nsim,) as the TCU has measured it (how late the real
+        motor runs), not the nominal one."""
+        self.alignment.set_torque_time_constant(tau_s)
+
     def ready_to_recover(self) -> np.ndarray:
         return self._takeup_done
 
     def release(self, mask: np.ndarray) -> None:
         self.alignment.release(mask)
-        self.takeup.release(mask)
