@@ -87,6 +87,7 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
     latency_ns: list[int] = []
     response_ns: list[int] = []
     received: set[int] = set()
+    stale: list[int] = []
     period_sim = params.simulation.control_period_s
     stopped = False
     priority = contextlib.ExitStack()
@@ -131,7 +132,7 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
                 if older:
                     held = waiting[max(older)]
                 if held is not None:
-                    counters["stale_ticks"] += 1
+                    stale.append(k)
             else:
                 held = pkt
             waiting = {s: p for s, p in waiting.items() if s > k}
@@ -171,6 +172,8 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
         link.close()
     last = max(received, default=-1)
     counters["measurements_lost"] = last + 1 - len(received)
+    # The ticks after the plant's last one (its stop on the way) are not stale samples.
+    counters["stale_ticks"] = sum(1 for s in stale if s <= last)
     counters["malformed_packets"] = link.malformed
     counters["send_errors"] = link.send_errors
     return ControllerOutcome(clock.stats(), counters, quantiles(np.asarray(compute_ns) * 1e-3),
