@@ -66,7 +66,8 @@ def overlay_figure(offline: dict[str, np.ndarray], realtime: dict[str, np.ndarra
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
     ax1.plot(t * 1e3, a * 1e3, color="0.2", lw=1.6, label="offline closed loop")
     ax1.plot(realtime["time_s"] * 1e3, realtime["sleeve_position_m"] * 1e3, color="tab:red", lw=1.0, ls="--",
-             label=f"real time (1 kHz controller process, plant at {real_time_factor:g}× real time)")
+             label=f"real time: controller process ticking every 1 ms of simulated time, plant at "
+                   f"{real_time_factor:g}× real time")
     if "signal/sleeve_reference_m" in offline:
         ax1.plot(t * 1e3, offline["signal/sleeve_reference_m"][:n] * 1e3, color="tab:blue", lw=0.8, alpha=0.6,
                  label="reference (offline)")
@@ -74,8 +75,9 @@ def overlay_figure(offline: dict[str, np.ndarray], realtime: dict[str, np.ndarra
     ax1.set_title(title)
     ax1.legend(loc="best", fontsize=8)
     ax1.grid(alpha=0.3)
-    ax2.plot(t * 1e3, (b - a) * 1e6, color="tab:red", lw=0.8, label="real time − offline")
     shifted = np.interp(t - lag_s, t, a)
+    ax2.plot(t * 1e3, (b - a) * 1e6, color="tab:red", lw=0.8,
+             label=f"real time − offline (max {np.max(np.abs(b - a)) * 1e6:.1f} µm)")
     ax2.plot(t * 1e3, (b - shifted) * 1e6, color="tab:green", lw=0.8,
              label=f"the same, offline delayed by the lag {lag_s * 1e3:.3f} ms")
     ax2.set_xlabel("time [ms]")

@@ -258,8 +258,7 @@ def run_job(job: HilJob, params: Params, settings: LinkSettings, *, role: str = 
     result["metrics"] = {"offline": offline.metrics, "real_time": rt_metrics}
     if figures_on:
         lag = result["comparison"]["sleeve_position"]["lag_ms"] * 1e-3
-        title = (f"{job.name}: sleeve position, real time vs offline (max diff after the lag "
-                 f"{result['comparison']['sleeve_position']['max_difference_after_lag_mm'] * 1e3:.1f} µm)")
+        title = f"{job.name}: sleeve position, real time vs offline"
         result["figure"] = str(overlay_figure(off_cols, cols, lag, out_dir / f"hil_{job.name}.png", title=title,
                                               real_time_factor=rtf))
     (out_dir / f"hil_{job.name}.json").write_text(json.dumps(result, indent=2))
