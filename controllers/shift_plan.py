@@ -13,10 +13,16 @@ From rest the arrival at B falls monotonically as v rises; from a moving start i
 earliest arrival, which is searched for. Every t_B between the earliest and the latest arrival (the slowest
 cruise) is met by exactly one v on that branch, found by Brent's method (scipy): a late drive motor slows the
 sleeve down in neutral rather than letting it arrive early.
+
+From rest (every plan the sequencer makes when the shift starts) the profiles have a closed form, evaluated for all
+simulations at once (:func:`_rest_profiles`): a jerk-limited pulse up to a peak speed, a cruise at it, a pulse down
+to v. Moving starts (re-plans of a sleeve on its way) go through ruckig one by one. Both give the same plans to
+:data:`BATCH_TOLERANCE_S` (tests/test_shift_plan.py).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,6 +36,15 @@ _MIN_CROSSING_SPEED_M_PER_S = 1e-4
 """Slowest cruise considered [m/s]: 0.1 mm/s crosses a 0.5 mm clearance in 5 s, longer than any shift."""
 _SPEED_XTOL_REL = 1e-12
 """Relative tolerance of the crossing speeds found [-]."""
+BATCH_TOLERANCE_S = 1e-9
+"""The closed-form plans from rest equal ruckig's within this [s] in every time, and within it times the speed [m]
+in every position (ruckig solves its profiles to ~1e-12 s)."""
+_BISECTIONS = 100
+"""Bisection steps of the closed-form planner: enough to reach float resolution from any bracket."""
+_PEAK_RTOL = 1e-13
+"""Relative tolerance of the closed-form profiles' peak speed (1e-14 s in their durations)."""
+_GOLDEN_STEPS = 80
+"""Golden-section steps refining the earliest arrival between grid speeds (0.618^80 ≈ 2e-17 of the bracket)."""
 
 
 @dataclass(frozen=True)
@@ -112,9 +127,73 @@ class EngagementPlanner:
         v_lo = float(grid[int(np.argmax(ok))])
         return v_lo, float(times[int(np.argmax(ok))]), v_best, t_best
 
+    def _speeds_all(self, start_xi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`_speeds` of every row (nsim, 3): the rows at rest in closed form at once, the others one by one."""
+        n = len(start_xi)
+        rest = _at_rest(start_xi)
+        out = np.zeros((4, n))
+        if rest.any():
+            out[:, rest] = self._speeds_rest(-start_xi[rest, 0])
+        for i in np.flatnonzero(~rest):
+            out[:, i] = self._speeds(start_xi[i])
+        return out[0], out[1], out[2], out[3]
+
+    def _speeds_rest(self, dist: np.ndarray) -> np.ndarray:
+        """:meth:`_speeds` from rest ``dist`` (n,) before neutral, all rows at once: (4, n)."""
+        grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
+        d = dist[:, None]
+        ok = _rest_feasible(d, grid[None, :], self.limits)
+        none = ~ok.any(axis=1)
+        if none.any():
+            i = int(np.argmax(none))
+            raise InfeasibleRequestError(f"no crossing speed reaches neutral from the sleeve state "
+                                         f"{(-float(dist[i]), 0.0, 0.0)} moving forward only")
+        times = np.where(ok, self._rest_arrival(d, grid[None, :]), np.inf)
+        best = np.argmin(times, axis=1)
+        rows = np.arange(len(dist))
+        lo_v, hi_v = grid[np.maximum(best - 1, 0)], grid[np.minimum(best + 1, len(grid) - 1)]
+        v_best, t_best = grid[best], times[rows, best]
+        # Refine interior minima between the grid neighbours (infeasible speeds: never the minimum); a minimum at
+        # the fastest grid speed (from rest the arrival falls all the way) cannot be beaten between it and its
+        # neighbour, as in the scalar search.
+        inner = best < len(grid) - 1
+        if inner.any():
+            d_in, penalty = dist[inner], t_best[inner] + 1.0
+
+            def arrival(v: np.ndarray) -> np.ndarray:
+                return np.where(_rest_feasible(d_in, v, self.limits), self._rest_arrival(d_in, v), penalty)
+
+            found_v = _golden_minimum(arrival, lo_v[inner], hi_v[inner])
+            found_t = arrival(found_v)
+            better = found_t < t_best[inner]
+            v_best[inner] = np.where(better, found_v, v_best[inner])
+            t_best[inner] = np.where(better, found_t, t_best[inner])
+        first = np.argmax(ok, axis=1)
+        return np.stack([grid[first], times[rows, first], v_best, t_best])
+
+    def _rest_arrival(self, dist: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """t_B − t0 from rest ``dist`` before neutral at crossing speed v (broadcasting), closed form."""
+        return _rest_to_speed(dist, v, self.limits)[2] + self.point_b_m / v
+
+    def _rest_plans(self, dist: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`_one` for rows (n,) at rest ``dist`` before neutral, at once: durations and jerks (n, 23) in
+        ruckig's layout (2 brake, 7 main, 2 accel phases; the cruise; the stop likewise), t_B − t0, t_clear − t0."""
+        n = len(dist)
+        lim = self.limits
+        d1, j1, t1 = _rest_to_speed(dist, v, lim)
+        # The stop from (B, v) to rest at full depth is the time reverse of rest → v over the same distance.
+        d3, j3, _ = _rest_to_speed(np.full(n, self.end_m - self.point_b_m), v, lim)
+        cruise = self.point_b_m / v
+        z = np.zeros((n, 2))
+        durations = np.concatenate([z, d1, z, cruise[:, None], z, d3[:, ::-1], z], axis=1)
+        jerks = np.concatenate([z, j1, z, np.zeros((n, 1)), z, j3[:, ::-1], z], axis=1)
+        start = np.stack([-dist, np.zeros(n), np.zeros(n)], axis=1)
+        clear = _crossing_times(start, durations[:, :_CRUISE], jerks[:, :_CRUISE], self.clear_m)
+        return durations, jerks, t1 + cruise, clear
+
     def earliest_arrival_s(self, start_xi: np.ndarray, t0: np.ndarray) -> np.ndarray:
         """Earliest t_B (nsim,) from ξ-states ``start_xi`` (nsim, 3) at times ``t0`` (nsim,)."""
-        return np.array([t0[i] + self._speeds(start_xi[i])[3] for i in range(len(t0))])
+        return np.asarray(t0, float) + self._speeds_all(np.asarray(start_xi, float))[3]
 
     def plan(self, start_xi: np.ndarray, t0: np.ndarray, arrival_s: np.ndarray, direction: np.ndarray
              ) -> EngagementPlan:
@@ -130,36 +209,52 @@ class EngagementPlanner:
             i = int(np.argmax(start_xi[:, 0] >= 0.0))
             raise ParameterError(f"start_xi[{i}] = {start_xi[i, 0]!r} m is out of range; valid: (-inf, 0) (before "
                                  f"neutral)")
-        rows = []
         speeds, clears, stretched = np.zeros(n), np.zeros(n), np.zeros(n, bool)
         late = []
+        v_los, t_los, v_his, t_his = self._speeds_all(start_xi)
         for i in range(n):
-            v_lo, t_lo, v_hi, t_hi = self._speeds(start_xi[i])
+            v_lo, t_lo, t_hi = v_los[i], t_los[i], t_his[i]
             want = arrival_s[i] - t0[i]
             if want < t_hi - 1e-9:
                 late.append(f"arrival_s[{i}] = {arrival_s[i]:.6g} s < earliest {t0[i] + t_hi:.6g} s")
-                continue
-            if want > t_lo + 1e-9:
+            elif want > t_lo + 1e-9:
                 late.append(f"arrival_s[{i}] = {arrival_s[i]:.6g} s > latest {t0[i] + t_lo:.6g} s (crossing neutral "
                             f"at {1e3 * v_lo:.2g} mm/s; any later the sleeve would have to stop in neutral)")
-                continue
-            v = v_hi
-            dur, jerk, t_b, clear = self._one(start_xi[i], v)
-            if want > t_b + 1e-9:
-                late_by = lambda v, i=i, want=want: self._one(start_xi[i], v)[2] - want  # noqa: E731
-                # the arrival falls monotonically from v_lo to v_best: one root between them
-                v = v_lo if late_by(v_lo) <= 0 else scipy.optimize.brentq(
-                    late_by, v_lo, v_hi, xtol=_SPEED_XTOL_REL * v_lo, rtol=4 * np.finfo(float).eps)
-                dur, jerk, t_b, clear = self._one(start_xi[i], v)
-                dur[_CRUISE] += want - t_b  # the cruise closes what is left of the root's tolerance: exact arrival
-                stretched[i] = True
-            rows.append((dur, jerk))
-            speeds[i], clears[i] = v, t0[i] + clear
         if late:
             raise InfeasibleRequestError("engagement arrivals are infeasible: " + "; ".join(late[:5])
                                          + (f" (and {len(late) - 5} more)" if len(late) > 5 else ""))
-        durations = np.stack([r[0] for r in rows])
-        jerks = np.stack([r[1] for r in rows]) * direction[:, None]
+        want = arrival_s - t0
+        rest = _at_rest(start_xi)
+        durations, jerks = np.zeros((n, 2 * _CRUISE + 1)), np.zeros((n, 2 * _CRUISE + 1))
+        for i in np.flatnonzero(~rest):
+            v = v_his[i]
+            dur, jerk, t_b, clear = self._one(start_xi[i], v)
+            if want[i] > t_b + 1e-9:
+                late_by = lambda v, i=i: self._one(start_xi[i], v)[2] - want[i]  # noqa: E731
+                # the arrival falls monotonically from v_lo to v_best: one root between them
+                v = v_los[i] if late_by(v_los[i]) <= 0 else scipy.optimize.brentq(
+                    late_by, v_los[i], v, xtol=_SPEED_XTOL_REL * v_los[i], rtol=4 * np.finfo(float).eps)
+                dur, jerk, t_b, clear = self._one(start_xi[i], v)
+                dur[_CRUISE] += want[i] - t_b  # the cruise closes what is left of the root's tolerance: exact arrival
+                stretched[i] = True
+            durations[i], jerks[i] = dur, jerk
+            speeds[i], clears[i] = v, t0[i] + clear
+        if rest.any():
+            ids = np.flatnonzero(rest)
+            dist, w, v = -start_xi[ids, 0], want[ids], v_his[ids].copy()
+            slow = w > self._rest_arrival(dist, v) + 1e-9
+            if slow.any():
+                # the arrival falls monotonically from v_lo to v_best: bisect all the stretched rows at once
+                lo, hi = v_los[ids][slow], v[slow]
+                d_s, w_s = dist[slow], w[slow]
+                at_lo = self._rest_arrival(d_s, lo) - w_s <= 0
+                root = _falling_root(lambda x: self._rest_arrival(d_s, x) - w_s, lo, hi, _SPEED_XTOL_REL * lo)
+                v[slow] = np.where(at_lo, lo, root)
+            dur, jerk, t_b, clear = self._rest_plans(dist, v)
+            dur[slow, _CRUISE] += w[slow] - t_b[slow]  # the cruise closes the root's tolerance: exact arrival
+            durations[ids], jerks[ids] = dur, jerk
+            speeds[ids], clears[ids], stretched[ids] = v, t0[ids] + clear, slow
+        jerks = jerks * direction[:, None]
         start_x = start_xi * direction[:, None]
         traj = SleeveTrajectory(t0, start_x, durations, jerks)
         return EngagementPlan(traj, t0 + np.cumsum(durations, axis=1)[:, _CRUISE], speeds, clears, stretched)
@@ -167,6 +262,126 @@ class EngagementPlanner:
 
 _CRUISE = 11
 """Index of the cruise segment: after the 11 phases of ruckig's run-up profile."""
+
+
+def _at_rest(start_xi: np.ndarray) -> np.ndarray:
+    """(n,) rows of ξ-states (n, 3) at rest (zero speed and acceleration): planned in closed form."""
+    return (start_xi[:, 1] == 0.0) & (start_xi[:, 2] == 0.0)
+
+
+def _pulse(dv: np.ndarray, limits: SleeveLimits) -> tuple[np.ndarray, np.ndarray]:
+    """(jerk phase, constant-acceleration phase) [s] of the time-optimal speed change |dv| between zero
+    accelerations: jerk up, hold a_max if reached, jerk down; it lasts 2·t_j + t_a."""
+    a, j = limits.max_acceleration_m_per_s2, limits.max_jerk_m_per_s3
+    dv = np.abs(dv)
+    short = dv <= a * a / j
+    return np.where(short, np.sqrt(dv / j), a / j), np.where(short, 0.0, dv / a - a / j)
+
+
+def _pulse_distance(v_from: np.ndarray, v_to: np.ndarray, limits: SleeveLimits) -> np.ndarray:
+    """Distance covered by :func:`_pulse` from v_from to v_to (its speed is point-symmetric about the mean)."""
+    tj, ta = _pulse(v_to - v_from, limits)
+    return 0.5 * (v_from + v_to) * (2 * tj + ta)
+
+
+def _rest_feasible(dist: np.ndarray, v: np.ndarray, limits: SleeveLimits) -> np.ndarray:
+    """From rest, ``dist`` before neutral: can the sleeve reach speed v there moving forward only (broadcasting)?
+    Only if one pulse to v fits; otherwise the time-optimal profile overshoots neutral and comes back."""
+    return _pulse_distance(np.zeros_like(v), v, limits) <= dist * (1 + 1e-12)
+
+
+def _rest_to_speed(dist: np.ndarray, v: np.ndarray, limits: SleeveLimits
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The time-optimal profile from rest over ``dist`` to speed v with zero acceleration (broadcasting, where
+    :func:`_rest_feasible`): a pulse up to the peak speed v_p ≥ v, a cruise at v_p, a pulse down to v; v_p is v_max
+    when the pulses leave room, else where they cover ``dist`` exactly (their distance rises with v_p: false
+    position). Durations and jerks (..., 7) in ruckig's order of its 7 main phases,
+    and the duration [s]."""
+    dist, v = np.broadcast_arrays(np.asarray(dist, float), np.asarray(v, float))
+    j, v_max = limits.max_jerk_m_per_s3, limits.max_velocity_m_per_s
+
+    def cover(vp: np.ndarray) -> np.ndarray:
+        return _pulse_distance(np.zeros_like(vp), vp, limits) + _pulse_distance(vp, v, limits)
+
+    top = cover(np.full(v.shape, v_max)) <= dist
+    # No peak to find where v_max fits or v is infeasible (masked by the callers): brackets that hold no root.
+    settled = top | (cover(v) > dist)
+    hi = np.where(settled, v, v_max)
+    x = _falling_root(lambda vp: np.where(settled, 0.0, dist - cover(vp)), v, hi,
+                      _PEAK_RTOL * np.maximum(v, 1e-300))
+    vp = np.where(top, v_max, np.where(settled, v, x))  # within 1e-13: the cruise's distance off by < 1e-15 m
+    cruise = np.maximum(dist - cover(vp), 0.0) / vp
+    tj_up, ta_up = _pulse(vp, limits)
+    tj_dn, ta_dn = _pulse(vp - v, limits)
+    durations = np.stack([tj_up, ta_up, tj_up, cruise, tj_dn, ta_dn, tj_dn], axis=-1)
+    jerks = np.broadcast_to(np.array([j, 0.0, -j, 0.0, -j, 0.0, j]), durations.shape).copy()
+    return durations, jerks, durations.sum(axis=-1)
+
+
+def _golden_minimum(f, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Golden-section search for the minimum of the vectorised f on [lo, hi] (n,), every row at once."""
+    g = (math.sqrt(5.0) - 1.0) / 2.0
+    a, b = lo.astype(float).copy(), hi.astype(float).copy()
+    c, d = b - g * (b - a), a + g * (b - a)
+    fc, fd = f(c), f(d)
+    for _ in range(_GOLDEN_STEPS):
+        left = fc < fd  # the minimum is in [a, d]: d becomes the new right point, c the new inner one
+        a, b = np.where(left, a, c), np.where(left, d, b)
+        new = np.where(left, b - g * (b - a), a + g * (b - a))
+        f_new = f(new)
+        c, d, fc, fd = (np.where(left, new, d), np.where(left, c, new), np.where(left, f_new, fd),
+                        np.where(left, fc, f_new))
+    return 0.5 * (a + b)
+
+
+def _falling_root(f, lo: np.ndarray, hi: np.ndarray, xtol: np.ndarray) -> np.ndarray:
+    """The root of the falling vectorised f between lo and hi (f(lo) ≥ 0 ≥ f(hi)), every row at once: the
+    Illinois variant of false position, until no estimate moves by more than ``xtol`` (n,)."""
+    f_lo, f_hi = f(lo), f(hi)
+    x = 0.5 * (lo + hi)
+    side = np.zeros(lo.shape, int)
+    for _ in range(_BISECTIONS):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            new = hi - f_hi * (hi - lo) / (f_hi - f_lo)
+        new = np.where(np.isfinite(new), np.clip(new, lo, hi), 0.5 * (lo + hi))
+        fx = f(new)
+        moved = np.abs(new - x)
+        x = new
+        if np.all((moved <= xtol) | (fx == 0)):
+            break
+        below = fx > 0  # the root is above x
+        f_hi = np.where(below & (side == 1), 0.5 * f_hi, f_hi)  # hi kept twice in a row: halve its weight
+        f_lo = np.where(~below & (side == -1), 0.5 * f_lo, f_lo)
+        lo, f_lo = np.where(below, x, lo), np.where(below, fx, f_lo)
+        hi, f_hi = np.where(below, hi, x), np.where(below, f_hi, fx)
+        side = np.where(below, 1, -1)
+    return x
+
+
+def _crossing_times(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray, xi: float) -> np.ndarray:
+    """:func:`_time_of_crossing` of every row (start (n, 3), segments (n, nseg)), by bisection on each row's
+    crossing segment; profiles that move forward only."""
+    n, nseg = durations.shape
+    states = np.empty((n, nseg + 1, 3))
+    states[:, 0] = start
+    for k in range(nseg):
+        x, v, a = states[:, k].T
+        tau, jk = durations[:, k], jerks[:, k]
+        states[:, k + 1] = np.stack([x + tau * (v + tau * (a / 2 + tau * jk / 6)), v + tau * (a + tau * jk / 2),
+                                     a + tau * jk], axis=1)
+    reached = states[:, 1:, 0] >= xi
+    seg = np.argmax(reached, axis=1)
+    rows = np.arange(n)
+    x, v, a = states[rows, seg].T
+    jk, length = jerks[rows, seg], durations[rows, seg]
+    lo, hi = np.zeros(n), length.copy()
+    for _ in range(_BISECTIONS):
+        mid = 0.5 * (lo + hi)
+        past = _beyond(mid, x - xi, v, a, jk) >= 0
+        lo, hi = np.where(past, lo, mid), np.where(past, mid, hi)
+    t = np.concatenate([np.zeros((n, 1)), np.cumsum(durations, axis=1)], axis=1)[rows, seg] + 0.5 * (lo + hi)
+    t = np.where(reached.any(axis=1), t, np.inf)
+    return np.where(start[:, 0] >= xi, 0.0, t)
 
 
 def _min_velocity(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray) -> float:

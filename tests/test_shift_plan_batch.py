@@ -1,0 +1,76 @@
+"""The engagement planner's closed form from rest, all simulations at once, against its scalar ruckig path (the
+reference): the same plans within BATCH_TOLERANCE_S, the same refusals."""
+
+import numpy as np
+import pytest
+
+from nsamt_mj import geometry
+from nsamt_mj.controllers import shift_plan
+from nsamt_mj.controllers.shift_plan import BATCH_TOLERANCE_S, EngagementPlanner
+from nsamt_mj.controllers.tracking import sleeve_limits
+from nsamt_mj.errors import InfeasibleRequestError
+from nsamt_mj.params import Params
+
+P = Params()
+LAYOUT = geometry.axial_layout(P.teeth)
+
+
+def _planner(params: Params = P) -> EngagementPlanner:
+    layout = geometry.axial_layout(params.teeth)
+    return EngagementPlanner(sleeve_limits(params), clear_m=-layout.tips_meet_m + params.shift.clear_margin_m,
+                             point_b_m=layout.tips_meet_m, end_m=layout.engaged_m)
+
+
+def _scalar(monkeypatch):
+    """Every row through ruckig, one by one (the reference)."""
+    monkeypatch.setattr(shift_plan, "_at_rest", lambda s: np.zeros(len(s), bool))
+
+
+SLOW = P.replace(shift_actuator={"resistance_ohm": 10 * P.shift_actuator.resistance_ohm})
+"""A sleeve so slow (10x the shift motor's resistance) that other limits bind."""
+
+
+@pytest.mark.parametrize("params", [P, SLOW], ids=["default", "slow sleeve"])
+def test_plans_from_rest_equal_the_scalar_planner(params, monkeypatch):
+    planner = _planner(params)
+    rng = np.random.default_rng(3)
+    n = 12
+    end = geometry.axial_layout(params.teeth).engaged_m
+    start = np.stack([-end + rng.uniform(-3e-5, 3e-5, n), np.zeros(n), np.zeros(n)], axis=1)
+    t0 = rng.uniform(0.01, 0.02, n)
+    later = np.array([0.0, 1e-6, 1e-3, 0.01, 0.05, 0.3] * 2)
+
+    def plans():
+        earliest = planner.earliest_arrival_s(start, t0)
+        return earliest, planner.plan(start, t0, earliest + later, np.where(np.arange(n) % 2, 1.0, -1.0))
+
+    e_batch, batch = plans()
+    _scalar(monkeypatch)
+    e_ref, ref = plans()
+    tol = BATCH_TOLERANCE_S
+    np.testing.assert_allclose(e_batch, e_ref, rtol=0, atol=tol)
+    np.testing.assert_allclose(batch.arrival_time_s, ref.arrival_time_s, rtol=0, atol=tol)
+    np.testing.assert_allclose(batch.clear_time_s, ref.clear_time_s, rtol=0, atol=tol)
+    np.testing.assert_allclose(batch.crossing_speed_m_per_s, ref.crossing_speed_m_per_s, rtol=tol)
+    np.testing.assert_array_equal(batch.stretched, ref.stretched)
+    assert batch.stretched.sum() == n - 2  # all but the earliest arrivals
+    v_max = planner.limits.max_velocity_m_per_s
+    for t in np.linspace(0.0, float(np.max(ref.trajectory.end_time_s)) + 0.01, 400):
+        a, b = (p.trajectory.sample(np.full(n, t))[:, :2] for p in (batch, ref))
+        np.testing.assert_allclose(a[:, 0], b[:, 0], rtol=0, atol=tol * v_max)
+        np.testing.assert_allclose(a[:, 1], b[:, 1], rtol=0, atol=tol * planner.limits.max_acceleration_m_per_s2)
+
+
+def test_refusals_are_the_scalar_planners(monkeypatch):
+    planner = _planner()
+    start = np.tile([-LAYOUT.engaged_m, 0.0, 0.0], (3, 1))
+    t0 = np.zeros(3)
+    earliest = planner.earliest_arrival_s(start, t0)
+    arrival = earliest + np.array([0.0, -1e-3, 10.0])
+    with pytest.raises(InfeasibleRequestError) as batch:
+        planner.plan(start, t0, arrival, np.ones(3))
+    _scalar(monkeypatch)
+    with pytest.raises(InfeasibleRequestError) as ref:
+        planner.plan(start, t0, arrival, np.ones(3))
+    assert str(batch.value) == str(ref.value)
+    assert "arrival_s[1]" in str(ref.value) and "arrival_s[2]" in str(ref.value)
