@@ -42,8 +42,9 @@ TIPS_STALL_SPEED_FRACTION = 0.3
 """... and moving at less than this fraction of the planned speed ..."""
 TIPS_STALL_TICKS = 2
 """... for this many ticks has met the ring's tips: the hold lets go so the chamfers can finish the alignment."""
-TAKEUP_TIMEOUT_S = 0.06
-"""The torque recovery starts at the latest this long after the take-up began [s]."""
+TAKEUP_TIMEOUT_S = 0.13
+"""The torque recovery starts at the latest this long after the take-up began [s]: the closing-speed take-up
+crosses the whole backlash (0.11 rad) in 90-120 ms (lag 2-8 ms, tests/test_takeup.py)."""
 TAKEUP_MIN_LEAD_S = 0.002
 """The take-up arrives at least this long after its earliest possible arrival [s]."""
 _PLAN_ROUNDS = 3

@@ -35,17 +35,18 @@ IDEAL = {"mode": "realistic", "resolver_bits_per_electrical_rev": 16, "resolver_
 
 SWEEPS: dict[str, list[tuple[str, dict]]] = {
     "output/motor sample skew [ms]": [
-        (f"{s:g}", {"sensors": {**IDEAL, "tone_wheel_latency_s": s * 1e-3}}) for s in (0.0, 0.5, 1.0, 2.0)],
+        (f"{s:g}", {"sensors": {**IDEAL, "tone_wheel_latency_s": s * 1e-3}}) for s in (0.0, 2.0, 4.0)],
     "latency on all sensors [ticks]": [
-        (f"{k}", {"sensors": {**IDEAL, "can_delay_ticks": k, "local_delay_ticks": k}}) for k in (0, 1, 2, 3)],
+        (f"{k}", {"sensors": {**IDEAL, "can_delay_ticks": k, "local_delay_ticks": k}}) for k in (1, 3, 5)],
     "drive-motor torque lag [× nominal]": [
-        (f"{x:g}", {"sensors": IDEAL, "drive_motor": {"true_torque_lag_scale": x}}) for x in (1.0, 2.0, 3.0)],
-    "drive-motor torque error [%]": [
-        (f"{e:+g}", {"sensors": IDEAL, "drive_motor": {"true_torque_gain": 1 + e / 100}})
-        for e in (-20.0, -10.0, 10.0, 20.0)],
+        (f"{x:g}", {"sensors": IDEAL, "drive_motor": {"true_torque_lag_scale": x}}) for x in (2.0, 3.0, 4.0)],
+    "drive-motor torque below demand [%]": [
+        (f"{e:g}", {"sensors": IDEAL, "drive_motor": {"true_torque_gain": 1 - e / 100}}) for e in (20.0, 30.0)],
+    "drive-motor torque above demand [%]": [
+        (f"{e:g}", {"sensors": IDEAL, "drive_motor": {"true_torque_gain": 1 + e / 100}}) for e in (20.0, 30.0)],
     "resolver [bit per mech. rev.]": [
         (f"{b}", {"sensors": {**IDEAL, "resolver_bits_per_electrical_rev": b, "resolver_pole_pairs": 1,
-                              "resolver_noise_electrical_rad": 4e-4}}) for b in (12, 10, 8)],
+                              "resolver_noise_electrical_rad": 4e-4}}) for b in (10, 8)],
     "realistic combination": [
         ("default sensors, lag 2×, torque −5 %, +100 N·m step", {
             "drive_motor": {"true_torque_lag_scale": 2.0, "true_torque_gain": 0.95},

@@ -1,0 +1,122 @@
+"""Backlash take-up (closing-speed loop) and the active strategy's robustness pieces: the fitted motor lag in the
+alignment, and a re-timing the planner cannot meet failing only its own simulation."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from nsamt_mj.controllers.alignment import AlignmentController
+from nsamt_mj.controllers.bang_bang import alignment_error
+from nsamt_mj.controllers.sequencer import ShiftPhase, ShiftSequencer
+from nsamt_mj.controllers.takeup import BacklashTakeup, closing_speed_rad_per_s
+from nsamt_mj.errors import InfeasibleRequestError, ParameterError
+from nsamt_mj.params import Params
+
+GAIN = 1.0 / (1.5 * 0.0457)  # g = 1/(i·J_in) [1/(kg·m²)]
+DT = 1e-3
+FLANK = -0.056
+
+
+def test_closing_speed_is_the_braking_curve():
+    gap = np.array([-1e-3, 0.0, 1e-3, 0.002, 1.0])
+    v = closing_speed_rad_per_s(gap, max_speed=1.5, decel=300.0, contact_speed=0.1)
+    np.testing.assert_allclose(v[:2], 0.1)
+    np.testing.assert_allclose(v[2:4], 0.1 + np.sqrt(2 * 300.0 * gap[2:4]))
+    assert v[4] == 1.5
+    assert np.all(np.diff(v) >= 0)
+
+
+def _take_up(lag_s: float, lead_s: float, gap0: float, omega0: float = 0.0, d_f: float = -2.0):
+    """The take-up on a ring with a first-order torque lag (exact per step), until contact: its speed then."""
+    tu = BacklashTakeup(GAIN, 60.0, FLANK)
+    theta, omega, torque = np.array([FLANK + gap0]), np.array([omega0]), np.zeros(1)
+    tu.start(np.ones(1, bool), omega)
+    h = 1e-5
+    for k in range(int(0.3 / DT)):
+        demand = tu.command(omega, theta, np.full(1, d_f), dt=DT, lead_s=lead_s)
+        assert np.all(np.abs(demand) <= 60.0 + 1e-9)
+        for _ in range(int(DT / h)):
+            torque = demand + (torque - demand) * math.exp(-h / lag_s)
+            omega = omega + (-GAIN * torque + d_f) * h
+            theta = theta + omega * h
+            if theta[0] <= FLANK:
+                return float(omega[0]), k * DT
+    raise AssertionError("the take-up never reached the flank")
+
+
+@pytest.mark.parametrize("lag_s", [0.002, 0.004, 0.006, 0.008])
+@pytest.mark.parametrize("gap0", [0.003, 0.05, 0.112])
+def test_take_up_meets_the_flank_slowly_whatever_the_lag(lag_s, gap0):
+    """Told the lag (the estimator's fit), the ring meets the flank at about the contact speed, within 125 ms."""
+    speed, t = _take_up(lag_s, lag_s + DT, gap0)
+    assert -0.35 < speed < 0.0
+    assert t < 0.125
+
+
+def test_take_up_rejects_bad_parameters():
+    with pytest.raises(ParameterError, match="torque_limit_n_m"):
+        BacklashTakeup(GAIN, 0.0, FLANK)
+    with pytest.raises(ParameterError, match="before start"):
+        BacklashTakeup(GAIN, 10.0, FLANK).command(np.zeros(1), np.zeros(1), np.zeros(1), dt=DT)
+
+
+def _aligned_arrival(plant_lag_s: float, told_lag_s: float | None, measured_torque: bool) -> tuple[float, float]:
+    """Closed loop of the alignment on an exact lagged plant: |Δω| and |alignment error| at the planned arrival."""
+    pitch = 2 * math.pi / 24
+    ctl = AlignmentController(GAIN, 250.0, DT, 1, pitch_rad=pitch, theta_aligned_rad=0.0,
+                              torque_time_constant_s=0.002)
+    if told_lag_s is not None:
+        ctl.set_torque_time_constant(told_lag_s)
+    omega, theta, torque = np.array([-60.0]), np.array([0.3]), np.zeros(1)
+    t_arr = float(ctl.earliest_arrival(0.0, omega, theta, 0.0)[0]) + 0.03
+    ctl.plan(0.0, t_arr)
+    h = 1e-5
+    for k in range(round(t_arr / DT)):
+        demand = ctl.command(k * DT, omega, theta, 0.0, delivered_torque_n_m=torque if measured_torque else None)
+        for _ in range(int(DT / h)):
+            torque = demand + (torque - demand) * math.exp(-h / plant_lag_s)
+            omega = omega - GAIN * torque * h
+            theta = theta + omega * h
+    return abs(float(omega[0])), abs(float(alignment_error(theta, 0.0, pitch)[0]))
+
+
+def test_alignment_with_the_measured_torque_and_fitted_lag_arrives_on_a_late_motor():
+    """A motor 3× later than nominal: the open-loop lag model arrives with Δω of rad/s, the measured torque with
+    the fitted lag at rest and in the gap's centre."""
+    blind_omega, _ = _aligned_arrival(0.006, None, False)
+    omega, error = _aligned_arrival(0.006, 0.006, True)
+    assert blind_omega > 1.0
+    assert omega < 0.3 and error < 0.005
+
+
+def test_set_torque_time_constant_checks_its_argument():
+    ctl = AlignmentController(GAIN, 250.0, DT, 2, pitch_rad=0.26, theta_aligned_rad=0.0, torque_time_constant_s=0.002)
+    with pytest.raises(ParameterError, match="tau_s"):
+        ctl.set_torque_time_constant(np.array([0.002, -1.0]))
+    ctl.set_torque_time_constant(np.array([0.002, 0.004]))
+    np.testing.assert_allclose(ctl.torque_lag_s, [0.002, 0.004])
+
+
+def test_a_retiming_the_planner_cannot_meet_fails_only_its_simulation():
+    p = Params()
+    seq = ShiftSequencer(p, 3, "active")
+    seq.tracker.reset(np.full(3, -3.5e-3 / p.shift_actuator.finger_length_m), 0.0)  # still in the old gear
+    strategy = seq.strategy_impl
+    strategy.arrival_s[:] = 0.2
+    original = strategy.planner.plan
+
+    def plan(start, t0, arrival, direction):
+        if np.any(arrival > 100.0):
+            raise InfeasibleRequestError("arrival_s = 123 s is out of reach")
+        return original(start, t0, arrival, direction)
+
+    strategy.planner.plan = plan
+    t = np.full(3, 0.05)
+    late = np.ones(3, bool)
+    strategy._stretch_online(late, t, np.array([0.25, 123.0, 0.26]))
+    assert seq.phase[1] == ShiftPhase.FAILED and "cannot be re-timed" in seq.failure[1]
+    assert seq.phase[0] != ShiftPhase.FAILED and seq.phase[2] != ShiftPhase.FAILED
+    assert strategy.arrival_s[0] > 0.25 and strategy.arrival_s[2] > 0.26
