@@ -45,7 +45,7 @@ def _trajectory(p: Params, *, ticks: int, lag_scale: float = 1.0, gain: float = 
         rows.append({"t": t, "theta_m": e.motor[:, 0] - th_m, "omega_m": e.motor[:, 1] - w_m,
                      "theta_o": e.output[:, 0] - th_o, "omega_o": e.output[:, 1] - w_o,
                      "d_theta": rel.delta_theta_rad - (th_o - th_m / 1.5), "d_theta_std": rel.delta_theta_std_rad,
-                     "road": e.road_load_n_m() - load})
+                     "road": e.road_load_n_m() - load, "lag": est.torque_lag_s.copy()})
         demand = np.full(n, 200.0 * math.copysign(1.0, math.sin(2 * math.pi * t / 0.04)))
         est.command(t, demand)
         ts, o, m, q = [], [], [], []
@@ -126,3 +126,10 @@ def test_at_does_not_change_the_filters():
         np.testing.assert_array_equal(err_a[key], err_b[key])
     with pytest.raises(Exception, match="before the first step"):
         DrivelineEstimator(P, 1).at(0.0)
+
+
+@pytest.mark.parametrize("lag_scale", [0.5, 1.0, 2.0, 3.0])
+def test_fits_how_late_the_motor_runs(lag_scale):
+    """The inverter's delivered-torque reports against the demands sent give the real lag within 10 %."""
+    err = _trajectory(P, ticks=120, lag_scale=lag_scale, gain=0.95)
+    np.testing.assert_allclose(err["lag"][-1], lag_scale * P.drive_motor.torque_time_constant_s, rtol=0.1)
