@@ -9,8 +9,8 @@ loop. At each tick it
    the dog clutch to the tick's instant;
 3. gives the sequencer those estimates as its measurements and Eq. 20's Δf from the output shaft's estimated
    deceleration — never the true road load;
-4. tells the estimator the torque demand it sent, and writes the environment's road load and sleeve interference
-   into the commands (the sequencer's own are overwritten: it does not know them).
+4. tells the estimator the torque demand it sent. The closed loop owns the environment and writes its road load
+   and sleeve interference into the plant (the sequencer's guesses of them go nowhere).
 
 :func:`run_sensed_shift` runs one batch of shifts like that on the plant with the true drive-motor lag and gain
 (:func:`~nsamt_mj.environment.plant_model`) and returns the robustness metrics per simulation.
@@ -44,13 +44,12 @@ class SensedShiftController:
     It is both the loop's controller and an observer of its per-step records (pass it in both roles).
     """
 
-    def __init__(self, sequencer: ShiftSequencer, params: Params, index: Index, environment: Environment,
-                 direction: ShiftDirection, *, initial_output_speed_rad_per_s: np.ndarray,
+    def __init__(self, sequencer: ShiftSequencer, params: Params, index: Index, direction: ShiftDirection, *,
+                 initial_output_speed_rad_per_s: np.ndarray,
                  initial_motor_speed_rad_per_s: np.ndarray, sim_ids: np.ndarray | None = None) -> None:
         self.sequencer = sequencer
         self.params = params
         self.nsim = sequencer.nsim
-        self.environment = environment
         self.sensors = SensorModels(params, self.nsim, sim_ids=sim_ids)
         self.estimator = DrivelineEstimator(params, self.nsim,
                                             initial_output_speed_rad_per_s=initial_output_speed_rad_per_s,
@@ -114,9 +113,6 @@ class SensedShiftController:
             lag(self.estimator.torque_lag_s)
         cmd = self.sequencer.step(seen)
         self.estimator.command(t, cmd.drive_torque_demand_n_m)
-        env = self.environment.controls(t, meas.output_speed_rad_per_s)
-        cmd.road_load_n_m = env.road_load_n_m
-        cmd.sleeve_disturbance_n = env.sleeve_disturbance_n
         return cmd
 
 
@@ -147,15 +143,15 @@ def run_sensed_shift(params: Params, strategy: str, initial_angle_rad: Sequence[
     angles = np.atleast_1d(np.asarray(initial_angle_rad, float))
     nsim = len(angles)
     model = compile_model(params)
-    loop = ClosedLoop(plant_model(model, params), params, nsim, nthread=nthread)
+    env = Environment(params, nsim, road_load_n_m=road_load_n_m)
+    loop = ClosedLoop(plant_model(model, params), params, nsim, nthread=nthread, environment=env)
     w_out = np.broadcast_to(np.asarray(params.driveline.output_speed_rad_per_s if output_speed_rad_per_s is None
                                        else output_speed_rad_per_s, float), (nsim,)).copy()
     initial = shift_initial_state(params, direction, angles, model, output_speed_rad_per_s=w_out)
     seq = ShiftSequencer(params, nsim, strategy, direction, TrackingLaw.BACKSTEPPING)
-    env = Environment(params, nsim, road_load_n_m=road_load_n_m)
     i_old, _ = gear_ratios(params.driveline, direction)
     # The TCU has been driving before: its prior is the speeds its sensors showed, within the filter's spread.
-    ctrl = SensedShiftController(seq, params, loop.index, env, direction, initial_output_speed_rad_per_s=w_out,
+    ctrl = SensedShiftController(seq, params, loop.index, direction, initial_output_speed_rad_per_s=w_out,
                                  initial_motor_speed_rad_per_s=i_old * w_out)
     contact = ContactMetricsRecorder(loop, params, direction.target_ring,
                                      clash_threshold_n=params.shift.clash_force_threshold_n,

@@ -22,6 +22,7 @@ from mujoco import batch as mjbatch
 
 from nsamt_mj import sensors
 from nsamt_mj.driveline import sleeve_travel_m
+from nsamt_mj.environment import Environment
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Controller, Measurements, Observer, RunResult, TickRecord
 from nsamt_mj.model import JOINTS, Index
@@ -44,15 +45,20 @@ class ClosedLoop:
       params: the parameters it was built from (timestep, control period).
       nsim: number of simulations.
       nthread: batch threads, 0 for all CPUs.
+      environment: the plant's environment (:class:`~nsamt_mj.environment.Environment`): when given, the loop
+        writes its road load and sleeve interference into the plant and ignores the controller's
+        (``Commands.road_load_n_m``, ``sleeve_disturbance_n``), so no controller decides what acts on the plant.
     """
 
-    def __init__(self, model: mujoco.MjModel, params: Params, nsim: int, *, nthread: int = 0) -> None:
+    def __init__(self, model: mujoco.MjModel, params: Params, nsim: int, *, nthread: int = 0,
+                 environment: Environment | None = None) -> None:
         if nsim < 1:
             raise ParameterError(f"nsim = {nsim} must be ≥ 1")
         self.model = model
         self.params = params
         self.nsim = nsim
         self.index = Index.of(model)
+        self.environment = environment
         self.substeps = params.simulation.substeps
         self.batch = mjbatch.Batch(model, nsim, nthread=nthread)
         self._warn_names = _warning_names()
@@ -103,8 +109,13 @@ class ClosedLoop:
             ctrl = b.ctrl
             ctrl[:, idx.ctrl["shift_motor"]] = cmd.shift_voltage_v
             ctrl[:, idx.ctrl["drive_motor"]] = cmd.drive_torque_demand_n_m
-            ctrl[:, idx.ctrl["road_load"]] = cmd.road_load_n_m
-            ctrl[:, idx.ctrl["sleeve_disturbance"]] = cmd.sleeve_disturbance_n
+            if self.environment is not None:
+                env = self.environment.controls(t0, meas.output_speed_rad_per_s)
+                ctrl[:, idx.ctrl["road_load"]] = env.road_load_n_m
+                ctrl[:, idx.ctrl["sleeve_disturbance"]] = env.sleeve_disturbance_n
+            else:
+                ctrl[:, idx.ctrl["road_load"]] = cmd.road_load_n_m
+                ctrl[:, idx.ctrl["sleeve_disturbance"]] = cmd.sleeve_disturbance_n
             ids = np.flatnonzero(active)
             out = self._out if len(ids) == self.nsim else self._subset_buffers(len(ids))
             try:

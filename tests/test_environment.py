@@ -49,3 +49,39 @@ def test_plant_model_has_the_true_lag_and_gain():
     same = plant_model(model, Params())
     np.testing.assert_array_equal(same.actuator_dynprm, model.actuator_dynprm)
     np.testing.assert_array_equal(same.actuator_gainprm, model.actuator_gainprm)
+
+
+def test_the_closed_loop_writes_the_environment_not_the_controller_s_guess():
+    """With an environment the loop ignores what a controller says about road load and interference."""
+    from nsamt_mj.interfaces import Commands
+    from nsamt_mj.sim import ClosedLoop
+    from nsamt_mj.state import make_state
+
+    p = Params().replace(environment={"road_load_step_n_m": 100.0, "road_load_step_time_s": 0.002})
+    model = compile_model(p)
+    env = Environment(p, 2, road_load_n_m=np.array([10.0, 30.0]))
+    loop = ClosedLoop(model, p, 2, environment=env)
+
+    class Liar:
+        done = np.zeros(2, bool)
+
+        def step(self, meas):
+            return Commands(np.zeros(2), np.zeros(2), np.full(2, 1e4), np.full(2, -1e4))
+
+    class Tape:
+        def __init__(self):
+            self.road, self.force, self.t = [], [], []
+
+        def on_tick(self, record):
+            self.road.append(record.ctrl[:, 0, loop.index.ctrl["road_load"]].copy())
+            self.force.append(record.ctrl[:, 0, loop.index.ctrl["sleeve_disturbance"]].copy())
+            self.t.append(record.time_s[0] - p.simulation.timestep_s)
+
+    tape = Tape()
+    initial = make_state(model, p, sleeve_position_m=0.0, output_speed_rad_per_s=100.0, motor_speed_rad_per_s=200.0,
+                         nsim=2)
+    loop.run(Liar(), initial, 0.004, [tape])
+    for t, road, force in zip(tape.t, tape.road, tape.force, strict=True):
+        np.testing.assert_allclose(road, -env.road_load_magnitude_n_m(t))
+        np.testing.assert_allclose(force, disturbance.sleeve_force_n(np.full(2, t), p.disturbance))
+    assert -tape.road[-1][0] == pytest.approx(110.0)
