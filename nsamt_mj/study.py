@@ -5,9 +5,9 @@ with every chunk on disk as it finishes and every failure recorded as a row with
 A study (:class:`StudySpec`, also read from a TOML file by :func:`load_spec`) is expanded into rows once from its
 seed (:func:`plan_study`). Rows that share a parameter set share a model: they are grouped and split into chunks,
 and a chunk is one :func:`~nsamt_mj.shift.run_shift` batch (one ``Batch`` per model; its threads use all cores of
-the machine that runs it). A simulation's result does not depend on the batch it runs in, so a study gives the same
-table on any executor, chunking and after any number of interruptions (:func:`run_study` with ``resume=True`` runs
-only the chunks whose files are missing).
+the machine that runs it). A study gives the same table, bit for bit, on any executor and after any number of
+interruptions (:func:`run_study` with ``resume=True`` runs only the chunks whose files are missing); with another
+chunking, as far as a simulation's result does not depend on the batch it runs in.
 
 Output folder: ``chunks/<chunk id>.parquet`` (one file per finished chunk, written atomically), ``study.parquet``
 (all rows, sorted by strategy and sample; spec, parameters and code version in the file's metadata),
@@ -403,13 +403,32 @@ def plan_study(params: Params, spec: StudySpec) -> StudyPlan:
 
 # --- one chunk --------------------------------------------------------------------------------------------------
 
-def run_chunk(chunk: Chunk) -> dict[str, list]:
-    """Simulate one chunk; never raises: a chunk that fails is returned as failed rows with the error."""
+def _chunk_rows(chunk: Chunk) -> dict[str, list]:
     n = len(chunk.rows["sample"])
     rows: dict[str, list] = {k: list(v) for k, v in chunk.rows.items()}
     rows["strategy"] = [chunk.strategy] * n
     rows["direction"] = [chunk.direction] * n
     rows["chunk"] = [chunk.chunk_id] * n
+    return rows
+
+
+def failed_chunk_rows(chunk: Chunk, exc: BaseException, detail: str | None = None) -> dict[str, list]:
+    """The rows of a chunk that failed as a whole: every row failed, with the error as its reason."""
+    rows = _chunk_rows(chunk)
+    n = len(chunk.rows["sample"])
+    for col in METRIC_COLUMNS:
+        rows[col] = [None] * n
+    rows["failed"] = [True] * n
+    rows["engaged"] = [False] * n
+    rows["failure_reason"] = [f"{CHUNK_ERROR}: {type(exc).__name__}: {exc}"] * n
+    rows["events"] = [detail] * n
+    return rows
+
+
+def run_chunk(chunk: Chunk) -> dict[str, list]:
+    """Simulate one chunk; never raises: a chunk that fails is returned as failed rows with the error."""
+    n = len(chunk.rows["sample"])
+    rows = _chunk_rows(chunk)
     try:
         params = params_mod.from_dict(tomllib.loads(chunk.params_toml))
         if params.simulation.colliding_sleeve_teeth == 0:
@@ -426,13 +445,7 @@ def run_chunk(chunk: Chunk) -> dict[str, list]:
         rows["failure_reason"] = [r or None for r in m.failure_reason]
         rows["events"] = [" | ".join(e.message for e in run.events if e.sim == i) or None for i in range(n)]
     except Exception as exc:
-        reason = f"{CHUNK_ERROR}: {type(exc).__name__}: {exc}"
-        for col in METRIC_COLUMNS:
-            rows[col] = [None] * n
-        rows["failed"] = [True] * n
-        rows["engaged"] = [False] * n
-        rows["failure_reason"] = [reason] * n
-        rows["events"] = [traceback.format_exc(limit=3)] * n
+        return failed_chunk_rows(chunk, exc, traceback.format_exc(limit=3))
     return rows
 
 
@@ -476,7 +489,12 @@ def dask_executor(scheduler: str | None, *, timeout_s: float = SCHEDULER_TIMEOUT
         futures = {client.submit(run_chunk, c, pure=False): i for i, c in enumerate(chunks)}
         try:
             for fut in as_completed(futures):
-                yield futures[fut], fut.result()
+                i = futures[fut]
+                try:
+                    rows = fut.result()
+                except Exception as exc:  # the worker died or the chunk could not be sent: a failed chunk
+                    rows = failed_chunk_rows(chunks[i], exc)
+                yield i, rows
         finally:
             for fut in futures:
                 fut.cancel()

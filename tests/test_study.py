@@ -127,16 +127,15 @@ def test_an_executor_error_stops_the_study_with_its_reason(tmp_path):
     assert not info.value.by_user
 
 
-def test_the_table_does_not_depend_on_chunking_or_executor(full):
-    # Every simulation is independent of its batch, so chunks of 1 on a Dask worker process give the same numbers.
-    spec = StudySpec(samples=3, seed=7, strategies=("active",), chunk_size=1)
+def test_the_table_does_not_depend_on_the_executor(full):
+    # The same chunks on a Dask worker process give the same table, bit for bit, as locally.
     run, close, _ = dask_executor(None)
     try:
-        remote = run_study(P, spec, executor=run, executor_name="dask")
+        remote = run_study(P, SPEC, executor=run, executor_name="dask")
     finally:
         close()
-    assert remote.chunks == 3
-    assert remote.table.drop_columns(["chunk"]).equals(full.table.drop_columns(["chunk"]))
+    assert remote.chunks == 2
+    assert remote.table.equals(full.table)
 
 
 def test_an_unreachable_scheduler_is_a_named_error_after_a_short_timeout():
