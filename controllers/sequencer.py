@@ -75,6 +75,9 @@ class ShiftSequencer:
         self._last_demand = np.zeros(nsim)
         self._engaged = np.zeros(nsim, bool)
         self._recovered_s = np.full(nsim, np.nan)
+        self.settled = np.zeros(nsim, bool)
+        """set by an observer of the plant (``shift.SettleMonitor``): the shift's metrics cannot change any more, so
+        a recovered shift ends before ``shift.settle_time_s``."""
         self._started = False
 
     @property
@@ -170,7 +173,8 @@ class ShiftSequencer:
             <= RECOVERED_TOLERANCE * max(self.drive_torque_new, 1.0))
         self._recovered_s[recovered] = t[recovered]
         times.mark("torque_recovered_s", recovered, t)
-        finished = rec & (t - self._recovered_s >= sp.settle_time_s - 1e-12)
+        finished = rec & ((t - self._recovered_s >= sp.settle_time_s - 1e-12)
+                          | (self.settled & ~np.isnan(self._recovered_s)))
         machine.enter(finished, ShiftPhase.DONE, t)
         demand[machine.phase == ShiftPhase.DONE] = self.drive_torque_new
         demand = np.clip(demand, -p.drive_motor.torque_limit_n_m, p.drive_motor.torque_limit_n_m)

@@ -25,7 +25,7 @@ from nsamt_mj.interfaces import Observer, RunResult
 from nsamt_mj.metrics import ContactMetricsRecorder
 from nsamt_mj.model import compile_model
 from nsamt_mj.params import Params
-from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
+from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder, contact_wrench
 from nsamt_mj.state import InitialState, make_state
 
 MAX_SHIFT_DURATION_S = 1.0
@@ -47,6 +47,48 @@ def expected_teeth_torque_n_m(params: Params, direction: ShiftDirection) -> floa
     torque = min(params.shift.recovery_torque_n_m, params.drive_motor.torque_limit_n_m)
     dl = params.driveline
     return torque * (dl.gear2_ratio if direction is ShiftDirection.UP else dl.gear1_ratio)
+
+
+SETTLE_QUIET_RAD_PER_S = 0.05
+"""Settle criterion: the target ring and the sleeve turn together within this [rad/s] over two ticks (no flank
+rattle) ..."""
+SETTLE_LEVEL = 0.75
+"""... the teeth carry at least this fraction of :func:`expected_teeth_torque_n_m` (well above
+:data:`RECOVERED_TORQUE_FRACTION`) ..."""
+SETTLE_CLUNK = 2.0
+"""... and their peak is behind: either it exceeds this multiple of the expected torque (above any overshoot of the
+half-shafts' wind-up, a damped response to a torque ramp that overshoots by less than 100 %), or the torque is
+falling and :data:`SETTLE_FALL` of the expected torque below its peak (past the wind-up's overshoot)."""
+SETTLE_FALL = 0.01
+
+
+class SettleMonitor:
+    """Observer that ends recovered shifts once their metrics are settled (``ShiftSequencer.settled``), at the
+    latest after ``shift.settle_time_s``: the peak circumferential torque is behind, the teeth carry the torque,
+    nothing rattles. The peaks (axial, circumferential) stay those of the fixed settle time."""
+
+    def __init__(self, loop: ClosedLoop, params: Params, seq: ShiftSequencer, ring: int) -> None:
+        self.seq, self.ring, self.index = seq, ring, loop.index
+        self.expected = expected_teeth_torque_n_m(params, seq.direction)
+        n = loop.nsim
+        self.peak, self.last_mean, self.last_quiet = np.zeros(n), np.full(n, np.inf), np.zeros(n, bool)
+        self._dt = params.simulation.timestep_s
+
+    def on_tick(self, record) -> None:
+        on = record.active
+        _, torque = contact_wrench(record.sensordata, self.index, self.ring)
+        torque = np.abs(torque)
+        qv = record.qvel
+        slip = qv[..., self.index.qvel["output_shaft"]] - qv[..., self.index.qvel[f"ring{self.ring}"]]
+        quiet = np.all(np.abs(slip) < SETTLE_QUIET_RAD_PER_S, axis=1)
+        mean = torque.mean(axis=1)
+        self.peak = np.where(on, np.maximum(self.peak, torque.max(axis=1)), self.peak)
+        after = record.time_s[0] - self._dt >= self.seq.times.torque_recovered_s  # False while NaN
+        e = self.expected
+        behind = (self.peak >= SETTLE_CLUNK * e) | ((mean < self.last_mean) & (mean <= self.peak - SETTLE_FALL * e))
+        self.seq.settled |= on & after & quiet & self.last_quiet & (mean >= SETTLE_LEVEL * e) & behind
+        self.last_mean = np.where(on, mean, self.last_mean)
+        self.last_quiet = np.where(on, quiet, self.last_quiet)
 
 
 def shift_initial_state(params: Params, direction: ShiftDirection, initial_angle_rad: np.ndarray,
@@ -153,8 +195,11 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
               trace_sim: int | None = 0, observers: Callable[[ClosedLoop], Sequence[Observer]] | None = None,
               nthread: int = 0, duration_s: float = MAX_SHIFT_DURATION_S,
               output_speed_rad_per_s: Sequence[float] | np.ndarray | None = None,
-              road_load_n_m: Sequence[float] | np.ndarray | None = None) -> ShiftRun:
+              road_load_n_m: Sequence[float] | np.ndarray | None = None, settle_early: bool = False) -> ShiftRun:
     """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch.
+
+    ``settle_early`` ends each shift once its metrics have settled (:class:`SettleMonitor`, for studies) instead of
+    always ``shift.settle_time_s`` after the torque is recovered.
 
     ``observers`` makes extra observers (e.g. a Rerun recorder) for the batch's closed loop.
     ``output_speed_rad_per_s`` and ``road_load_n_m`` (nsim,) vary the shift speed (hence the speed difference the
@@ -185,6 +230,8 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
                                      clash_threshold_n=params.shift.clash_force_threshold_n,
                                      engaged_m=seq.xi_engaged)
     recorders: list[Observer] = [contact]
+    if settle_early:
+        recorders.append(SettleMonitor(loop, params, seq, direction.target_ring))
     tracer = None
     if trace_sim is not None:
         tracer = TraceRecorder(loop, trace_sim)
