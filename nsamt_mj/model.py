@@ -302,8 +302,9 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
                         objtype=mujoco.mjtObj.mjOBJ_BODY, objname=f"ring{k_ring}",
                         reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
                         intprm=[CONTACT_POINTS.dataspec, 2, CONTACT_SLOTS])
-    _set_tooth_springs(spec, p, sleeve_teeth, roofs, flanks)
-    _collide_subset(spec, p, sleeve_teeth, [*roofs[1], *roofs[2], *flanks[1], *flanks[2]])
+    colliding = _collide_subset(p, sleeve_teeth)
+    _set_tooth_springs(spec, p, colliding, roofs, flanks)
+    _share_springs(spec, p, [*roofs[1], *roofs[2], *flanks[1], *flanks[2]])
     return spec
 
 
@@ -316,28 +317,30 @@ def colliding_sleeve_teeth(params: Params) -> int:
     return next(k for k in range(want, n + 1) if n % k == 0)
 
 
-def _collide_subset(spec: mujoco.MjSpec, params: Params, sleeve_teeth: list[mujoco.MjsGeom],
-                    ring_pieces: list[mujoco.MjsGeom]) -> None:
-    """Only every (N/n)-th sleeve tooth collides (:func:`colliding_sleeve_teeth`), the others are drawn only.
+def _collide_subset(params: Params, sleeve_teeth: list[mujoco.MjsGeom]) -> list[mujoco.MjsGeom]:
+    """Only every (N/n)-th sleeve tooth collides (:func:`colliding_sleeve_teeth`), the others are drawn only;
+    returns the colliding ones (only they get flank pairs)."""
+    n_all, n = params.teeth.tooth_count, colliding_sleeve_teeth(params)
+    step = n_all // n
+    for k, g in enumerate(sleeve_teeth):
+        if k % step:
+            g.contype, g.conaffinity = 0, 0
+    return sleeve_teeth[::step]
+
+
+def _share_springs(spec: mujoco.MjSpec, params: Params, ring_pieces: list[mujoco.MjsGeom]) -> None:
+    """With n of the N sleeve teeth colliding, every tooth contact N/n times stiffer and more damped.
 
     Every tooth contact is an independent spring-damper (penalty limit) and all tooth pairs of a ring touch alike
     (the teeth are identical and evenly spaced), so scaling each contact's stiffness, damping and friction damping
     (the direct solref is linear in both) by N/n keeps the ring's summed force, torque and friction as with all N.
     """
-    n_all, n = params.teeth.tooth_count, colliding_sleeve_teeth(params)
-    if n == n_all:
+    share = params.teeth.tooth_count / colliding_sleeve_teeth(params)
+    if share == 1:
         return
-    share, step = n_all / n, n_all // n
-    off = {g.name for k, g in enumerate(sleeve_teeth) if k % step}
-    for g in sleeve_teeth:
-        if g.name in off:
-            g.contype, g.conaffinity = 0, 0
-    for pair in list(spec.pairs):
-        if pair.geomname1 in off or pair.geomname2 in off:
-            spec.delete(pair)
-        else:
-            pair.solref = [share * v for v in pair.solref]
-            pair.solreffriction = [share * v for v in pair.solreffriction]
+    for pair in spec.pairs:
+        pair.solref = [share * v for v in pair.solref]
+        pair.solreffriction = [share * v for v in pair.solreffriction]
     for g in ring_pieces:
         g.solref = [share * v for v in g.solref]
 
