@@ -6,6 +6,7 @@ Timing assertions are lenient (a shared 2-core machine): counts of injected faul
 from __future__ import annotations
 
 import json
+import os
 import socket
 import threading
 import time
@@ -15,7 +16,7 @@ import pytest
 
 from nsamt_mj import params as params_mod
 from nsamt_mj.hil import protocol
-from nsamt_mj.hil.clock import TickClock
+from nsamt_mj.hil.clock import TickClock, realtime_priority
 from nsamt_mj.hil.compare import best_shift_s, compare
 from nsamt_mj.hil.controller import run_controller
 from nsamt_mj.hil.job import HilJob, make_plant
@@ -70,6 +71,15 @@ def test_clock_counts_a_late_tick_as_a_deadline_miss():
     assert st["ticks"] == 6
     assert st["deadline_misses"] >= 1
     assert st["period_ms"]["max"] > 4.0
+
+
+def test_real_time_scheduling_is_opt_in_and_undone():
+    with realtime_priority(None) as granted:
+        assert granted == "not requested"
+    before = os.sched_getscheduler(0)
+    with realtime_priority(1) as granted:
+        assert granted.startswith(("SCHED_FIFO 1", "refused"))
+    assert os.sched_getscheduler(0) == before
 
 
 def test_lag_of_a_delayed_copy_is_found():
