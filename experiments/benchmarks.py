@@ -13,6 +13,11 @@ Rows:
 - ``batch_throughput``: physics steps per second of a batch of 64 active shifts (initial angles spread over a
   pitch) through the closed loop on all CPUs vs one thread (ratio); for reference the same for MuJoCo alone,
   open-loop ``mujoco.rollout`` of the shifts' initial states (flanks engaged) for 2000 steps.
+- ``study_throughput``: physics steps per second of the default study's first chunk of each strategy as
+  ``nsamt-mj study`` runs it (its samples, chunk size, model and settle criterion, all CPUs) through the closed loop
+  vs ``Batch.rollout`` alone replaying the controls it recorded, tick by tick on the same simulations, from the same
+  initial states, with the same model, batch size and threads, recording the same per-step fields (ratio; the
+  closed loop includes the model compile); ``*_qpos_only`` rows: the replay recording qpos only.
 
 "The default shift" is the active 1→2 upshift from the default initial angle, as ``nsamt-mj shift`` runs it
 (``run_shift`` with the per-step trace of simulation 0; the model compile, ≈10 ms, is included).
@@ -32,6 +37,7 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
+from mujoco import batch as mjbatch
 from mujoco import rollout
 
 from nsamt_mj import geometry
@@ -44,8 +50,11 @@ from nsamt_mj.params import Params
 from nsamt_mj.rerun import Recordings, RerunObserver
 from nsamt_mj.shift import run_shift, shift_initial_state
 from nsamt_mj.state import make_state
+from nsamt_mj.study import STUDY_COLLIDING_SLEEVE_TEETH, StudySpec, plan_study
 
 DEFAULT_ANGLE_RAD = math.radians(DEFAULT_INITIAL_ANGLE_DEG)
+CLOSED_LOOP_RECORD = ("qpos", "qvel", "act", "ctrl", "sensordata", "xpos", "xquat")
+"""What ``nsamt_mj.sim.ClosedLoop`` records at every physics step (so does the replay of ``study_throughput``)."""
 OPEN_LOOP_STEPS = 2000
 """Steps per simulation of the open-loop reference rollout in ``batch_throughput`` (40 ms, flanks engaged)."""
 
@@ -231,9 +240,75 @@ def bench_batch_throughput(nsim: int = 64) -> dict[str, float]:
     return out
 
 
+class _ControlRecorder:
+    """Observer keeping each tick's controls (held over the tick) and the simulations that stepped in it."""
+
+    def __init__(self) -> None:
+        self.ticks: list[tuple[np.ndarray, np.ndarray]] = []
+
+    def on_tick(self, record) -> None:
+        ids = np.flatnonzero(record.active)
+        self.ticks.append((ids, record.ctrl[ids, 0].copy()))
+
+
+def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
+    """Closed-loop study chunks vs open-loop ``Batch.rollout`` replaying their controls: physics steps/s."""
+    spec = StudySpec() if chunk_size is None else StudySpec(samples=chunk_size, chunk_size=chunk_size)
+    base = Params()
+    plan = plan_study(base, spec)
+    p = base.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH})
+    out: dict[str, float] = {"study_chunk_size": float(spec.chunk_size), "study_ncpu": float(os.cpu_count() or 1)}
+    totals = {"closed": [0.0, 0.0]}
+    for strategy in spec.strategies:
+        chunk = next(c for c in plan.chunks if c.strategy == strategy)
+        rows = {k: np.asarray(v) for k, v in chunk.rows.items()}
+        angles, speeds, loads = rows["initial_angle_rad"], rows["output_speed_rad_per_s"], rows["road_load_n_m"]
+        rec = _ControlRecorder()
+        t0, c0 = time.perf_counter(), time.process_time()
+        run_shift(p, strategy, angles, direction=spec.direction, trace_sim=None, output_speed_rad_per_s=speeds,
+                  road_load_n_m=loads, settle_early=True, observers=lambda loop, rec=rec: [rec])
+        closed, closed_cpu = time.perf_counter() - t0, time.process_time() - c0
+        model = compile_model(p)
+        substeps = p.simulation.substeps
+        steps = float(sum(len(ids) for ids, _ in rec.ticks) * substeps)
+        batch = mjbatch.Batch(model, len(angles))
+        initial = shift_initial_state(p, ShiftDirection(spec.direction), angles, model, output_speed_rad_per_s=speeds)
+        out[f"study_{strategy}_physics_steps_per_shift"] = steps / len(angles)
+        out[f"study_{strategy}_closed_loop_steps_per_s"] = steps / closed
+        totals["closed"][0] += steps
+        totals["closed"][1] += closed
+        # The replay records what the closed loop records (the metrics' inputs), and, for reference, qpos only.
+        for label, record in (("", CLOSED_LOOP_RECORD), ("_qpos_only", ("qpos",))):
+            batch.reset()
+            batch.qpos[:], batch.qvel[:], batch.act[:] = initial.qpos, initial.qvel, initial.act
+            batch.ctrl[:] = 0.0
+            batch.forward()
+            buffers: dict[int, dict[str, np.ndarray]] = {}
+            t0, c0 = time.perf_counter(), time.process_time()
+            for ids, ctrl in rec.ticks:
+                batch.ctrl[ids] = ctrl
+                buf = buffers.get(len(ids))
+                buffers[len(ids)] = batch.rollout(substeps, record=record, ids=ids, out=buf)
+            replay, replay_cpu = time.perf_counter() - t0, time.process_time() - c0
+            out[f"study_{strategy}_open_loop_rollout{label}_steps_per_s"] = steps / replay
+            out[f"study_{strategy}_closed_over_open{label}"] = replay / closed
+            # CPU time (all threads) is what a busy machine does not distort: the same ratio per CPU-second.
+            out[f"study_{strategy}_closed_over_open{label}_cpu"] = replay_cpu / closed_cpu
+            totals.setdefault(f"open{label}", [0.0, 0.0])
+            totals[f"open{label}"][0] += steps
+            totals[f"open{label}"][1] += replay
+    out["study_closed_loop_steps_per_s"] = totals["closed"][0] / totals["closed"][1]
+    for label in ("", "_qpos_only"):
+        rate = totals[f"open{label}"][0] / totals[f"open{label}"][1]
+        out[f"study_open_loop_rollout{label}_steps_per_s"] = rate
+        out[f"study_closed_over_open{label}"] = out["study_closed_loop_steps_per_s"] / rate
+    return out
+
+
 BENCHES: dict[str, Callable[[], dict[str, float]]] = {
     "mj_step": bench_mj_step, "control_tick": bench_control_tick, "shift_vs_replay": bench_shift_vs_replay,
-    "rerun_save_vs_off": bench_rerun_save_vs_off, "batch_throughput": bench_batch_throughput}
+    "rerun_save_vs_off": bench_rerun_save_vs_off, "batch_throughput": bench_batch_throughput,
+    "study_throughput": bench_study_throughput}
 
 
 def main(argv: list[str] | None = None) -> int:
