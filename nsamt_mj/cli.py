@@ -372,7 +372,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--load-range", type=_finite_float, nargs=2, default=None, metavar=("LOW", "HIGH"),
                    help="road load at the output shaft [N·m] (default 0 60)")
     p.add_argument("--chunk-size", type=_int_at_least(1), default=None, metavar="N",
-                   help="samples per batch (default 64)")
+                   help="samples per batch (default 128)")
     p.add_argument("--progress", choices=("auto", "bar", "lines", "off"), default="auto",
                    help="progress on stderr: a bar on a terminal, periodic lines otherwise (default auto)")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")

@@ -184,8 +184,9 @@ class StudySpec:
     output_speed_range_rad_per_s: tuple[float, float] = (60.0, 160.0)
     """shift speed at the output shaft: sets the speed difference Δω = ω_out·(1 − i_old/i_new)."""
     road_load_range_n_m: tuple[float, float] = (0.0, 60.0)
-    chunk_size: int = 64
-    """samples per batch: more use the cores better, fewer keep a failure's blast radius and memory small."""
+    chunk_size: int = 128
+    """samples per batch: more use the cores better (the per-tick Python work is shared by more simulations), fewer
+    keep a failure's blast radius and memory small."""
     inputs: Mapping[str, Distribution] = field(default_factory=dict)
     """per-shift inputs by name (:data:`INPUTS`), overriding the defaults above."""
     parameters: Mapping[str, Distribution] = field(default_factory=dict)
