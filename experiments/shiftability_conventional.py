@@ -8,11 +8,11 @@ one) against the speed difference at the tips, the tooth count and the backlash,
 One study (:mod:`nsamt_mj.study`), both strategies over the same grid: the conventional speed threshold
 (``shift.conventional_speed_threshold_rad_per_s``), ``teeth.tooth_count`` and ``teeth.sleeve_tooth_width_m``
 (which sets the backlash), ``N`` random shifts per grid point (initial angle uniform over the pitch, output speed
-60–160 rad/s, road load 0–60 N·m). The drive motor is limited to 60 N·m for the study: with the default 250 N·m its
-speed loop removes any speed difference during the slow blind push (≈ 47 ms through the chamfer zone), so the tips
-always met at |Δω| < 0.2 rad/s whatever the threshold; a weaker motor still synchronising while the sleeve moves
-lets a high threshold reach the tips with 0.3–10 rad/s. The speed-difference axis is the measured |Δω| when the tips
-meet (column ``tips_delta_omega_rad_per_s``), binned.
+60–160 rad/s, road load 0–60 N·m). The drive motor is limited to 60 N·m for the study: the speed loop runs on
+during the slow blind push (≈ 47 ms through the chamfer zone alone), and with the default 250 N·m the tips met at
+|Δω| < 0.2 rad/s at thresholds up to 12 rad/s (at 60 N·m up to 24 rad/s); a motor still synchronising when the
+sleeve arrives (threshold 1000 rad/s: push at once) gives the tips 0.2–44 rad/s, set by the sampled output speed.
+The speed-difference axis is the measured |Δω| when the tips meet (column ``tips_delta_omega_rad_per_s``), binned.
 
 A clash is ``clash_events > 0`` (axial tooth force above the clash threshold before the flanks overlap); a failed or
 blocked engagement is a row that did not reach full depth (``engaged`` false: blocked on the tips, refused, or
