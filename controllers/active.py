@@ -23,6 +23,9 @@ from nsamt_mj.controllers.tracking import ShiftActuatorTracker
 from nsamt_mj.errors import InfeasibleRequestError
 from nsamt_mj.params import Params
 
+ALIGNMENT_PLAN_TORQUE_FRACTION = 0.85
+"""The alignment plans with this fraction of the motor's torque limit: a motor up to ~15 % weaker than nominal
+(measured: −5 % with a 2× lag at 160 rad/s clashed in 8 of 8 with full-torque plans) still meets the plan."""
 TAKEUP_TORQUE_LIMIT_N_M = 60.0
 """The backlash take-up's torque bound [N·m]: a quarter of the motor's, so the ring speeds up gently."""
 TAKEUP_OVERREACH_RAD = 1.5e-3
@@ -63,7 +66,8 @@ class ActiveStrategy:
         self.planner = EngagementPlanner(tracker.limits, clear_m=g.clear_m, point_b_m=g.tips_m, end_m=g.end_m)
         self.alignment = AlignmentController(g.accel_gain, dm.torque_limit_n_m, dt, nsim, pitch_rad=g.pitch_rad,
                                              theta_aligned_rad=geometry.ALIGNED_RELATIVE_ANGLE_RAD,
-                                             torque_time_constant_s=dm.torque_time_constant_s)
+                                             torque_time_constant_s=dm.torque_time_constant_s,
+                                             plan_torque_fraction=ALIGNMENT_PLAN_TORQUE_FRACTION)
         # Backlash take-up: a closing-speed loop onto the driving flank.
         half = geometry.engagement_half_window_rad(params.teeth)
         self.takeup = BacklashTakeup(g.accel_gain, TAKEUP_TORQUE_LIMIT_N_M, -half - TAKEUP_OVERREACH_RAD)

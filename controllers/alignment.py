@@ -128,11 +128,13 @@ class AlignmentController:
             The default 80 rad/s is 0.4 of that bound at 1 kHz (200 rad/s) and a sixth of the lag corner 1/τ_T =
             500 rad/s at 2 ms, which the lag-free coordinates compensate only as well as τ_T is known.
         lag_settle_time_constants: the plan ends this many τ_T before the arrival, ≥ 0.
+        plan_torque_fraction: plans use this fraction of T_max, in (0, 1]; the rest is left for the feedback to
+            correct a motor weaker or later than its model without the plan running late.
     """
 
     def __init__(self, accel_gain: float, torque_limit_n_m: float, dt: float, nsim: int, *, pitch_rad: float,
                  theta_aligned_rad: float, torque_time_constant_s: float, hold_bandwidth_rad_per_s: float = 80.0,
-                 lag_settle_time_constants: float = 4.0) -> None:
+                 lag_settle_time_constants: float = 4.0, plan_torque_fraction: float = 1.0) -> None:
         self.accel_gain = float(_positive("accel_gain", accel_gain))
         self.torque_limit_n_m = float(_positive("torque_limit_n_m", torque_limit_n_m))
         self.torque_time_constant_s = float(_nonneg("torque_time_constant_s", torque_time_constant_s))
@@ -145,6 +147,7 @@ class AlignmentController:
         self.hold_bandwidth_rad_per_s = float(_positive("hold_bandwidth_rad_per_s", hold_bandwidth_rad_per_s,
                                                         0.2 / self.dt))
         self.lag_settle_time_constants = float(_nonneg("lag_settle_time_constants", lag_settle_time_constants))
+        self.plan_torque_fraction = float(_positive("plan_torque_fraction", plan_torque_fraction, 1.0))
         self.settle_time_s = self.lag_settle_time_constants * self.torque_time_constant_s
         n = self.nsim
         # The lag the controller works with, per simulation: τ_T until an estimate of the real one is set.
@@ -214,7 +217,8 @@ class AlignmentController:
     def _effective_limit(self, disturbance: np.ndarray) -> np.ndarray:
         # u = −g·T_d + Δf with |T_d| ≤ T_max: |u| ≤ U − |Δf| is reachable in both directions. A disturbance the motor
         # cannot overcome leaves a token bound (every plan then reports infeasible and the demand saturates).
-        return np.maximum(self.accel_limit_rad_per_s2 - np.abs(disturbance), 1e-9 * self.accel_limit_rad_per_s2)
+        u = self.plan_torque_fraction * self.accel_limit_rad_per_s2
+        return np.maximum(u - np.abs(disturbance), 1e-9 * u)
 
     def _lag_free(self, omega: np.ndarray, theta: np.ndarray, torque: np.ndarray,
                   disturbance: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -355,7 +359,10 @@ class AlignmentController:
         target = th + k * p
         y = y_abs - target
 
-        optimal = _min_time(z, y, limit).profile(limit)
+        # Late (no profile within the planning limit meets the arrival): the time-optimal profile at the motor's
+        # full torque, the reserve the plans leave included.
+        full = np.maximum(self.accel_limit_rad_per_s2 - np.abs(df), 1e-9 * self.accel_limit_rad_per_s2)
+        optimal = _min_time(z, y, full).profile(full)
         u_fixed = _mean_accel(fixed.profile, h)
         w = self.hold_bandwidth_rad_per_s
         u_hold = -w * w * y - 2.0 * w * z
