@@ -8,9 +8,11 @@ the disturbance model and the metrics all read these instead of repeating the fo
 from __future__ import annotations
 
 import enum
+import math
 
 import numpy as np
 
+from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import DrivelineParams, Params, ShiftActuatorParams, TeethParams
 
 SLEEVE_RIM_M = 0.012
@@ -89,3 +91,100 @@ def tracking_error_m(finger_length_m: float, shift_shaft_angle_rad: np.ndarray, 
                      ) -> np.ndarray:
     """L·θ_s − x_ref [m]: the tracking error as the paper measures it, on the shift-shaft angle sensor."""
     return sleeve_travel_m(finger_length_m, shift_shaft_angle_rad) - reference_m
+
+
+# ------------------------------------------------------------------------------------- the vehicle (shift quality)
+
+JERK_FILTER_CUTOFF_HZ = 20.0
+"""Cut-off of the low-pass applied to the vehicle's longitudinal acceleration before the jerk is taken [Hz].
+
+The jerk of the raw acceleration is dominated by the teeth's kHz ringing, which the body, seats and occupants do not
+transmit or feel (ISO 2631-1 weights horizontal whole-body vibration down above 2 Hz; shift-quality rating rigs
+low-pass the seat-rail acceleration at 10-30 Hz). 20 Hz keeps the half-shaft (shuffle) mode, the 2-10 Hz surge the
+occupants feel as the clunk, within 1 dB."""
+
+JERK_FILTER_DAMPING_RATIO = 1.0 / np.sqrt(2.0)
+"""ζ of the 2nd-order low-pass: Butterworth, flat pass band and no overshoot of its own beyond 4 %."""
+
+
+class VehicleCoefficients:
+    r"""What turns the vehicle joint's state into the vehicle's longitudinal acceleration, read from the compiled
+    model (the half-shaft tendon's stiffness and damping, the vehicle body's inertia) so the metric uses exactly the
+    forces MuJoCo integrates, and the wheel radius and final drive from ``params.driveline``.
+
+    :math:`a = \frac{r_w}{i_{fd}}\,\frac{T_{hs} + T_{road}}{J_v}`, :math:`T_{hs} = k\,Δθ + c\,Δω` with
+    :math:`Δθ = θ_{out} − θ_v` the half-shaft twist and :math:`T_{road}` the road-load actuator's (signed) torque
+    on the vehicle joint; the same as :math:`F/m` with the vehicle mass :math:`m = J_v i_{fd}^2/r_w^2`.
+    """
+
+    def __init__(self, model, params: Params) -> None:
+        tendon = model.tendon("half_shaft").id
+        self.stiffness_n_m_per_rad = float(model.tendon_stiffness[tendon])
+        self.damping_n_m_s_per_rad = float(model.tendon_damping[tendon])
+        self.vehicle_inertia_kg_m2 = float(model.body_inertia[model.body("vehicle").id, 2])
+        dl = params.driveline
+        self.metres_per_rad = dl.wheel_radius_m / dl.final_drive_ratio
+        """vehicle travel per radian of the vehicle joint (the output shaft's side of the final drive) [m/rad]."""
+
+    def half_shaft_torque_n_m(self, twist_rad: np.ndarray, twist_rate_rad_per_s: np.ndarray) -> np.ndarray:
+        """T_hs = k·Δθ + c·Δω, the torque the half-shafts carry from the output shaft to the vehicle [N·m]."""
+        return self.stiffness_n_m_per_rad * twist_rad + self.damping_n_m_s_per_rad * twist_rate_rad_per_s
+
+    def acceleration_m_per_s2(self, half_shaft_torque_n_m: np.ndarray, road_torque_n_m: np.ndarray) -> np.ndarray:
+        """Longitudinal acceleration of the vehicle at the state [m/s²] (any shape, broadcasting)."""
+        return self.metres_per_rad * (half_shaft_torque_n_m + road_torque_n_m) / self.vehicle_inertia_kg_m2
+
+
+class JerkFilter:
+    r"""The 2nd-order low-pass of the acceleration and its exact derivative, the jerk, for a batch, step by step.
+
+    :math:`\ddot y + 2ζω_c\dot y + ω_c^2 y = ω_c^2 a` with :math:`a` held over each step (zero-order hold, the
+    exact discretisation): the filtered acceleration is :math:`y` and the jerk :math:`\dot y`, a state of the filter,
+    so no differencing adds noise. Initialised at rest on the first sample (:math:`y = a_0`, :math:`\dot y = 0`):
+    a run that starts in steady driving shows no start-up jerk.
+
+    Args:
+      nsim: simulations (rows of every block).
+      dt: sampling period (the physics step) in [s]; the cut-off must be below Nyquist.
+      cutoff_hz: ω_c/2π [Hz].
+      damping_ratio: ζ in (0, 1).
+    """
+
+    def __init__(self, nsim: int, dt: float, *, cutoff_hz: float = JERK_FILTER_CUTOFF_HZ,
+                 damping_ratio: float = JERK_FILTER_DAMPING_RATIO) -> None:
+        if not 0.0 < cutoff_hz < 0.5 / dt:
+            raise ParameterError(f"cutoff_hz = {cutoff_hz!r} must lie in (0, Nyquist = {0.5 / dt:g}) Hz")
+        if not 0.0 < damping_ratio < 1.0:
+            raise ParameterError(f"damping_ratio = {damping_ratio!r} is invalid; valid range (0, 1)")
+        # e^{A·dt} of A = [[0, 1], [−ω², −2ζω]] in closed form (underdamped), and the held input's integral
+        # A⁻¹(e^{A·dt} − I)·B, B = [0, ω²]: plain floats, the same bits in every process.
+        w = 2.0 * math.pi * cutoff_hz
+        sigma, wd = damping_ratio * w, w * math.sqrt(1.0 - damping_ratio**2)
+        decay, c, s = math.exp(-sigma * dt), math.cos(wd * dt), math.sin(wd * dt)
+        a01 = decay * s / wd
+        self._ad = ((decay * (c + sigma / wd * s), a01), (-w * w * a01, decay * (c - sigma / wd * s)))
+        self._bd = (1.0 - self._ad[1][1] - 2.0 * sigma * a01, w * w * a01)
+        self.state = np.zeros((nsim, 2))
+        self._started = np.zeros(nsim, bool)
+
+    def step(self, acceleration: np.ndarray, active: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Filter one block of samples (nsim, nstep); rows not ``active`` (nsim,) keep their state.
+
+        Returns (filtered acceleration, jerk), each (nsim, nstep), the filter's state after each sample.
+        """
+        acc = np.asarray(acceleration, float)
+        act = np.ones(len(acc), bool) if active is None else np.asarray(active, bool)
+        first = act & ~self._started
+        self.state[first, 0], self.state[first, 1] = acc[first, 0], 0.0
+        self._started |= act
+        (a00, a01), (a10, a11) = self._ad
+        b0, b1 = self._bd
+        y, yd = np.empty_like(acc), np.empty_like(acc)
+        y0, yd0 = self.state[:, 0].copy(), self.state[:, 1].copy()
+        # Element-wise, not a matrix product: the same rounding whatever BLAS and thread count a process has, so a
+        # study's table is bit for bit the same on any executor.
+        for j in range(acc.shape[1]):
+            y0, yd0 = a00 * y0 + a01 * yd0 + b0 * acc[:, j], a10 * y0 + a11 * yd0 + b1 * acc[:, j]
+            y[:, j], yd[:, j] = y0, yd0
+        self.state = np.where(act[:, None], np.stack([y0, yd0], axis=1), self.state)
+        return y, yd

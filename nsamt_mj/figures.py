@@ -21,7 +21,7 @@ import numpy as np
 
 from nsamt_mj import geometry
 from nsamt_mj.controllers.sequencer import ShiftPhase
-from nsamt_mj.driveline import sleeve_travel_m, tracking_error_m
+from nsamt_mj.driveline import JERK_FILTER_CUTOFF_HZ, sleeve_travel_m, tracking_error_m
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.sim import Trace
@@ -83,8 +83,8 @@ wrapped angle aliases into a hatch (one wrap every ~4 ms at the start of an upsh
 
 
 def shift_panels(runs: Mapping[str, ShiftRun], out_dir: Path, *, params: Params, prefix: str = "fig11") -> list[Path]:
-    """Fig. 11 (a)-(f) of the traced simulation of each run (strategy name → run), one PNG per panel and one
-    overview."""
+    """Fig. 11 (a)-(f), and (g) the vehicle's acceleration and jerk, of the traced simulation of each run
+    (strategy name → run), one PNG per panel and one overview."""
     out_dir.mkdir(parents=True, exist_ok=True)
     names = list(runs)
     for name, run in runs.items():
@@ -179,15 +179,37 @@ def shift_panels(runs: Mapping[str, ShiftRun], out_dir: Path, *, params: Params,
         each(ax, f, loc="best")
         ax.set(title="(f) planned, measured and true sleeve position", xlabel="t [ms]", ylabel="x [mm]")
 
+    def h(ax: plt.Axes) -> None:
+        ax2 = ax.twinx()
+        for name in names:
+            tr, col, z = runs[name].trace, _COLORS.get(name), _strategy_zorder(name)
+            t = _ms(tr)
+            # The unfiltered acceleration carries the teeth's kHz ringing through the half-shaft's damping: faint,
+            # behind the low-passed one the metrics use.
+            ax.plot(t, tr["vehicle_acceleration_m_per_s2"], color=col, lw=0.5, alpha=0.3, zorder=z - 1)
+            ax.plot(t, tr["vehicle_acceleration_filtered_m_per_s2"], color=col, lw=1.4, zorder=z,
+                    label=f"{name}: a, {JERK_FILTER_CUTOFF_HZ:g} Hz low-pass (faint: unfiltered)")
+            jerk = tr["vehicle_jerk_m_per_s3"]
+            ax2.plot(t, jerk, color=col, ls=":", lw=1.1, zorder=z,
+                     label=f"{name}: jerk (dotted), peak {np.max(np.abs(jerk[tr['time_s'] >= command])):.1f} m/s³")
+        ax.set(title="(g) vehicle longitudinal acceleration and jerk", xlabel="t [ms]", ylabel="a [m/s²]")
+        ax2.set_ylabel("jerk [m/s³]")
+        ax.grid(alpha=0.3)
+        h1, l1 = ax.get_legend_handles_labels()
+        h2, l2 = ax2.get_legend_handles_labels()
+        ax2.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower left")
+
+    command = params.shift.command_time_s
     drawers = {"a_gear_speeds": a, "b_speed_angle_difference": b, "c_phase": c, "d_axial_force": d,
-               "e_drive_torque": e, "f_sleeve_trajectory": g}
+               "e_drive_torque": e, "f_sleeve_trajectory": g, "g_vehicle_acceleration_jerk": h}
     for key, draw in drawers.items():
         fig, ax = plt.subplots(figsize=(7, 3.6))
         draw(ax)
         panels.append(save(fig, out_dir / f"{prefix}_{key}.png"))
-    fig, axes = plt.subplots(3, 2, figsize=(13, 11))
-    for ax, draw in zip(axes.flat, drawers.values(), strict=True):
+    fig, axes = plt.subplots(4, 2, figsize=(13, 14.5))
+    for ax, draw in zip(axes.flat, drawers.values(), strict=False):
         draw(ax)
+    axes.flat[-1].set_axis_off()
     panels.append(save(fig, out_dir / f"{prefix}_overview.png"))
     return panels
 

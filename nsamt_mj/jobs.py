@@ -13,6 +13,7 @@ import numpy as np
 from nsamt_mj import figures
 from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy, parse_enum
 from nsamt_mj.controllers.tracking import TrackingLaw
+from nsamt_mj.driveline import JERK_FILTER_CUTOFF_HZ
 from nsamt_mj.outputs import check_out_dir, staging_dir, write_atomic
 from nsamt_mj.params import Params, dumps
 from nsamt_mj.rerun import Recordings, RerunObserver
@@ -100,6 +101,14 @@ def shift_table(result: dict) -> str:
          *(_fmt(result[n]["peak_loaded_axial_force_n"]) for n in names)],
         ["peak circumferential tooth torque [N·m]",
          *(_fmt(result[n]["peak_circumferential_torque_n_m"], 1, 2) for n in names)],
+        ["clunk torque at the teeth, engaged [N·m]", *(_fmt(result[n].get("clunk_torque_n_m"), 1, 1) for n in names)],
+        ["torque interruption, half-shaft < ½ its torque at the command [ms]",
+         *(_fmt(result[n].get("torque_interruption_s"), 1e3) for n in names)],
+        [f"vehicle acceleration min / max, {JERK_FILTER_CUTOFF_HZ:g} Hz low-pass [m/s²]",
+         *(f"{_fmt(result[n].get('vehicle_acceleration_min_m_per_s2'), 1, 2)} / "
+           f"{_fmt(result[n].get('vehicle_acceleration_max_m_per_s2'), 1, 2)}" for n in names)],
+        [f"peak vehicle jerk, {JERK_FILTER_CUTOFF_HZ:g} Hz low-pass [m/s³]",
+         *(_fmt(result[n].get("peak_jerk_m_per_s3"), 1, 1) for n in names)],
         ["clash events", *(str(result[n]["clash_events"]) for n in names)],
         ["engaged", *("yes" if result[n]["engaged"] else "NO" for n in names)],
         ["torque recovered through the teeth", *("yes" if result[n].get("torque_recovered") else "NO" for n in names)],

@@ -17,7 +17,19 @@ Definitions (the README repeats them):
 - engagement (time and whether it happened): from the true sleeve position crossing neutral to it reaching the
   engaged point — the sequencer decides on the shift-shaft sensor, which runs ahead when the fork winds up;
 - tracking RMS error [mm]: RMS of L·θ_s − x_ref over the steps where a sleeve trajectory is being tracked, and
-  the same with the true sleeve position (including the fork's deflection).
+  the same with the true sleeve position (including the fork's deflection);
+- vehicle longitudinal acceleration a [m/s²]: from the state at every physics step, the half-shaft torque
+  k·Δθ + c·Δω plus the road load on the vehicle inertia, times r_w/i_fd
+  (:class:`~nsamt_mj.driveline.VehicleCoefficients`); its min and max from the shift command on are those of the
+  low-passed acceleration (:class:`~nsamt_mj.driveline.JerkFilter`, 2nd-order Butterworth at
+  :data:`~nsamt_mj.driveline.JERK_FILTER_CUTOFF_HZ`), what the occupants feel;
+- peak jerk [m/s³]: max |d/dt of the low-passed acceleration| from the shift command on (the filter's own
+  derivative state, not a difference);
+- torque interruption time [s]: from the half-shaft torque first falling below :data:`INTERRUPTION_TORQUE_FRACTION`
+  of its value at the shift command to its last rise back above it (NaN if it is still below at the end, or if
+  there was no driving torque at the command);
+- clunk torque at the teeth [N·m]: max |circumferential torque| of the target ring on the sleeve once the sleeve
+  has reached the engaged point, i.e. while the torque is recovered and the backlash taken up.
 """
 
 from __future__ import annotations
@@ -27,13 +39,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj import geometry
-from nsamt_mj.driveline import tracking_error_m
+from nsamt_mj.driveline import JerkFilter, VehicleCoefficients, tracking_error_m
 from nsamt_mj.interfaces import TickRecord
 from nsamt_mj.params import Params
-from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, contact_wrench, reference_between_ticks
+from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, contact_wrench, reference_between_ticks, vehicle_columns
 
 CLASH_QUIET_S = 0.002
 """Time below the clash threshold that ends a clash episode [s]."""
+
+INTERRUPTION_TORQUE_FRACTION = 0.5
+"""The torque counts as interrupted while the half-shafts carry less than this fraction of their torque at the shift
+command: half the driving torque is where the occupants notice the loss of pull (the "torque hole")."""
 
 
 @dataclass
@@ -55,6 +71,18 @@ class ContactMetrics:
     """first time the true sleeve position reaches the engaged point (flanks carrying torque) [s]."""
     final_circumferential_torque_n_m: np.ndarray
     """mean |torque| of the target ring's teeth on the sleeve over the last control tick the simulation ran [N·m]."""
+    vehicle_acceleration_min_m_per_s2: np.ndarray
+    """min of the low-passed longitudinal acceleration from the shift command on [m/s²]."""
+    vehicle_acceleration_max_m_per_s2: np.ndarray
+    """max of the low-passed longitudinal acceleration from the shift command on [m/s²]."""
+    peak_jerk_m_per_s3: np.ndarray
+    """max |jerk| of the low-passed acceleration from the shift command on [m/s³]."""
+    torque_interruption_s: np.ndarray
+    """half-shaft torque below :data:`INTERRUPTION_TORQUE_FRACTION` of its value at the command [s]."""
+    torque_interruption_start_s: np.ndarray
+    """when the half-shaft torque first fell below that level [s]."""
+    clunk_torque_n_m: np.ndarray
+    """max |torque| of the target ring's teeth on the sleeve once it is engaged [N·m]."""
 
 
 class ContactMetricsRecorder:
@@ -92,6 +120,15 @@ class ContactMetricsRecorder:
         self._sq_true = np.zeros(n)
         self._max = np.zeros(n)
         self._count = np.zeros(n)
+        self.command_s = params.shift.command_time_s
+        self.vehicle = VehicleCoefficients(loop.model, params)
+        self._jerk = JerkFilter(n, self.dt)
+        self._acc_min, self._acc_max = np.full(n, np.inf), np.full(n, -np.inf)
+        self._peak_jerk = np.zeros(n)
+        self._torque_ref = np.full(n, np.nan)
+        self._below_first, self._below_last = np.full(n, np.nan), np.full(n, np.nan)
+        self._below_now = np.zeros(n, bool)
+        self._clunk = np.zeros(n)
 
     def on_tick(self, record: TickRecord) -> None:
         idx = self.loop.index
@@ -111,6 +148,8 @@ class ContactMetricsRecorder:
         self._peak_loaded = np.maximum(self._peak_loaded, np.maximum(axial.max(axis=1), 0.0))
         self._peak_t = np.maximum(self._peak_t, np.abs(torque).max(axis=1))
         self._final_t = np.where(act, np.abs(torque).mean(axis=1), self._final_t)
+        self._clunk = np.maximum(self._clunk, np.where(xi >= self.engaged_m, np.abs(torque), 0.0).max(axis=1))
+        self._vehicle(record, act)
         before_flanks = self.sign * x < self.flanks_overlap_m
         clash = (axial > self.threshold) & before_flanks
         nsub = clash.shape[1]
@@ -141,10 +180,38 @@ class ContactMetricsRecorder:
             self._max = np.maximum(self._max, np.where(w, np.abs(err), 0.0).max(axis=1))
             self._count += np.where(w[:, 0], err.shape[1], 0)
 
+    def _vehicle(self, record: TickRecord, act: np.ndarray) -> None:
+        cols = vehicle_columns(self.vehicle, self._jerk, self.loop.index, record.qpos, record.qvel, record.ctrl, act)
+        shifting = (record.time_s >= self.command_s)[None, :] & act[:, None]
+        acc = cols["vehicle_acceleration_filtered_m_per_s2"]
+        self._acc_min = np.minimum(self._acc_min, np.where(shifting, acc, np.inf).min(axis=1))
+        self._acc_max = np.maximum(self._acc_max, np.where(shifting, acc, -np.inf).max(axis=1))
+        self._peak_jerk = np.maximum(self._peak_jerk,
+                                     np.where(shifting, np.abs(cols["vehicle_jerk_m_per_s3"]), 0.0).max(axis=1))
+        torque = cols["half_shaft_torque_n_m"]
+        new_ref = shifting.any(axis=1) & np.isnan(self._torque_ref)
+        self._torque_ref[new_ref] = torque[new_ref, shifting[new_ref].argmax(axis=1)]
+        below = shifting & (torque < INTERRUPTION_TORQUE_FRACTION * self._torque_ref[:, None])  # False while NaN
+        any_below = below.any(axis=1)
+        first = any_below & np.isnan(self._below_first)
+        self._below_first[first] = record.time_s[below[first].argmax(axis=1)] - self.dt
+        last_step = below.shape[1] - 1 - below[:, ::-1].argmax(axis=1)
+        self._below_last = np.where(any_below, record.time_s[last_step], self._below_last)
+        self._below_now = np.where(act, below[:, -1], self._below_now)
+
     def result(self) -> ContactMetrics:
         cnt = np.maximum(self._count, 1)
         rms = np.where(self._count > 0, np.sqrt(self._sq / cnt) * 1e3, np.nan)
         rms_true = np.where(self._count > 0, np.sqrt(self._sq_true / cnt) * 1e3, np.nan)
         return ContactMetrics(self._peak_f.copy(), self._peak_loaded.copy(), self._peak_t.copy(),
                               self._events.copy(), self._first.copy(), self._energy.copy(), rms, rms_true,
-                              self._max * 1e3, self._neutral.copy(), self._engaged.copy(), self._final_t.copy())
+                              self._max * 1e3, self._neutral.copy(), self._engaged.copy(), self._final_t.copy(),
+                              np.where(np.isfinite(self._acc_min), self._acc_min, np.nan),
+                              np.where(np.isfinite(self._acc_max), self._acc_max, np.nan), self._peak_jerk.copy(),
+                              self._interruption(), self._below_first.copy(), self._clunk.copy())
+
+    def _interruption(self) -> np.ndarray:
+        """From the first sample below the level to the last one (each sample stands for the step that ended at
+        it); 0 if it never fell below, NaN if still below at the end or without driving torque at the command."""
+        span = np.where(np.isnan(self._below_first), 0.0, self._below_last - self._below_first)
+        return np.where(self._below_now | ~(self._torque_ref > 0), np.nan, span)

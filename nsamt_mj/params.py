@@ -251,6 +251,11 @@ class DrivelineParams(_Group):
         20.0, "T_load at the output shaft: ~270 N rolling + aero at 40 km/h · 0.30 m / 4 [N·m]")
     output_speed_rad_per_s: float = _positive(
         100.0, "output shaft speed when the shift starts: 29 km/h with the wheels and final drive above [rad/s]")
+    wheel_radius_m: float = _positive(
+        0.30, "r_w, dynamic rolling radius of the driven wheels (a 205/55 R16 tyre: 0.30 m) [m]; with "
+              "final_drive_ratio turns the vehicle joint's motion into the vehicle's longitudinal motion")
+    final_drive_ratio: float = _positive(
+        4.0, "i_fd = ω_output/ω_wheel, the final drive between the output shaft and the wheels (EV reducers 3.5-4.5)")
 
 
 @dataclass(frozen=True)

@@ -145,6 +145,17 @@ class ShiftMetrics:
     of :func:`expected_teeth_torque_n_m`) at its end."""
     final_teeth_torque_n_m: np.ndarray | None = None
     """|torque| of the target ring's teeth on the sleeve over the last control tick [N·m]."""
+    peak_jerk_m_per_s3: np.ndarray | None = None
+    """max |jerk| of the vehicle's low-passed longitudinal acceleration from the command on
+    (:mod:`nsamt_mj.metrics`) [m/s³]."""
+    vehicle_acceleration_min_m_per_s2: np.ndarray | None = None
+    """min of the vehicle's low-passed longitudinal acceleration from the command on [m/s²]."""
+    vehicle_acceleration_max_m_per_s2: np.ndarray | None = None
+    """max of the vehicle's low-passed longitudinal acceleration from the command on [m/s²]."""
+    torque_interruption_s: np.ndarray | None = None
+    """time the half-shaft torque is below half its value at the command (:mod:`nsamt_mj.metrics`) [s]."""
+    clunk_torque_n_m: np.ndarray | None = None
+    """max |torque| of the target ring's teeth on the sleeve once engaged [N·m]."""
 
     def summary(self, i: int = 0) -> dict[str, float | int | bool]:
         """The main job's JSON fields of simulation ``i``."""
@@ -161,7 +172,14 @@ class ShiftMetrics:
                 "tips_delta_omega_rad_per_s": _num(self.tips_delta_omega_rad_per_s[i]),
                 "tips_delta_theta_deg": _num(math.degrees(self.tips_delta_theta_rad[i]))
                 if np.isfinite(self.tips_delta_theta_rad[i]) else None,
+                **{name: None if getattr(self, name) is None else _num(getattr(self, name)[i])
+                   for name in VEHICLE_METRICS},
                 "failure": self.failure_reason[i] or None}
+
+
+VEHICLE_METRICS = ("peak_jerk_m_per_s3", "vehicle_acceleration_min_m_per_s2", "vehicle_acceleration_max_m_per_s2",
+                   "torque_interruption_s", "clunk_torque_n_m")
+"""The shift-quality metrics of the vehicle and the teeth's clunk, fields of :class:`ShiftMetrics`."""
 
 
 def _num(x: float) -> float | None:
@@ -262,6 +280,7 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
         failure_reason=reasons, tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
         shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=times.tips_delta_omega_rad_per_s,
         tips_delta_theta_rad=times.tips_delta_theta_rad,
-        predicted_clash=_predicted_clash(times, params), torque_recovered=recovered, final_teeth_torque_n_m=teeth)
+        predicted_clash=_predicted_clash(times, params), torque_recovered=recovered, final_teeth_torque_n_m=teeth,
+        **{name: getattr(cm, name) for name in VEHICLE_METRICS})
     return ShiftRun(strategy, direction, metrics, times.phase_start_s, times.events, result,
                     tracer.trace() if tracer else None, trace_sim)

@@ -21,7 +21,7 @@ import numpy as np
 from mujoco import batch as mjbatch
 
 from nsamt_mj import sensors
-from nsamt_mj.driveline import sleeve_travel_m
+from nsamt_mj.driveline import JerkFilter, VehicleCoefficients, sleeve_travel_m
 from nsamt_mj.environment import Environment
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Controller, Measurements, Observer, RunResult, TickRecord
@@ -221,6 +221,9 @@ class TraceRecorder:
             raise ParameterError(f"sim = {sim} is not a simulation of this batch; valid range [0, {loop.nsim - 1}]")
         self.loop, self.sim = loop, sim
         self._chunks: list[dict[str, np.ndarray]] = []
+        self.vehicle = VehicleCoefficients(loop.model, loop.params)
+        # The jerk filter has memory: it lives here, not in trace_columns, so a trace sent in blocks is the same.
+        self._jerk = JerkFilter(1, loop.model.opt.timestep)
 
     def on_tick(self, record: TickRecord) -> None:
         if not record.active[self.sim]:
@@ -233,6 +236,9 @@ class TraceRecorder:
                  "act": record.act[s].copy(), "ctrl": record.ctrl[s].copy(),
                  "sensordata": record.sensordata[s].copy(), "xpos": record.xpos[s].copy(),
                  "xquat": record.xquat[s].copy()}
+        vehicle = vehicle_columns(self.vehicle, self._jerk, self.loop.index, record.qpos[s:s + 1],
+                                  record.qvel[s:s + 1], record.ctrl[s:s + 1])
+        chunk.update({k: v[0] for k, v in vehicle.items()})
         for name, values in record.commands.signals.items():
             chunk[f"signal/{name}"] = np.repeat(np.asarray(values)[s:s + 1], n, axis=0)
         self._chunks.append(chunk)
@@ -240,6 +246,12 @@ class TraceRecorder:
     def raw_chunks(self, start: int = 0) -> list[dict[str, np.ndarray]]:
         """The per-tick raw records kept so far, from chunk ``start`` on (for streaming observers)."""
         return self._chunks[start:]
+
+    def take_chunks(self) -> list[dict[str, np.ndarray]]:
+        """The per-tick raw records kept so far, forgotten here (a streaming observer's block; the jerk filter's
+        state carries on)."""
+        chunks, self._chunks = self._chunks, []
+        return chunks
 
     def trace(self) -> Trace:
         """All recorded steps as named columns."""
@@ -284,6 +296,9 @@ def trace_columns(chunks: Sequence[dict[str, np.ndarray]], index: Index, *, step
         # MuJoCo's body poses, at the state each step started from (as the contact sensors): (nstep, nbody, ...).
         cols["body_position_m"] = raw["xpos"]
         cols["body_quaternion_wxyz"] = raw["xquat"]
+    for name in VEHICLE_COLUMNS:
+        if name in raw:
+            cols[name] = raw[name]
     if "fork_deflection" in idx.sensor:
         cols["fork_deflection_m"] = raw["sensordata"][:, idx.sensor["fork_deflection"]][:, 0]
     for k, v in raw.items():
@@ -295,6 +310,31 @@ def trace_columns(chunks: Sequence[dict[str, np.ndarray]], index: Index, *, step
         cols["signal/sleeve_reference_m"] = reference_between_ticks(
             *(cols[f"signal/{name}"] for name in REFERENCE_SIGNALS), raw["time_s"] - raw["tick_start_s"])
     return cols
+
+
+VEHICLE_COLUMNS = ("vehicle_speed_m_per_s", "half_shaft_torque_n_m", "vehicle_acceleration_m_per_s2",
+                   "vehicle_acceleration_filtered_m_per_s2", "vehicle_jerk_m_per_s3")
+"""The vehicle's per-step columns (:func:`vehicle_columns`)."""
+
+
+def vehicle_columns(vehicle: VehicleCoefficients, jerk: JerkFilter, index: Index, qpos: np.ndarray,
+                    qvel: np.ndarray, ctrl: np.ndarray, active: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """The vehicle's longitudinal motion at every recorded state, (nsim, nstep) each (:data:`VEHICLE_COLUMNS`).
+
+    qpos, qvel, ctrl (nsim, nstep, ·) as the rollout records them; ``jerk`` is advanced by the block (its rows
+    not ``active`` (nsim,) keep their state). The acceleration is computed from the state
+    (:class:`~nsamt_mj.driveline.VehicleCoefficients`), not differenced; the filtered acceleration and the jerk
+    are :class:`~nsamt_mj.driveline.JerkFilter`'s.
+    """
+    out, veh = index.qpos["output_shaft"], index.qpos["vehicle"]
+    twist = qpos[..., out] - qpos[..., veh]
+    rate = qvel[..., index.qvel["output_shaft"]] - qvel[..., index.qvel["vehicle"]]
+    torque = vehicle.half_shaft_torque_n_m(twist, rate)
+    acc = vehicle.acceleration_m_per_s2(torque, ctrl[..., index.ctrl["road_load"]])
+    filtered, jerk_m_per_s3 = jerk.step(acc, active)
+    return {"vehicle_speed_m_per_s": qvel[..., index.qvel["vehicle"]] * vehicle.metres_per_rad,
+            "half_shaft_torque_n_m": torque, "vehicle_acceleration_m_per_s2": acc,
+            "vehicle_acceleration_filtered_m_per_s2": filtered, "vehicle_jerk_m_per_s3": jerk_m_per_s3}
 
 
 REFERENCE_SIGNALS = ("sleeve_reference_m", "sleeve_reference_velocity_m_per_s",

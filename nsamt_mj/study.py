@@ -39,14 +39,15 @@ from nsamt_mj import params as params_mod
 from nsamt_mj.controllers.sequencer import ShiftDirection, Strategy, parse_enum
 from nsamt_mj.errors import NsamtError, ParameterError
 from nsamt_mj.params import Params
-from nsamt_mj.shift import run_shift
+from nsamt_mj.shift import VEHICLE_METRICS, run_shift
 
 METRIC_TYPES: dict[str, pa.DataType] = {
     "shift_time_s": pa.float64(), "engagement_time_s": pa.float64(), "peak_axial_force_n": pa.float64(),
     "peak_loaded_axial_force_n": pa.float64(), "peak_circumferential_torque_n_m": pa.float64(),
     "clash_events": pa.int64(), "engaged": pa.bool_(), "failed": pa.bool_(), "tracking_rms_mm": pa.float64(),
     "shift_energy_j": pa.float64(), "tips_delta_omega_rad_per_s": pa.float64(), "tips_delta_theta_rad": pa.float64(),
-    "predicted_clash": pa.bool_(), "physics_steps": pa.int64()}
+    "predicted_clash": pa.bool_(), "physics_steps": pa.int64(),
+    **{name: pa.float64() for name in VEHICLE_METRICS}}
 METRIC_COLUMNS = tuple(METRIC_TYPES)
 INPUTS = ("initial_angle_rad", "output_speed_rad_per_s", "road_load_n_m")
 """The per-shift inputs a spec can distribute (``[inputs]``); everything else is a parameter (``[parameters]``)."""

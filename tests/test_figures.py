@@ -33,7 +33,7 @@ def test_fig11_marks_the_engagement_window_and_the_final_phase(active_run, tmp_p
     phase, when = figures.final_state(run)
     assert phase is ShiftPhase.DONE and when >= t[-1] - 1e-3
     paths = figures.shift_panels({"active": run}, tmp_path, params=P, prefix="fig11_up")
-    assert len(paths) == 7 and all(p.stat().st_size > 0 for p in paths)
+    assert len(paths) == 8 and all(p.stat().st_size > 0 for p in paths)
 
 
 def test_wrapped_angles_break_at_the_wrap():

@@ -197,6 +197,20 @@ def test_logged_signals_and_phase_changes(single):
     assert phases.column("step").to_pylist() == [1, first_clash_step]
 
 
+def test_logged_vehicle_acceleration_and_jerk_equal_the_trace(single):
+    """Sent in blocks of 7 ticks, the low-pass filter's state carries across them: the same as one trace."""
+    path, _, trace, _ = single
+    tables, _ = _read(path)
+    acc = _lists(tables["/plots/vehicle/acceleration_m_per_s2"], "Scalars:scalars", 2)
+    np.testing.assert_array_equal(acc[:, 0], trace["vehicle_acceleration_m_per_s2"])
+    np.testing.assert_array_equal(acc[:, 1], trace["vehicle_acceleration_filtered_m_per_s2"])
+    jerk = _lists(tables["/plots/vehicle/jerk_m_per_s3"], "Scalars:scalars", 1)[:, 0]
+    np.testing.assert_array_equal(jerk, trace["vehicle_jerk_m_per_s3"])
+    assert np.abs(jerk).max() > 0.0
+    torque = _lists(tables["/plots/vehicle/half_shaft_torque_n_m"], "Scalars:scalars", 1)[:, 0]
+    np.testing.assert_array_equal(torque, trace["half_shaft_torque_n_m"])
+
+
 def test_logged_poses_place_the_meshes_where_mujoco_collides(single, model):
     """Static tooth vertices moved by the logged per-step pose = MuJoCo's geom vertices in the world."""
     path, result, trace, _ = single

@@ -187,7 +187,8 @@ class RerunObserver:
         self.logger = ColumnLogger(recording, loop.model, phase_names=phase_names,
                                    arrow_scale_m_per_n=arrow_scale_m_per_n)
         log_static(recording, loop.model, arrow_scale_m_per_n=arrow_scale_m_per_n)
-        # A fresh TraceRecorder per block keeps the raw record format in one place (sim.py) and frees sent steps.
+        # One TraceRecorder, emptied per block, keeps the raw record format in one place (sim.py), frees sent steps
+        # and carries the jerk filter's state across blocks.
         self._buffer = TraceRecorder(loop, self.sim)
         self._ticks = 0
         self.steps_sent = 0
@@ -200,8 +201,7 @@ class RerunObserver:
 
     def flush(self) -> None:
         """Send the buffered steps now."""
-        chunks = self._buffer.raw_chunks()
-        self._buffer = TraceRecorder(self.loop, self.sim)
+        chunks = self._buffer.take_chunks()
         self._ticks = 0
         if chunks:
             cols = trace_columns(chunks, self.loop.index, step0=self.steps_sent,

@@ -10,7 +10,8 @@ Entity tree (SI units: metres, newtons, newton-metres, seconds, volts, amperes; 
   meshes exactly as MuJoCo collides them, ``world/{body}/visual/{k}`` its visual geoms (static);
 - ``world/contacts/ring{k}``: the found contact slots of ring k on the sleeve per step, ``Points3D`` at the contact
   points and ``Arrows3D`` of the force on the sleeve scaled by ``arrow_scale_m_per_n``;
-- ``plots/actuator/*``, ``plots/sync/*``, ``plots/contact/*``: the time series (:data:`SERIES`);
+- ``plots/actuator/*``, ``plots/sync/*``, ``plots/contact/*``, ``plots/vehicle/*``: the time series
+  (:data:`SERIES`);
 - ``log/phase``: a ``TextLog`` entry whenever the shift phase (signal ``phase``) changes;
 - ``notes/units``: a markdown note with the units and conventions.
 
@@ -65,6 +66,11 @@ SERIES: tuple[Series, ...] = (
     Series("contact/circumferential_torque_n_m", (("circumferential_torque_ring1_n_m", "ring 1", RING_COLORS[1]),
                                                   ("circumferential_torque_ring2_n_m", "ring 2", RING_COLORS[2])),
            "N·m"),
+    Series("vehicle/acceleration_m_per_s2", (("vehicle_acceleration_m_per_s2", "a", _REFERENCE_COLOR),
+                                             ("vehicle_acceleration_filtered_m_per_s2", "a low-passed",
+                                              _ACTUAL_COLOR)), "m/s²"),
+    Series("vehicle/jerk_m_per_s3", (("vehicle_jerk_m_per_s3", "jerk", _ACTUAL_COLOR),), "m/s³"),
+    Series("vehicle/half_shaft_torque_n_m", (("half_shaft_torque_n_m", "T_hs", _ACTUAL_COLOR),), "N·m"),
 )
 """The time series: entity ``plots/{path}`` holds one scalar per present member per step. A member whose column is
 absent (a controller without that signal) is left out; an entity with no member present is not logged."""

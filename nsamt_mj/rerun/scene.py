@@ -137,7 +137,7 @@ def log_static(recording: rr.RecordingStream, model: mujoco.MjModel, *,
 
 
 def default_blueprint() -> rrb.Blueprint:
-    """The 3D view with the phase log beside the actuator, synchronisation and contact plots."""
+    """The 3D view with the phase log beside the actuator, synchronisation, contact and vehicle plots."""
 
     def plots(group: str) -> list[rrb.TimeSeriesView]:
         return [rrb.TimeSeriesView(origin=series_entity(s), name=f"{s.path.split('/', 1)[1]} [{s.unit}]")
@@ -153,7 +153,8 @@ def default_blueprint() -> rrb.Blueprint:
             rrb.Vertical(*plots("actuator"), name="actuator"),
             rrb.Vertical(*plots("sync"), name="synchronisation"),
             rrb.Vertical(*plots("contact"), name="contact"),
-            column_shares=[2, 1, 1, 1]),
+            rrb.Vertical(*plots("vehicle"), name="vehicle"),
+            column_shares=[2, 1, 1, 1, 1]),
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),
         # A shift lasts a few hundred milliseconds: play it back 20 times slower than real time.
