@@ -8,7 +8,8 @@ analytic reference that does not depend on the simulation code:
    (cot β − μ)/(1 + μ·cot β) with friction;
 3. clash / no clash at ≥ 90 relative angles over one pitch vs the geometric predicate;
 4. the shift actuator without contact: shaft speed step response vs the nominal linear model (a, b, c);
-5. timestep convergence: dt vs dt/2 of the axial and the flank impact and the axial static deflection;
+5. timestep convergence: dt vs dt/2 of the axial and the flank impact and the axial static deflection, and of the
+   shift table's headline metrics over a few default shifts of each strategy (``shift_timestep``);
 6. round trip of the parameters into the compiled MjModel (and the committed assets);
 7. one second of shifting-like motion with zero MuJoCo warnings;
 8. engaged flanks transmitting torque: the mean equals the rigid-body value, the ripple is small;
@@ -533,6 +534,65 @@ def check_hub_friction(params: Params) -> list[Check]:
                   r["push_with_motion_n"] <= 0.0, "> 0 would push with the motion")]
 
 
+SHIFT_CONVERGENCE_METRICS = ("shift_time_s", "engagement_time_s", "peak_axial_force_n", "peak_loaded_axial_force_n",
+                             "peak_circumferential_torque_n_m", "clunk_torque_n_m", "peak_jerk_m_per_s3",
+                             "vehicle_acceleration_min_m_per_s2", "vehicle_acceleration_max_m_per_s2",
+                             "torque_interruption_s")
+"""The shift table's headline metrics whose timestep convergence :func:`shift_timestep_convergence` measures."""
+
+SHIFT_CONVERGENCE_ANGLES_DEG = (2.0, 5.0, 9.0)
+"""Initial relative angles of the convergence shifts [°]: near aligned, the default, near a tooth's edge."""
+CHECK_CONVERGENCE_ANGLES_DEG = (5.0, 9.0)
+"""The angles of ``validate``'s check: the default and one near the edge, ~10 s for both strategies at both steps."""
+
+
+def shift_timestep_convergence(params: Params, angles_deg=SHIFT_CONVERGENCE_ANGLES_DEG,
+                               strategies=("active", "conventional"), *, colliding_sleeve_teeth: int = 3,
+                               nthread: int = 0) -> dict[str, dict[str, np.ndarray]]:
+    """Default shifts at dt and at dt/2 (same control period): the relative change of each headline metric.
+
+    Returns {strategy: {metric: |m(dt) − m(dt/2)|/|m(dt/2)| per angle}}, NaN where the dt/2 value is 0 or not
+    finite (e.g. no axial contact before the flanks) or the shift failed at either step. The shifts end on the
+    settle criterion and collide ``colliding_sleeve_teeth`` sleeve teeth, as a study's do (the rings' summed
+    forces are the same; tests/test_collision_subset.py), so the check costs seconds.
+    """
+    from nsamt_mj.shift import run_shift  # the application, above this module's checks of the model
+
+    dt = params.simulation.timestep_s
+    base = params.replace(simulation={"colliding_sleeve_teeth": colliding_sleeve_teeth})
+    half = base.replace(simulation={"timestep_s": dt / 2})
+    angles = np.radians(np.asarray(angles_deg, float))
+    out: dict[str, dict[str, np.ndarray]] = {}
+    for strategy in strategies:
+        m1, m2 = (run_shift(p, strategy, angles, trace_sim=None, settle_early=True, nthread=nthread).metrics
+                  for p in (base, half))
+        ok = ~(m1.failed | m2.failed)
+        rows = {}
+        for name in SHIFT_CONVERGENCE_METRICS:
+            a, b = np.asarray(getattr(m1, name), float), np.asarray(getattr(m2, name), float)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                rows[name] = np.where(ok & np.isfinite(a) & np.isfinite(b) & (b != 0), np.abs(a - b) / np.abs(b),
+                                      np.nan)
+        out[strategy] = rows
+    return out
+
+
+def check_shift_convergence(params: Params) -> list[Check]:
+    """Halving dt changes every headline shift metric by ≤ 5 % at the median over a few default shifts of each
+    strategy (:func:`shift_timestep_convergence`); a metric that is 0 at every angle (no contact) is skipped."""
+    changes = shift_timestep_convergence(params, CHECK_CONVERGENCE_ANGLES_DEG)
+    checks = []
+    for name in SHIFT_CONVERGENCE_METRICS:
+        values = np.concatenate([changes[s][name] for s in changes])
+        if not np.isfinite(values).any():
+            continue
+        median = float(np.nanmedian(values))
+        detail = ", ".join(f"{s} " + " ".join(f"{100 * v:.1f}" for v in changes[s][name]) for s in changes)
+        checks.append(Check(f"shift {name}: median |change| dt → dt/2 [-, tolerance absolute]", 0.0, median, 0.05,
+                            bool(median <= 0.05), f"per shift [%]: {detail}"))
+    return checks
+
+
 def check_half_shaft(params: Params) -> Check:
     got, ref = contact_checks.half_shaft_frequency(params)
     return _relative_check("half-shaft natural frequency, sleeve in neutral [rad/s]", ref, got, 0.02,
@@ -553,6 +613,7 @@ CHECKS: dict[str, Callable[[Params], Check | list[Check]]] = {
     "torque_steps": check_torque_steps,
     "hub_friction": check_hub_friction,
     "half_shaft": check_half_shaft,
+    "shift_timestep": check_shift_convergence,
 }
 
 
