@@ -14,7 +14,7 @@ Rows:
   pitch) through the closed loop on all CPUs vs one thread (ratio); for reference the same for MuJoCo alone,
   open-loop ``mujoco.rollout`` of the shifts' initial states (flanks engaged) for 2000 steps.
 - ``study_throughput``: physics steps per second of the default study's first chunk of each strategy as
-  ``nsamt-mj study`` runs it (its samples, chunk size, model and settle criterion, all CPUs) through the closed loop
+  ``nsamt-mj study`` runs it (its samples, chunk size and model, all CPUs) through the closed loop
   vs ``Batch.rollout`` alone replaying the controls it recorded, tick by tick on the same simulations, from the same
   initial states, with the same model, batch size and threads, recording the same per-step fields (ratio; the
   closed loop includes the model compile); ``*_qpos_only`` rows: the replay recording qpos only.
@@ -266,7 +266,7 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
         rec = _ControlRecorder()
         t0, c0 = time.perf_counter(), time.process_time()
         run_shift(p, strategy, angles, direction=spec.direction, trace_sim=None, output_speed_rad_per_s=speeds,
-                  road_load_n_m=loads, settle_early=True, observers=lambda loop, rec=rec: [rec])
+                  road_load_n_m=loads, observers=lambda loop, rec=rec: [rec])
         closed, closed_cpu = time.perf_counter() - t0, time.process_time() - c0
         model = compile_model(p)
         substeps = p.simulation.substeps

@@ -65,7 +65,10 @@ SETTLE_FALL = 0.01
 class SettleMonitor:
     """Observer that ends recovered shifts once their metrics are settled (``ShiftSequencer.settled``), at the
     latest after ``shift.settle_time_s``: the peak circumferential torque is behind, the teeth carry the torque,
-    nothing rattles. The peaks (axial, circumferential) stay those of the fixed settle time."""
+    nothing rattles. The contact peaks (axial, circumferential, clunk) and the event times stay those of the fixed
+    settle time; the vehicle's low-passed acceleration and jerk peak later, with the half-shafts' wind-up (measured on
+    conventional shifts: their max 12 % and 25 % lower at the median), and the run integrals (energy, tracking RMS)
+    cover the shorter run. Hence off by default, studies included."""
 
     def __init__(self, loop: ClosedLoop, params: Params, seq: ShiftSequencer, ring: int) -> None:
         self.seq, self.ring, self.index = seq, ring, loop.index
@@ -216,8 +219,8 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
               road_load_n_m: Sequence[float] | np.ndarray | None = None, settle_early: bool = False) -> ShiftRun:
     """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch.
 
-    ``settle_early`` ends each shift once its metrics have settled (:class:`SettleMonitor`, for studies) instead of
-    always ``shift.settle_time_s`` after the torque is recovered.
+    ``settle_early`` ends each shift once its contact metrics have settled (:class:`SettleMonitor`: not the vehicle
+    acceleration and jerk) instead of always ``shift.settle_time_s`` after the torque is recovered.
 
     ``observers`` makes extra observers (e.g. a Rerun recorder) for the batch's closed loop.
     ``output_speed_rad_per_s`` and ``road_load_n_m`` (nsim,) vary the shift speed (hence the speed difference the
