@@ -194,10 +194,13 @@ def shift_panels(runs: Mapping[str, ShiftRun], out_dir: Path, *, params: Params,
                      label=f"{name}: jerk (dotted), peak {np.max(np.abs(jerk[tr['time_s'] >= command])):.1f} m/s³")
         ax.set(title="(g) vehicle longitudinal acceleration and jerk", xlabel="t [ms]", ylabel="a [m/s²]")
         ax2.set_ylabel("jerk [m/s³]")
+        for axis in (ax, ax2):  # symmetric: both zeros on one line
+            top = max(abs(v) for v in axis.get_ylim())
+            axis.set_ylim(-top, top)
         ax.grid(alpha=0.3)
         h1, l1 = ax.get_legend_handles_labels()
         h2, l2 = ax2.get_legend_handles_labels()
-        ax2.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower left")
+        ax2.legend(h1 + h2, l1 + l2, fontsize=7, loc="upper center")  # the torque hole is empty above
 
     command = params.shift.command_time_s
     drawers = {"a_gear_speeds": a, "b_speed_angle_difference": b, "c_phase": c, "d_axial_force": d,
