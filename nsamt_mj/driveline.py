@@ -11,6 +11,7 @@ import enum
 import math
 
 import numpy as np
+from scipy.signal import lfilter
 
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import DrivelineParams, Params, ShiftActuatorParams, TeethParams
@@ -164,7 +165,17 @@ class JerkFilter:
         a01 = decay * s / wd
         self._ad = ((decay * (c + sigma / wd * s), a01), (-w * w * a01, decay * (c - sigma / wd * s)))
         self._bd = (1.0 - self._ad[1][1] - 2.0 * sigma * a01, w * w * a01)
-        self.state = np.zeros((nsim, 2))
+        # The same recursion as two 2nd-order transfer functions (one per output) for scipy's C loop: the state
+        # x_{n+1} = A_d x_n + B_d a_n read after each update, y = x_0, ẏ = x_1, denominator z² − tr A_d z + det A_d.
+        (a00, a01), (a10, a11) = self._ad
+        b0, b1 = self._bd
+        self._den = np.array([1.0, -(a00 + a11), a00 * a11 - a01 * a10])
+        self._num = (np.array([b0, a01 * b1 - a11 * b0]), np.array([b1, a10 * b0 - a00 * b1]))
+        # Direct form II transposed at rest under a constant input 1: z = [b_1 − (a_1 + a_2)·G, −a_2·G] with the
+        # DC gains G = 1 (acceleration) and 0 (jerk).
+        a1, a2 = self._den[1:]
+        self._rest = (np.array([self._num[0][1] - (a1 + a2), -a2]), np.array([self._num[1][1], 0.0]))
+        self._zi = (np.zeros((nsim, 2)), np.zeros((nsim, 2)))
         self._started = np.zeros(nsim, bool)
 
     def step(self, acceleration: np.ndarray, active: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -175,16 +186,12 @@ class JerkFilter:
         acc = np.asarray(acceleration, float)
         act = np.ones(len(acc), bool) if active is None else np.asarray(active, bool)
         first = act & ~self._started
-        self.state[first, 0], self.state[first, 1] = acc[first, 0], 0.0
+        for zi, rest in zip(self._zi, self._rest, strict=True):
+            zi[first] = acc[first, :1] * rest
         self._started |= act
-        (a00, a01), (a10, a11) = self._ad
-        b0, b1 = self._bd
-        y, yd = np.empty_like(acc), np.empty_like(acc)
-        y0, yd0 = self.state[:, 0].copy(), self.state[:, 1].copy()
-        # Element-wise, not a matrix product: the same rounding whatever BLAS and thread count a process has, so a
-        # study's table is bit for bit the same on any executor.
-        for j in range(acc.shape[1]):
-            y0, yd0 = a00 * y0 + a01 * yd0 + b0 * acc[:, j], a10 * y0 + a11 * yd0 + b1 * acc[:, j]
-            y[:, j], yd[:, j] = y0, yd0
-        self.state = np.where(act[:, None], np.stack([y0, yd0], axis=1), self.state)
-        return y, yd
+        out = []
+        for zi, num in zip(self._zi, self._num, strict=True):
+            y, zf = lfilter(num, self._den, acc, axis=1, zi=zi)
+            zi[act] = zf[act]
+            out.append(y)
+        return out[0], out[1]

@@ -92,6 +92,31 @@ def test_the_jerk_filter_is_the_exact_discretisation():
     np.testing.assert_allclose(np.array(filt._bd), e[:2, 2], rtol=1e-9)
 
 
+def test_the_jerk_filter_is_its_state_recursion_over_blocks():
+    """scipy's transfer functions, block by block with rows paused, against x ← A_d x + B_d a step by step."""
+    rng = np.random.default_rng(3)
+    filt = JerkFilter(3, 2e-5)
+    ad, bd = np.array(filt._ad), np.array(filt._bd)
+    x, started = np.zeros((3, 2)), np.zeros(3, bool)
+    for k in range(6):
+        block = rng.normal(size=(3, 50))
+        active = np.array([True, k % 2 == 0, k > 1])
+        acc, jerk = filt.step(block, active)
+        for i in np.flatnonzero(active):
+            if not started[i]:
+                x[i], started[i] = (block[i, 0], 0.0), True
+            ref = np.empty((50, 2))
+            for j in range(50):
+                x[i] = ad @ x[i] + bd * block[i, j]
+                ref[j] = x[i]
+            np.testing.assert_allclose(acc[i], ref[:, 0], rtol=1e-9, atol=1e-9)
+            np.testing.assert_allclose(jerk[i], ref[:, 1], rtol=1e-9, atol=1e-6)
+    steady = JerkFilter(1, 2e-5)
+    acc, jerk = steady.step(np.full((1, 500), 0.7))
+    np.testing.assert_allclose(acc, 0.7, rtol=1e-12)
+    assert np.abs(jerk).max() < 1e-9
+
+
 def test_the_jerk_filter_passes_a_ramp_and_its_slope():
     """A ramp of acceleration through the filter: after its settling, the jerk is the ramp's slope and the filtered
     acceleration lags it by 2ζ/ω_c (a 2nd-order low-pass's ramp error)."""
