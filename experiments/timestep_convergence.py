@@ -3,8 +3,8 @@
     python experiments/timestep_convergence.py [--config FILE] [--angles-deg A ...] [--out DIR] [--json]
 
 Both strategies shift 1→2 from each initial relative angle (default 8 angles over one pitch's clash-free and
-clashing range) at the model's timestep dt and at dt/2, the control period unchanged, ending on the settle criterion
-with 3 colliding sleeve teeth as a study does. For every headline metric (shift and engagement time, peak axial
+clashing range) at the model's timestep dt and at dt/2, the control period unchanged, with the fixed settle time
+and 3 colliding sleeve teeth as a study does. For every headline metric (shift and engagement time, peak axial
 force during the engagement and under load, peak circumferential torque, clunk torque, peak jerk, vehicle
 acceleration min/max, torque interruption) it reports the relative change |m(dt) − m(dt/2)|/|m(dt/2)|: median,
 p90 and max over the shifts of each strategy and over both (the issue's criterion: ≤ 5 % at the median).

@@ -552,9 +552,10 @@ def shift_timestep_convergence(params: Params, angles_deg=SHIFT_CONVERGENCE_ANGL
     """Default shifts at dt and at dt/2 (same control period): the relative change of each headline metric.
 
     Returns {strategy: {metric: |m(dt) − m(dt/2)|/|m(dt/2)| per angle}}, NaN where the dt/2 value is 0 or not
-    finite (e.g. no axial contact before the flanks) or the shift failed at either step. The shifts end on the
-    settle criterion and collide ``colliding_sleeve_teeth`` sleeve teeth, as a study's do (the rings' summed
-    forces are the same; tests/test_collision_subset.py), so the check costs seconds.
+    finite (e.g. no axial contact before the flanks) or the shift failed at either step. The shifts run the fixed
+    settle time, as the shift table's and a study's do (the settle criterion would cut the acceleration's and jerk's
+    peaks, which come with the half-shafts' wind-up), and collide ``colliding_sleeve_teeth`` sleeve teeth, as a
+    study's do (the rings' summed forces are the same; tests/test_collision_subset.py), so the check costs seconds.
     """
     from nsamt_mj.shift import run_shift  # the application, above this module's checks of the model
 
@@ -564,7 +565,7 @@ def shift_timestep_convergence(params: Params, angles_deg=SHIFT_CONVERGENCE_ANGL
     angles = np.radians(np.asarray(angles_deg, float))
     out: dict[str, dict[str, np.ndarray]] = {}
     for strategy in strategies:
-        m1, m2 = (run_shift(p, strategy, angles, trace_sim=None, settle_early=True, nthread=nthread).metrics
+        m1, m2 = (run_shift(p, strategy, angles, trace_sim=None, nthread=nthread).metrics
                   for p in (base, half))
         ok = ~(m1.failed | m2.failed)
         rows = {}
