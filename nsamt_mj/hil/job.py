@@ -29,6 +29,7 @@ from nsamt_mj.params import Params, dumps
 from nsamt_mj.shift import (
     MAX_SHIFT_DURATION_S,
     RECOVERED_TORQUE_FRACTION,
+    VEHICLE_METRICS,
     ShiftMetrics,
     expected_teeth_torque_n_m,
     run_shift,
@@ -245,7 +246,8 @@ def shift_summary(job: HilJob, params: Params, cm: ContactMetrics, sequencer: di
         engaged=~np.isnan(cm.engaged_s), failed=np.array([failed]), failure_reason=[failure],
         tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
         shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=tips_w, tips_delta_theta_rad=tips_th,
-        predicted_clash=np.zeros(1, bool), torque_recovered=recovered, final_teeth_torque_n_m=teeth)
+        predicted_clash=np.zeros(1, bool), torque_recovered=recovered, final_teeth_torque_n_m=teeth,
+        **{name: getattr(cm, name) for name in VEHICLE_METRICS})
     return metrics.summary(0)
 
 
