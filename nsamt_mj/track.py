@@ -8,6 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+import mujoco
 import numpy as np
 
 from nsamt_mj import disturbance, geometry
@@ -82,11 +83,23 @@ def settling_time_s(time_s: np.ndarray, error_m: np.ndarray, t_end: float, band_
     return max(0.0, float(time_s[last + 1] - t_end))
 
 
+def tracking_model(params: Params) -> mujoco.MjModel:
+    """The model of the tracking run, with collision detection off.
+
+    The ring is aligned and carries no torque, so no tooth ever touches: the contact pass would only test the
+    1 000-odd candidate tooth pairs of every step and find nothing. Switched off (``mjDSBL_CONTACT``) the run is
+    bit-identical (tested) at a fraction of the cost per step, which is what lets the real-time run hold 1 kHz.
+    """
+    model = compile_model(params)
+    model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+    return model
+
+
 def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.3,
                  observers: Callable[[ClosedLoop], Sequence[Observer]] | None = None) -> TrackingResult:
     """Track the neutral → engaged trajectory with ``law``; ``hold_s`` of holding afterwards for settling."""
     law = parse_enum(TrackingLaw, "law", law)
-    model = compile_model(params)
+    model = tracking_model(params)
     layout = geometry.axial_layout(params.teeth)
     loop = ClosedLoop(model, params, 1)
     initial = make_state(model, params, sleeve_position_m=0.0, output_speed_rad_per_s=0.0,

@@ -121,3 +121,25 @@ def test_settling_time_of_an_exponential_decay(sign):
 def test_settling_zero_when_settled_before_the_trajectory_end():
     err = np.where(TIME_S < 0.1, 1.0, 0.0)
     assert settling_time_s(TIME_S, err, 0.2, SETTLING_BAND_M) == 0.0
+
+
+def test_tracking_without_collision_detection_is_bit_identical():
+    """The tracking run switches collision detection off (no tooth ever touches): the same run with it on gives
+    the same trace to the bit, and its contact sensors saw no force."""
+    import mujoco
+
+    from nsamt_mj import track
+
+    fast = track.run_tracking(P, "backstepping", hold_s=0.02)
+    full_model = track.compile_model(P)
+    assert not full_model.opt.disableflags & int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+    original = track.tracking_model
+    try:
+        track.tracking_model = track.compile_model
+        full = track.run_tracking(P, "backstepping", hold_s=0.02)
+    finally:
+        track.tracking_model = original
+    for column in ("sleeve_position_m", "shift_shaft_position_rad", "shift_voltage_v"):
+        np.testing.assert_array_equal(fast.trace[column], full.trace[column], err_msg=column)
+    for ring in (1, 2):
+        assert np.max(np.abs(full.trace[f"axial_force_ring{ring}_n"])) == 0.0

@@ -37,7 +37,7 @@ from nsamt_mj.shift import (
 )
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import InitialState, make_state
-from nsamt_mj.track import TrackingController, run_tracking, settling_time_s
+from nsamt_mj.track import TrackingController, run_tracking, settling_time_s, tracking_model
 
 JOBS = ("track", "shift")
 TRACK_START_S = 0.01
@@ -109,7 +109,7 @@ class Plant:
 
 def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
     """The plant of ``job`` as the offline run builds it (``nthread`` does not change the result)."""
-    model = compile_model(params)
+    model = tracking_model(params) if job.job == "track" else compile_model(params)
     loop = ClosedLoop(model, params, 1, nthread=nthread)
     if job.job == "track":
         initial = make_state(model, params, sleeve_position_m=0.0, output_speed_rad_per_s=0.0,
