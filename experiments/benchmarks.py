@@ -249,6 +249,7 @@ class _ControlRecorder:
     def on_tick(self, record) -> None:
         ids = np.flatnonzero(record.active)
         self.ticks.append((ids, record.ctrl[ids, 0].copy()))
+        self.last_qpos = record.qpos[:, -1].copy()  # of every simulation, at its last tick
 
 
 def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
@@ -290,6 +291,10 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
                 buf = buffers.get(len(ids))
                 buffers[len(ids)] = batch.rollout(substeps, record=record, ids=ids, out=buf)
             replay, replay_cpu = time.perf_counter() - t0, time.process_time() - c0
+            if not label:  # does the replay retrace the closed loop? (chaotic impacts may let it drift)
+                sleeve = Index.of(model).qpos["sleeve"]
+                out[f"study_{strategy}_replay_max_end_sleeve_deviation_m"] = float(
+                    np.max(np.abs(batch.qpos[:, sleeve] - rec.last_qpos[:, sleeve])))
             out[f"study_{strategy}_open_loop_rollout{label}_steps_per_s"] = steps / replay
             out[f"study_{strategy}_closed_over_open{label}"] = replay / closed
             # CPU time (all threads) is what a busy machine does not distort: the same ratio per CPU-second.
