@@ -159,10 +159,15 @@ def add_shift_options(p: argparse.ArgumentParser, out_dir: Path) -> None:
                    help="which strategies to run, from the same initial state")
     p.add_argument("--shift", choices=("up", "down"), default="up", help="up: 1→2, down: 2→1")
     p.add_argument("--initial-angle-deg", type=_finite_float, default=DEFAULT_INITIAL_ANGLE_DEG, metavar="DEG",
-                   help="relative angle sleeve − target ring at the start, 0 = aligned; 5° makes the conventional "
-                        "strategy clash [°]")
+                   help="relative angle sleeve − target ring at the start, 0 = aligned [°]; the half-shafts' "
+                        "wind-up springs back when the torque is reduced, so at 5° the conventional strategy meets "
+                        "the ring at −0.2° (no clash) and at −5.5° it clashes")
     p.add_argument("--law", choices=("backstepping", "pid"), default="backstepping",
                    help="shift-actuator tracking law")
+    p.add_argument("--sensing", choices=("direct", "tcu"), default="direct",
+                   help="direct: the controllers read the model's MuJoCo sensors exactly; tcu: as a TCU sees the "
+                        "gearbox, through the sensor models of [sensors] and the state estimator, with the road load, "
+                        "its step and the motor's true lag and gain ([environment], [drive_motor]) apart from them")
     p.add_argument("--out", type=Path, default=out_dir, metavar="DIR", help="output folder (created if needed)")
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
@@ -209,7 +214,8 @@ def cmd_shift(args: argparse.Namespace) -> int:
         with recordings.text_out():
             result = shift_job(p, strategies=strategies, direction=args.shift,
                                initial_angle_rad=math.radians(args.initial_angle_deg), out_dir=args.out,
-                               law=args.law, recordings=recordings, figures_on=not args.no_figures)
+                               law=args.law, recordings=recordings, figures_on=not args.no_figures,
+                               sensing=args.sensing == "tcu")
             if args.json:
                 print(json.dumps({k: result[k] for k in strategies}, indent=2))
             else:

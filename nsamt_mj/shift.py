@@ -216,8 +216,14 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
               trace_sim: int | None = 0, observers: Callable[[ClosedLoop], Sequence[Observer]] | None = None,
               nthread: int = 0, duration_s: float = MAX_SHIFT_DURATION_S,
               output_speed_rad_per_s: Sequence[float] | np.ndarray | None = None,
-              road_load_n_m: Sequence[float] | np.ndarray | None = None, settle_early: bool = False) -> ShiftRun:
+              road_load_n_m: Sequence[float] | np.ndarray | None = None, settle_early: bool = False,
+              sensing: bool = False) -> ShiftRun:
     """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch.
+
+    ``sensing`` runs the shift as a TCU sees the gearbox: the plant's environment (road load and its step, sleeve
+    interference, the drive motor's true lag and gain) apart from the controllers, which read the sensor models of
+    ``params.sensors`` through the state estimator (:class:`~nsamt_mj.robustness.SensedShiftController`). Without it
+    the controllers read the model's MuJoCo sensors exactly and the sequencer commands the road load it assumes.
 
     ``settle_early`` ends each shift once its contact metrics have settled (:class:`SettleMonitor`: not the vehicle
     acceleration and jerk) instead of always ``shift.settle_time_s`` after the torque is recovered.
@@ -236,7 +242,14 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
         raise ParameterError(f"trace_sim = {trace_sim} is not a simulation of this batch; valid range "
                              f"[0, {nsim - 1}]")
     model = compile_model(params)
-    loop = ClosedLoop(model, params, nsim, nthread=nthread)
+    if sensing:
+        # Imported here: the sensed path builds on this module (initial states).
+        from nsamt_mj.environment import Environment, plant_model
+
+        environment = Environment(params, nsim, road_load_n_m=road_load_n_m)
+        loop = ClosedLoop(plant_model(model, params), params, nsim, nthread=nthread, environment=environment)
+    else:
+        loop = ClosedLoop(model, params, nsim, nthread=nthread)
     for name, values in (("output_speed_rad_per_s", output_speed_rad_per_s), ("road_load_n_m", road_load_n_m)):
         if values is not None and np.shape(values) != (nsim,):
             raise ParameterError(f"{name} has shape {np.shape(values)}; expected ({nsim},), one per initial angle")
@@ -251,6 +264,16 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
                                      clash_threshold_n=params.shift.clash_force_threshold_n,
                                      engaged_m=seq.xi_engaged)
     recorders: list[Observer] = [contact]
+    controller = seq
+    if sensing:
+        from nsamt_mj.robustness import SensedShiftController
+
+        w_out = initial.qvel[:, loop.index.qvel["output_shaft"]].copy()
+        i_old, _ = gear_ratios(params.driveline, direction)
+        # The TCU has been driving before the shift: its prior is the speeds its sensors showed.
+        controller = SensedShiftController(seq, params, loop.index, direction, initial_output_speed_rad_per_s=w_out,
+                                           initial_motor_speed_rad_per_s=i_old * w_out)
+        recorders.insert(0, controller)
     if settle_early:
         recorders.append(SettleMonitor(loop, params, seq, direction.target_ring))
     tracer = None
@@ -258,7 +281,7 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
         tracer = TraceRecorder(loop, trace_sim)
         recorders.append(tracer)
     extra = list(observers(loop)) if observers else []
-    result = loop.run(seq, initial, duration_s, [*recorders, *extra])
+    result = loop.run(controller, initial, duration_s, [*recorders, *extra])
     cm = contact.result()
     times = seq.times
     done_t = np.where(np.isnan(times.phase_start_s[:, ShiftPhase.DONE]), np.nan, times.torque_recovered_s)

@@ -53,3 +53,16 @@ def test_ideal_sensors_equal_todays_results():
     np.testing.assert_array_equal(ours.clash_events, today.clash_events)
     np.testing.assert_allclose(ours.peak_axial_force_n, today.peak_axial_force_n, atol=5.0)
     np.testing.assert_allclose(ours.shift_time_s, today.shift_time_s, atol=8e-3)
+
+
+def test_the_main_job_s_tcu_sensing_is_the_sensed_shift():
+    """``run_shift(sensing=True)`` (``nsamt-mj shift --sensing tcu``) runs exactly the sensed shift: the same clashes,
+    forces and times, bit for bit, with the metrics of the main job."""
+    p = Params()
+    angles = np.array([0.09, -0.05])
+    sensed = run_sensed_shift(p, "conventional", angles)
+    main = run_shift(p, "conventional", angles, trace_sim=None, sensing=True).metrics
+    np.testing.assert_array_equal(main.clash_events, sensed.clash_events)
+    np.testing.assert_array_equal(main.peak_axial_force_n, sensed.peak_axial_force_n)
+    np.testing.assert_array_equal(main.peak_circumferential_torque_n_m, sensed.peak_circumferential_torque_n_m)
+    np.testing.assert_array_equal(main.shift_time_s, sensed.shift_time_s)
