@@ -10,6 +10,8 @@ from __future__ import annotations
 import argparse
 import contextlib
 import enum
+import os
+import signal
 import socket
 import subprocess
 import sys
@@ -363,8 +365,9 @@ def test_connect_streams_to_a_running_server(tmp_path):
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
+    # Its own process group: the `rerun` entry point starts the viewer binary as a child, which must end with it.
     server = subprocess.Popen([str(Path(sys.executable).with_name("rerun")), "--serve-grpc", "--port", str(port)],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     try:
         deadline = time.monotonic() + 30
         while time.monotonic() < deadline:
@@ -377,5 +380,6 @@ def test_connect_streams_to_a_running_server(tmp_path):
         rec.log("plots/x", rr.Scalars([1.0]), strict=True)
         assert recordings.finish() == []  # delivered (flush within the timeout), no file
     finally:
-        server.terminate()
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(server.pid, signal.SIGTERM)
         server.wait(timeout=10)
