@@ -85,9 +85,25 @@ def _joint_coupling(ratio: float) -> list[float]:
     return data
 
 
-def _ring_inertia(mass: float, r_in: float, r_out: float) -> list[float]:
-    izz = 0.5 * mass * (r_in**2 + r_out**2)
+def _axial_inertia(izz: float) -> list[float]:
+    """Principal inertia of a disc-like part turning about z with I_zz = ``izz`` [kg·m²]."""
     return [izz / 2, izz / 2, izz]
+
+
+def _ring_inertia(mass: float, r_in: float, r_out: float) -> list[float]:
+    return _axial_inertia(0.5 * mass * (r_in**2 + r_out**2))
+
+
+def _inertial_body(parent: mujoco.MjsBody, name: str, *, mass_kg: float, inertia_kg_m2: list[float],
+                   pos: list[float] | None = None, ipos: list[float] | None = None) -> mujoco.MjsBody:
+    """A body with an explicit inertial. ``ipos`` is always set: without it MjSpec moves the COM and ``to_xml``
+    drops the inertial (DESIGN.md §4)."""
+    body = parent.add_body(name=name) if pos is None else parent.add_body(name=name, pos=pos)
+    body.mass = mass_kg
+    body.ipos = ipos if ipos is not None else [0.0, 0.0, 0.0]
+    body.inertia = inertia_kg_m2
+    body.explicitinertial = True
+    return body
 
 
 def build_spec(params: Params | None = None) -> mujoco.MjSpec:
@@ -153,21 +169,14 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
 
     r_i, r_o = t.inner_radius_m, t.outer_radius_m
     # Output shaft (the gearbox side of the half-shafts), and the sleeve sliding on it.
-    shaft = spec.worldbody.add_body(name="output_shaft")
-    shaft.mass = 5.0
-    shaft.ipos = [0.0, 0.0, 0.0]
-    j_shaft = dl.output_shaft_inertia_kg_m2
-    shaft.inertia = [j_shaft / 2, j_shaft / 2, j_shaft]
-    shaft.explicitinertial = True
+    shaft = _inertial_body(spec.worldbody, "output_shaft", mass_kg=5.0,
+                           inertia_kg_m2=_axial_inertia(dl.output_shaft_inertia_kg_m2))
     shaft.add_joint(name="output_shaft", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
     visual(shaft, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.25 * r_i, 0.09], material="steel")
     visual(shaft, type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.26 * r_i, 0.004, 0.0895], material="steel")
 
-    sleeve = shaft.add_body(name="sleeve")
-    sleeve.mass = sl.mass_kg
-    sleeve.ipos = [0.0, 0.0, 0.0]
-    sleeve.inertia = _ring_inertia(sl.mass_kg, r_i, driveline.sleeve_outer_radius_m(t))
-    sleeve.explicitinertial = True
+    sleeve = _inertial_body(shaft, "sleeve", mass_kg=sl.mass_kg,
+                            inertia_kg_m2=_ring_inertia(sl.mass_kg, r_i, driveline.sleeve_outer_radius_m(t)))
     sleeve.add_joint(name="sleeve", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
                      range=[-layout.stop_m, layout.stop_m], frictionloss=sl.hub_friction_n,
                      solref_limit=stop_solref, solimp_limit=stop_solimp,
@@ -184,11 +193,8 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     sleeve.add_site(name="sleeve_fork", pos=[0.0, r_o + 0.010, 0.0], size=[0.003, 0, 0])
 
     # The vehicle behind the half-shafts, on the shaft axis beyond ring 2.
-    vehicle = spec.worldbody.add_body(name="vehicle", pos=[0.0, 0.0, 0.12])
-    vehicle.mass = 10.0
-    vehicle.ipos = [0.0, 0.0, 0.0]
-    vehicle.inertia = [dl.output_inertia_kg_m2 / 2, dl.output_inertia_kg_m2 / 2, dl.output_inertia_kg_m2]
-    vehicle.explicitinertial = True
+    vehicle = _inertial_body(spec.worldbody, "vehicle", mass_kg=10.0, pos=[0.0, 0.0, 0.12],
+                             inertia_kg_m2=_axial_inertia(dl.output_inertia_kg_m2))
     vehicle.add_joint(name="vehicle", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
     visual(vehicle, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.25 * r_i, 0.02], material="steel")
     visual(vehicle, type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.26 * r_i, 0.004, 0.0205], material="motor")
@@ -201,11 +207,9 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     roofs: dict[int, list[mujoco.MjsGeom]] = {}
     flanks: dict[int, list[mujoco.MjsGeom]] = {}
     for k_ring, sign in ((1, -1.0), (2, 1.0)):
-        ring = spec.worldbody.add_body(name=f"ring{k_ring}")
-        ring.mass = 2.0
-        ring.ipos = [0.0, 0.0, sign * (layout.ring_tip_z_m + t.ring_tooth_length_m + 0.006)]
-        ring.inertia = [dl.ring_inertia_kg_m2 / 2, dl.ring_inertia_kg_m2 / 2, dl.ring_inertia_kg_m2]
-        ring.explicitinertial = True
+        ring = _inertial_body(spec.worldbody, f"ring{k_ring}", mass_kg=2.0,
+                              ipos=[0.0, 0.0, sign * (layout.ring_tip_z_m + t.ring_tooth_length_m + 0.006)],
+                              inertia_kg_m2=_axial_inertia(dl.ring_inertia_kg_m2))
         ring.add_joint(name=f"ring{k_ring}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
         root_z = sign * (layout.ring_tip_z_m + t.ring_tooth_length_m)
         roofs[k_ring], flanks[k_ring] = [], []
@@ -223,11 +227,8 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
                pos=[0, 0, root_z + sign * 0.006], material=f"ring{k_ring}")
 
     # Drive motor rotor: gears it to both rings (the idler gears are always in mesh).
-    rotor = spec.worldbody.add_body(name="drive_motor", pos=[0.16, 0.0, 0.0])
-    rotor.mass = 10.0
-    rotor.ipos = [0.0, 0.0, 0.0]
-    rotor.inertia = [dm.rotor_inertia_kg_m2 / 2, dm.rotor_inertia_kg_m2 / 2, dm.rotor_inertia_kg_m2]
-    rotor.explicitinertial = True
+    rotor = _inertial_body(spec.worldbody, "drive_motor", mass_kg=10.0, pos=[0.16, 0.0, 0.0],
+                           inertia_kg_m2=_axial_inertia(dm.rotor_inertia_kg_m2))
     rotor.add_joint(name="drive_motor", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
     visual(rotor, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.06, 0.05], material="motor")
     visual(rotor, type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.058, 0.006, 0.0505], material="steel")
@@ -237,11 +238,8 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
                           solref=eq_solref, solimp=eq_solimp)
 
     # Shift shaft (its axis along world x), with the finger reaching down to the sleeve's fork groove.
-    shift = spec.worldbody.add_body(name="shift_shaft", pos=[0.0, r_o + 0.010 + sa.finger_length_m, 0.0])
-    shift.mass = 0.2
-    shift.ipos = [0.0, 0.0, 0.0]
-    shift.inertia = [1e-5, 1e-5, 1e-5]
-    shift.explicitinertial = True
+    shift = _inertial_body(spec.worldbody, "shift_shaft", mass_kg=0.2, inertia_kg_m2=[1e-5, 1e-5, 1e-5],
+                           pos=[0.0, r_o + 0.010 + sa.finger_length_m, 0.0])
     # θ_s > 0 moves the finger tip, and the sleeve, towards +z.
     shift.add_joint(name="shift_shaft", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[-1, 0, 0])
     visual(shift, type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, 0, -sa.finger_length_m, 0],
