@@ -412,6 +412,11 @@ class ShiftParams(_Group):
         40.0, "drive torque restored in the new gear (same motor torque as before the shift) [N·m]")
     settle_time_s: float = _nonneg(
         0.04, "simulated after the torque is recovered, so the flanks' take-up of the backlash is in the metrics [s]")
+    end_when_settled: bool = _p(
+        False, "True: a recovered shift ends once its contact metrics have settled (torque peak behind, the teeth "
+               "carrying the torque, ring and sleeve turning together), at the latest settle_time_s after the "
+               "recovery: 2-7 % fewer physics steps, the same contact peaks and times, but the vehicle's "
+               "acceleration and jerk peaks of the half-shafts' wind-up come later and are cut")
 
 
 @dataclass(frozen=True)

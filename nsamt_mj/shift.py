@@ -216,7 +216,7 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
               trace_sim: int | None = 0, observers: Callable[[ClosedLoop], Sequence[Observer]] | None = None,
               nthread: int = 0, duration_s: float = MAX_SHIFT_DURATION_S,
               output_speed_rad_per_s: Sequence[float] | np.ndarray | None = None,
-              road_load_n_m: Sequence[float] | np.ndarray | None = None, settle_early: bool = False,
+              road_load_n_m: Sequence[float] | np.ndarray | None = None,
               sensing: bool = False) -> ShiftRun:
     """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch.
 
@@ -225,8 +225,8 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
     ``params.sensors`` through the state estimator (:class:`~nsamt_mj.robustness.SensedShiftController`). Without it
     the controllers read the model's MuJoCo sensors exactly and the sequencer commands the road load it assumes.
 
-    ``settle_early`` ends each shift once its contact metrics have settled (:class:`SettleMonitor`: not the vehicle
-    acceleration and jerk) instead of always ``shift.settle_time_s`` after the torque is recovered.
+    With ``shift.end_when_settled`` each shift ends once its contact metrics have settled (:class:`SettleMonitor`:
+    not the vehicle acceleration and jerk) instead of always ``shift.settle_time_s`` after the torque is recovered.
 
     ``observers`` makes extra observers (e.g. a Rerun recorder) for the batch's closed loop.
     ``output_speed_rad_per_s`` and ``road_load_n_m`` (nsim,) vary the shift speed (hence the speed difference the
@@ -274,7 +274,7 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
         controller = SensedShiftController(seq, params, loop.index, direction, initial_output_speed_rad_per_s=w_out,
                                            initial_motor_speed_rad_per_s=i_old * w_out)
         recorders.insert(0, controller)
-    if settle_early:
+    if params.shift.end_when_settled:
         recorders.append(SettleMonitor(loop, params, seq, direction.target_ring))
     tracer = None
     if trace_sim is not None:
