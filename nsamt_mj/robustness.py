@@ -28,14 +28,12 @@ from nsamt_mj.controllers.estimator import DrivelineEstimator
 from nsamt_mj.controllers.sequencer import ShiftPhase, ShiftSequencer
 from nsamt_mj.controllers.tracking import TrackingLaw
 from nsamt_mj.driveline import ShiftDirection, gear_ratios
-from nsamt_mj.environment import Environment, plant_model
 from nsamt_mj.interfaces import Commands, Measurements, TickRecord
-from nsamt_mj.metrics import ContactMetricsRecorder
-from nsamt_mj.model import Index, compile_model
+from nsamt_mj.model import Index
 from nsamt_mj.params import Params
 from nsamt_mj.sensor_models import SensorModels, StepAngles, Truth
-from nsamt_mj.shift import shift_initial_state
-from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
+from nsamt_mj.shift import run_shift
+from nsamt_mj.sim import Trace
 
 
 class SensedShiftController:
@@ -138,31 +136,19 @@ def run_sensed_shift(params: Params, strategy: str, initial_angle_rad: Sequence[
                      output_speed_rad_per_s: np.ndarray | float | None = None,
                      road_load_n_m: np.ndarray | float | None = None, nthread: int = 0,
                      duration_s: float = 1.0, trace_sim: int | None = None) -> RobustnessResult:
-    """One batch of shifts, one per initial angle, through sensors and estimator on the true plant."""
-    direction = ShiftDirection(direction)
+    """One batch of shifts, one per initial angle, through sensors and estimator on the true plant: the main job's
+    ``run_shift(sensing=True)``, with the shift counted done when the sequencer finished it (whatever the teeth
+    carry: a robustness sweep asks about clashes and times), and scalar speeds and loads broadcast."""
     angles = np.atleast_1d(np.asarray(initial_angle_rad, float))
     nsim = len(angles)
-    model = compile_model(params)
-    env = Environment(params, nsim, road_load_n_m=road_load_n_m)
-    loop = ClosedLoop(plant_model(model, params), params, nsim, nthread=nthread, environment=env)
     w_out = np.broadcast_to(np.asarray(params.driveline.output_speed_rad_per_s if output_speed_rad_per_s is None
                                        else output_speed_rad_per_s, float), (nsim,)).copy()
-    initial = shift_initial_state(params, direction, angles, model, output_speed_rad_per_s=w_out)
-    seq = ShiftSequencer(params, nsim, strategy, direction, TrackingLaw.BACKSTEPPING)
-    i_old, _ = gear_ratios(params.driveline, direction)
-    # The TCU has been driving before: its prior is the speeds its sensors showed, within the filter's spread.
-    ctrl = SensedShiftController(seq, params, loop.index, direction, initial_output_speed_rad_per_s=w_out,
-                                 initial_motor_speed_rad_per_s=i_old * w_out)
-    contact = ContactMetricsRecorder(loop, params, direction.target_ring,
-                                     clash_threshold_n=params.shift.clash_force_threshold_n,
-                                     engaged_m=seq.xi_engaged)
-    tracer = TraceRecorder(loop, trace_sim) if trace_sim is not None else None
-    result = loop.run(ctrl, initial, duration_s, [ctrl, contact, *([tracer] if tracer else [])])
-    cm = contact.result()
-    done = seq.phase == ShiftPhase.DONE
-    shift_time = np.where(done, seq.times.torque_recovered_s - params.shift.command_time_s, np.nan)
-    reasons = [r or f for r, f in zip(result.failure_reason, seq.failure, strict=True)]
-    for i in np.flatnonzero(~done):
-        reasons[i] = reasons[i] or f"not finished (phase {ShiftPhase(int(seq.phase[i])).name})"
-    return RobustnessResult(cm.clash_events, cm.peak_axial_force_n, cm.peak_circumferential_torque_n_m, shift_time,
-                            ~done, reasons, tracer.trace() if tracer else None)
+    load = None if road_load_n_m is None else np.broadcast_to(np.asarray(road_load_n_m, float), (nsim,)).copy()
+    run = run_shift(params, strategy, angles, direction=direction, law=TrackingLaw.BACKSTEPPING, trace_sim=trace_sim,
+                    nthread=nthread, duration_s=duration_s, output_speed_rad_per_s=w_out, road_load_n_m=load,
+                    sensing=True)
+    m = run.metrics
+    done = np.isfinite(run.phase_start_s[:, ShiftPhase.DONE])
+    shift_time = np.where(done, run.torque_recovered_s - params.shift.command_time_s, np.nan)
+    return RobustnessResult(m.clash_events, m.peak_axial_force_n, m.peak_circumferential_torque_n_m, shift_time,
+                            ~done, list(m.failure_reason), run.trace)

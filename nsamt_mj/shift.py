@@ -209,6 +209,8 @@ class ShiftRun:
     run: RunResult
     trace: Trace | None
     trace_sim: int | None
+    torque_recovered_s: np.ndarray | None = None
+    """when the delivered drive torque reached the new gear's (the sequencer's view), (nsim,) [s], NaN if never."""
 
 
 def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Sequence[float] | np.ndarray, *,
@@ -309,4 +311,4 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
         predicted_clash=_predicted_clash(times, params), torque_recovered=recovered, final_teeth_torque_n_m=teeth,
         **{name: getattr(cm, name) for name in VEHICLE_METRICS})
     return ShiftRun(strategy, direction, metrics, times.phase_start_s, times.events, result,
-                    tracer.trace() if tracer else None, trace_sim)
+                    tracer.trace() if tracer else None, trace_sim, times.torque_recovered_s.copy())
