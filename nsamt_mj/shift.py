@@ -17,12 +17,12 @@ import numpy as np
 from nsamt_mj import geometry
 from nsamt_mj.controllers.phases import ShiftPhase
 from nsamt_mj.controllers.sequencer import ShiftSequencer, Strategy, parse_enum
-from nsamt_mj.controllers.shift_times import ShiftEvent
+from nsamt_mj.controllers.shift_times import ShiftEvent, ShiftTimes
 from nsamt_mj.controllers.tracking import TrackingLaw
 from nsamt_mj.driveline import ShiftDirection, gear_ratios
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Observer, RunResult
-from nsamt_mj.metrics import ContactMetricsRecorder
+from nsamt_mj.metrics import ContactMetrics, ContactMetricsRecorder
 from nsamt_mj.model import compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder, contact_wrench
@@ -284,31 +284,50 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
         recorders.append(tracer)
     extra = list(observers(loop)) if observers else []
     result = loop.run(controller, initial, duration_s, [*recorders, *extra])
-    cm = contact.result()
     times = seq.times
-    done_t = np.where(np.isnan(times.phase_start_s[:, ShiftPhase.DONE]), np.nan, times.torque_recovered_s)
     reasons = [r or f for r, f in zip(result.failure_reason, seq.failure, strict=True)]
-    not_done = np.isnan(done_t)
-    for i in np.flatnonzero(not_done):
-        if not reasons[i]:
-            reasons[i] = f"not finished within {duration_s} s (phase {ShiftPhase(int(seq.phase[i])).name})"
-    expected = expected_teeth_torque_n_m(params, direction)
+    metrics = shift_metrics(params, direction, angles, contact.result(), times=times, phase=seq.phase,
+                            failure_reason=reasons, failed=result.failed | (seq.phase == ShiftPhase.FAILED),
+                            duration_s=duration_s)
+    return ShiftRun(strategy, direction, metrics, times.phase_start_s, times.events, result,
+                    tracer.trace() if tracer else None, trace_sim, times.torque_recovered_s.copy())
+
+
+def shift_metrics(params: Params, direction: ShiftDirection, angles: np.ndarray, cm: ContactMetrics, *,
+                  times: ShiftTimes | None, phase: np.ndarray | None, failure_reason: list[str], failed: np.ndarray,
+                  duration_s: float) -> ShiftMetrics:
+    """The metrics of a shift batch from the plant's contact metrics ``cm`` and the sequencer's bookkeeping.
+
+    ``times`` and ``phase`` are the sequencer's (None when it ran elsewhere: the real-time run's plant side, then
+    the shift time and the state at the tips are unknown); ``failure_reason`` and ``failed`` are the loop's and the
+    sequencer's merged. A shift counts as done only if it finished and the target ring's teeth carry the torque.
+    """
+    reasons = list(failure_reason)
     teeth = cm.final_circumferential_torque_n_m
-    recovered = ~not_done & (teeth >= RECOVERED_TORQUE_FRACTION * expected)
-    for i in np.flatnonzero(~not_done & ~recovered):
-        reasons[i] = reasons[i] or (f"torque not recovered: the target ring's teeth carry {teeth[i]:.1f} N·m at the "
-                                    f"end, expected {expected:.1f} N·m (T_new·i_new)")
-    done_t = np.where(recovered, done_t, np.nan)
-    metrics = ShiftMetrics(
-        initial_angle_rad=angles, shift_time_s=done_t - params.shift.command_time_s,
+    nan = np.full(len(angles), np.nan)
+    if times is None:
+        shift_time, tips_w, tips_th, recovered, predicted = nan, nan, nan, None, np.zeros(len(angles), bool)
+    else:
+        done_t = np.where(np.isnan(times.phase_start_s[:, ShiftPhase.DONE]), np.nan, times.torque_recovered_s)
+        not_done = np.isnan(done_t)
+        for i in np.flatnonzero(not_done):
+            if not reasons[i]:
+                reasons[i] = f"not finished within {duration_s} s (phase {ShiftPhase(int(phase[i])).name})"
+        expected = expected_teeth_torque_n_m(params, direction)
+        recovered = ~not_done & (teeth >= RECOVERED_TORQUE_FRACTION * expected)
+        for i in np.flatnonzero(~not_done & ~recovered):
+            reasons[i] = reasons[i] or (f"torque not recovered: the target ring's teeth carry {teeth[i]:.1f} N·m at "
+                                        f"the end, expected {expected:.1f} N·m (T_new·i_new)")
+        shift_time = np.where(recovered, done_t, np.nan) - params.shift.command_time_s
+        tips_w, tips_th = times.tips_delta_omega_rad_per_s, times.tips_delta_theta_rad
+        predicted = _predicted_clash(times, params)
+    return ShiftMetrics(
+        initial_angle_rad=angles, shift_time_s=shift_time,
         engagement_time_s=cm.engaged_s - cm.neutral_s, peak_axial_force_n=cm.peak_axial_force_n,
         peak_loaded_axial_force_n=cm.peak_loaded_axial_force_n,
         peak_circumferential_torque_n_m=cm.peak_circumferential_torque_n_m, clash_events=cm.clash_events,
-        engaged=~np.isnan(cm.engaged_s), failed=result.failed | (seq.phase == ShiftPhase.FAILED),
-        failure_reason=reasons, tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
-        shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=times.tips_delta_omega_rad_per_s,
-        tips_delta_theta_rad=times.tips_delta_theta_rad,
-        predicted_clash=_predicted_clash(times, params), torque_recovered=recovered, final_teeth_torque_n_m=teeth,
+        engaged=~np.isnan(cm.engaged_s), failed=failed, failure_reason=reasons, tracking_rms_mm=cm.tracking_rms_mm,
+        tracking_rms_true_mm=cm.tracking_rms_true_mm, shift_energy_j=cm.shift_energy_j,
+        tips_delta_omega_rad_per_s=tips_w, tips_delta_theta_rad=tips_th, predicted_clash=predicted,
+        torque_recovered=recovered, final_teeth_torque_n_m=teeth,
         **{name: getattr(cm, name) for name in VEHICLE_METRICS})
-    return ShiftRun(strategy, direction, metrics, times.phase_start_s, times.events, result,
-                    tracer.trace() if tracer else None, trace_sim, times.torque_recovered_s.copy())

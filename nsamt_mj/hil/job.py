@@ -20,21 +20,13 @@ from nsamt_mj.controllers.phases import ShiftPhase
 from nsamt_mj.controllers.sequencer import ShiftSequencer, Strategy, parse_enum
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
 from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
-from nsamt_mj.driveline import ShiftDirection
+from nsamt_mj.driveline import ShiftDirection, tracking_error_m
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Controller, Measurements, Observer, TickRecord
 from nsamt_mj.metrics import ContactMetrics, ContactMetricsRecorder
 from nsamt_mj.model import compile_model
 from nsamt_mj.params import Params, dumps
-from nsamt_mj.shift import (
-    MAX_SHIFT_DURATION_S,
-    RECOVERED_TORQUE_FRACTION,
-    VEHICLE_METRICS,
-    ShiftMetrics,
-    expected_teeth_torque_n_m,
-    run_shift,
-    shift_initial_state,
-)
+from nsamt_mj.shift import MAX_SHIFT_DURATION_S, run_shift, shift_initial_state, shift_metrics
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import InitialState, make_state
 from nsamt_mj.track import TrackingController, run_tracking, settling_time_s, tracking_model
@@ -183,7 +175,7 @@ def tracking_metrics(params: Params, trace: Trace | Mapping[str, np.ndarray], tr
     """The tracking table's numbers from a trace or its columns (as :func:`~nsamt_mj.track.run_tracking` computes
     them)."""
     ref = trace["signal/sleeve_reference_m"]
-    err = params.shift_actuator.finger_length_m * trace["shift_shaft_position_rad"] - ref
+    err = tracking_error_m(params.shift_actuator.finger_length_m, trace["shift_shaft_position_rad"], ref)
     err_true = trace["sleeve_position_m"] - ref
     settle = settling_time_s(trace["time_s"], err, trajectory_end_s, 0.05e-3)
 
@@ -217,37 +209,14 @@ def shift_summary(job: HilJob, params: Params, cm: ContactMetrics, sequencer: di
     controller's sequencer (``sequencer``: its ``times``, ``phase`` and ``failure``; None when the controller ran
     elsewhere, then those fields are None).
     """
-    nan = np.full(1, np.nan)
     direction = parse_enum(ShiftDirection, "direction", job.direction)
-    teeth = cm.final_circumferential_torque_n_m
-    recovered = None
+    times = phase = None
     if sequencer is not None:
-        times = sequencer["times"]
-        done_t = np.where(np.isnan(times.phase_start_s[:, ShiftPhase.DONE]), np.nan, times.torque_recovered_s)
-        tips_w, tips_th = times.tips_delta_omega_rad_per_s, times.tips_delta_theta_rad
-        failed = failed or bool(sequencer["phase"][0] == ShiftPhase.FAILED)
+        times, phase = sequencer["times"], sequencer["phase"]
+        failed = failed or bool(phase[0] == ShiftPhase.FAILED)
         failure = failure or sequencer["failure"][0]
-        not_done = np.isnan(done_t)
-        if not_done[0] and not failure:
-            failure = f"not finished within {duration_s} s (phase {ShiftPhase(int(sequencer['phase'][0])).name})"
-        expected = expected_teeth_torque_n_m(params, direction)
-        recovered = ~not_done & (teeth >= RECOVERED_TORQUE_FRACTION * expected)
-        if not not_done[0] and not recovered[0]:
-            failure = failure or (f"torque not recovered: the target ring's teeth carry {teeth[0]:.1f} N·m at the "
-                                  f"end, expected {expected:.1f} N·m (T_new·i_new)")
-        shift_time = np.where(recovered, done_t, np.nan) - params.shift.command_time_s
-    else:
-        shift_time, tips_w, tips_th = nan, nan, nan
-    metrics = ShiftMetrics(
-        initial_angle_rad=np.array([job.initial_angle_rad]), shift_time_s=shift_time,
-        engagement_time_s=cm.engaged_s - cm.neutral_s, peak_axial_force_n=cm.peak_axial_force_n,
-        peak_loaded_axial_force_n=cm.peak_loaded_axial_force_n,
-        peak_circumferential_torque_n_m=cm.peak_circumferential_torque_n_m, clash_events=cm.clash_events,
-        engaged=~np.isnan(cm.engaged_s), failed=np.array([failed]), failure_reason=[failure],
-        tracking_rms_mm=cm.tracking_rms_mm, tracking_rms_true_mm=cm.tracking_rms_true_mm,
-        shift_energy_j=cm.shift_energy_j, tips_delta_omega_rad_per_s=tips_w, tips_delta_theta_rad=tips_th,
-        predicted_clash=np.zeros(1, bool), torque_recovered=recovered, final_teeth_torque_n_m=teeth,
-        **{name: getattr(cm, name) for name in VEHICLE_METRICS})
+    metrics = shift_metrics(params, direction, np.array([job.initial_angle_rad]), cm, times=times, phase=phase,
+                            failure_reason=[failure], failed=np.array([failed]), duration_s=duration_s)
     return metrics.summary(0)
 
 
