@@ -260,8 +260,9 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
     if road_load_n_m is not None and np.any(np.asarray(road_load_n_m) < 0):
         raise ParameterError(f"road_load_n_m = {road_load_n_m!r}; valid range [0, inf)")
     initial = shift_initial_state(params, direction, angles, model, output_speed_rad_per_s=output_speed_rad_per_s)
-    seq = ShiftSequencer(params, nsim, strategy, direction, law,
-                         road_load_n_m=None if road_load_n_m is None else np.asarray(road_load_n_m, float))
+    # Behind the sensors the sequencer gets the estimator's road load every tick, never the environment's.
+    told_load = None if road_load_n_m is None or sensing else np.asarray(road_load_n_m, float)
+    seq = ShiftSequencer(params, nsim, strategy, direction, law, road_load_n_m=told_load)
     contact = ContactMetricsRecorder(loop, params, direction.target_ring,
                                      clash_threshold_n=params.shift.clash_force_threshold_n,
                                      engaged_m=seq.xi_engaged)
