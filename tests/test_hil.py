@@ -24,6 +24,8 @@ from nsamt_mj.hil.plant import await_controller, run_plant
 from nsamt_mj.hil.protocol import HilError, job_fingerprint
 from nsamt_mj.hil.session import choose_real_time_factor, run_job
 from nsamt_mj.hil.settings import Faults, LinkSettings
+from nsamt_mj.hil.trace_log import COLUMNS, StepLog
+from nsamt_mj.track import run_tracking
 
 
 def _free_ports(n: int = 2) -> list[int]:
@@ -89,6 +91,21 @@ def test_lag_of_a_delayed_copy_is_found():
     assert best_shift_s(t, x, delayed) == pytest.approx(3.3e-4, abs=2e-6)
     c = compare({"time_s": t, "sleeve_position_m": x}, {"time_s": t, "sleeve_position_m": delayed})
     assert c["max_difference_after_lag_mm"] < 1e-2 * c["max_difference_mm"]
+
+
+def test_the_plants_step_log_is_the_offline_trace_bit_for_bit(params):
+    logs = []
+
+    def log(loop):
+        logs.append(StepLog(loop.index, finger_length_m=params.shift_actuator.finger_length_m, nticks=2000,
+                            substeps=loop.substeps))
+        return logs
+
+    res = run_tracking(params, "backstepping", hold_s=0.02, observers=log)
+    cols = logs[0].columns()
+    assert set(COLUMNS) <= set(cols)
+    for name, values in cols.items():
+        assert np.array_equal(values, res.trace[name]), name
 
 
 def test_real_time_factor_is_the_fastest_the_plant_holds():
