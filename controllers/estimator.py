@@ -29,8 +29,8 @@ import numpy as np
 
 from nsamt_mj import driveline
 from nsamt_mj.errors import ParameterError
+from nsamt_mj.interfaces import Readings
 from nsamt_mj.params import Params
-from nsamt_mj.sensor_models import Readings, resolver_step_rad
 
 MOTOR_JERK_DENSITY = 2.0e7
 """q of the motor side's lumped acceleration [rad²/s⁵]: a torque error of 10 % of 250 N·m on J_in ≈ 0.05 kg·m²
@@ -202,7 +202,7 @@ class DrivelineEstimator:
         self.j_out = driveline.output_inertia_kg_m2(params)
         self.tau = params.drive_motor.torque_time_constant_s
         self.period = params.simulation.control_period_s
-        q_res = resolver_step_rad(sp)
+        q_res = sp.resolver_step_rad
         self.motor_var = q_res**2 / 12 + (sp.resolver_noise_electrical_rad / sp.resolver_pole_pairs) ** 2
         self.edge_var = sp.tone_wheel_pitch_error_rad**2
         self.timer_res = sp.tone_wheel_timer_resolution_s

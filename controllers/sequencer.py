@@ -11,8 +11,7 @@ import enum
 
 import numpy as np
 
-from nsamt_mj import disturbance, geometry
-from nsamt_mj.checks import batch_array
+from nsamt_mj import geometry
 from nsamt_mj.controllers.active import ActiveStrategy
 from nsamt_mj.controllers.conventional import ConventionalStrategy
 from nsamt_mj.controllers.phases import PhaseMachine, ShiftPhase
@@ -48,17 +47,18 @@ class ShiftSequencer:
       strategy: active alignment or the conventional speed-threshold strategy.
       direction: up (1→2) or down (2→1).
       law: tracking law of the shift actuator.
-      road_load_n_m: per-simulation road load at the output shaft (nsim,) [N·m]; None: ``driveline.road_load_n_m``.
+
+    ``road_load_n_m`` (nsim,) [N·m] is the road load the sequencer plans with (Eq. 20's Δf): the calibrated
+    ``driveline.road_load_n_m`` until its owner (:class:`~nsamt_mj.controllers.tcu.Tcu`) sets an estimate. The
+    sequencer commands the shift motor and the drive motor only; it never knows the plant's environment.
     """
 
     def __init__(self, params: Params, nsim: int, strategy: Strategy | str = Strategy.ACTIVE,
                  direction: ShiftDirection | str = ShiftDirection.UP,
-                 law: TrackingLaw | str = TrackingLaw.BACKSTEPPING, *,
-                 road_load_n_m: np.ndarray | None = None) -> None:
+                 law: TrackingLaw | str = TrackingLaw.BACKSTEPPING) -> None:
         self.params = params
         self.nsim = nsim
-        load = params.driveline.road_load_n_m if road_load_n_m is None else road_load_n_m
-        self.road_load_n_m = batch_array("road_load_n_m", np.broadcast_to(load, (nsim,)), (nsim,))
+        self.road_load_n_m = np.full(nsim, params.driveline.road_load_n_m)
         self.strategy = parse_enum(Strategy, "strategy", strategy)
         self.direction = parse_enum(ShiftDirection, "direction", direction)
         self.geometry = ShiftGeometry.of(params, self.direction)
@@ -75,9 +75,6 @@ class ShiftSequencer:
         self._last_demand = np.zeros(nsim)
         self._engaged = np.zeros(nsim, bool)
         self._recovered_s = np.full(nsim, np.nan)
-        self.settled = np.zeros(nsim, bool)
-        """set by an observer of the plant (``shift.SettleMonitor``): the shift's metrics cannot change any more, so
-        a recovered shift ends before ``shift.settle_time_s``."""
         self._started = False
 
     @property
@@ -116,7 +113,7 @@ class ShiftSequencer:
             self.tracker.reset(meas.shift_shaft_angle_rad, float(t[0]))
             self._started = True
             times.on_phase(np.ones(self.nsim, bool), ShiftPhase.DRIVE, t)
-        road = -self.road_load_n_m * np.sign(meas.output_speed_rad_per_s)  # the environment's road load
+        road = -self.road_load_n_m * np.sign(meas.output_speed_rad_per_s)  # what the sequencer believes
         tick = self._tick(meas, road)
         xi = tick.xi
 
@@ -173,15 +170,13 @@ class ShiftSequencer:
             <= RECOVERED_TOLERANCE * max(self.drive_torque_new, 1.0))
         self._recovered_s[recovered] = t[recovered]
         times.mark("torque_recovered_s", recovered, t)
-        finished = rec & ((t - self._recovered_s >= sp.settle_time_s - 1e-12)
-                          | (self.settled & ~np.isnan(self._recovered_s)))
+        finished = rec & (t - self._recovered_s >= sp.settle_time_s - 1e-12)
         machine.enter(finished, ShiftPhase.DONE, t)
         demand[machine.phase == ShiftPhase.DONE] = self.drive_torque_new
         demand = np.clip(demand, -p.drive_motor.torque_limit_n_m, p.drive_motor.torque_limit_n_m)
         self._last_demand = demand
 
         u = self.tracker.step(t, meas.shift_shaft_angle_rad)
-        force = disturbance.sleeve_force_n(t, p.disturbance)
         sig = self.tracker.signals()
         ph = machine.phase
         sig.update({
@@ -192,5 +187,4 @@ class ShiftSequencer:
             "planned_arrival_s": times.planned_arrival_s.copy(),
             "drive_torque_demand_n_m": demand,
         })
-        return Commands(shift_voltage_v=u, drive_torque_demand_n_m=demand, road_load_n_m=road,
-                        sleeve_disturbance_n=force, signals=sig)
+        return Commands(shift_voltage_v=u, drive_torque_demand_n_m=demand, signals=sig)

@@ -164,10 +164,11 @@ def add_shift_options(p: argparse.ArgumentParser, out_dir: Path) -> None:
                         "the ring at −0.2° (no clash) and at −5.5° it clashes")
     p.add_argument("--law", choices=("backstepping", "pid"), default="backstepping",
                    help="shift-actuator tracking law")
-    p.add_argument("--sensing", choices=("direct", "tcu"), default="direct",
-                   help="direct: the controllers read the model's MuJoCo sensors exactly; tcu: as a TCU sees the "
-                        "gearbox, through the sensor models of [sensors] and the state estimator, with the road load, "
-                        "its step and the motor's true lag and gain ([environment], [drive_motor]) apart from them")
+    p.add_argument("--sensors", choices=("realistic", "ideal"), default=None,
+                   help="what the TCU reads (sensors.mode; default: the configuration's, realistic): realistic: "
+                        "resolver, tone wheel, shift-shaft angle and torque estimate with their quantisation, noise "
+                        "and delays ([sensors]); ideal: the exact state at the tick. Either way the TCU sees only "
+                        "its sensors, never the road load, its step or the motor's true lag and gain")
     p.add_argument("--out", type=Path, default=out_dir, metavar="DIR", help="output folder (created if needed)")
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
@@ -208,14 +209,15 @@ def cmd_shift(args: argparse.Namespace) -> int:
     from nsamt_mj.jobs import shift_job, shift_table
 
     p = params_mod.load(args.config)
+    if args.sensors is not None:
+        p = p.replace(sensors={"mode": args.sensors})
     recordings = _recordings(args, f"shift_{args.shift}.rrd")
     strategies = ["active", "conventional"] if args.strategy == "both" else [args.strategy]
     try:
         with recordings.text_out():
             result = shift_job(p, strategies=strategies, direction=args.shift,
                                initial_angle_rad=math.radians(args.initial_angle_deg), out_dir=args.out,
-                               law=args.law, recordings=recordings, figures_on=not args.no_figures,
-                               sensing=args.sensing == "tcu")
+                               law=args.law, recordings=recordings, figures_on=not args.no_figures)
             if args.json:
                 print(json.dumps({k: result[k] for k in strategies}, indent=2))
             else:

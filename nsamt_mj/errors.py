@@ -20,3 +20,8 @@ class InfeasibleRequestError(NsamtError):
 
 class SimulationFailure(NsamtError, RuntimeError):
     """A simulation diverged or MuJoCo reported an error for it."""
+
+
+class PlantOnlyError(NsamtError):
+    """A controller read a parameter that belongs to the plant alone (its environment, its true drive motor, the
+    sensors' noise seed): a real transmission controller cannot know it (``params.controller_view``)."""

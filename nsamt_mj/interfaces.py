@@ -36,20 +36,47 @@ class Measurements:
 
 
 @dataclass
+class Readings:
+    """What reaches the TCU at one tick through the sensor models (``nsamt_mj.sensor_models``). Every value has
+    the time it describes beside it (absolute [s]).
+
+    Scalars per simulation are (nsim,); the tone wheel's edges delivered in this tick are (nsim, E), E ≥ 1, padded
+    with NaN (``output_time_s`` NaN where there is no edge). Speeds are NaN where the sensor does not measure
+    speed (everything but the ideal mode). ``shift_motor_current_a`` is the shift motor driver's current sense.
+    """
+
+    time_s: float
+    motor_angle_rad: np.ndarray
+    motor_speed_rad_per_s: np.ndarray
+    motor_time_s: np.ndarray
+    drive_torque_n_m: np.ndarray
+    drive_torque_time_s: np.ndarray
+    output_angle_rad: np.ndarray
+    output_speed_rad_per_s: np.ndarray
+    output_time_s: np.ndarray
+    shift_shaft_angle_rad: np.ndarray
+    shift_shaft_time_s: np.ndarray
+    shift_motor_current_a: np.ndarray | None = None
+
+
+@dataclass
 class Commands:
-    """Controls for the next tick, each (nsim,), and named per-simulation signals for logging."""
+    """What a controller commands for the next tick, each (nsim,): the shift motor's voltage and the drive motor's
+    torque demand, nothing else (what else acts on the plant is its environment's, ``nsamt_mj.environment``), and
+    named per-simulation signals for logging."""
 
     shift_voltage_v: np.ndarray
     drive_torque_demand_n_m: np.ndarray
-    road_load_n_m: np.ndarray
-    sleeve_disturbance_n: np.ndarray
     signals: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 class Controller(Protocol):
-    """Anything with ``step(meas) -> Commands`` and a ``done`` mask (nsim,) that ends a simulation early."""
+    """Anything with ``step(meas) -> Commands`` and a ``done`` mask (nsim,) that ends a simulation early.
 
-    def step(self, meas: Measurements) -> Commands: ...
+    ``meas`` is :class:`Measurements` (the model's sensors, exact) or, where the loop has sensor models,
+    :class:`Readings` (what a TCU receives)."""
+
+    def step(self, meas: Measurements | Readings) -> Commands: ...
 
     @property
     def done(self) -> np.ndarray: ...

@@ -62,10 +62,8 @@ def _finish(recordings: Recordings | None) -> list[str]:
 
 def shift_job(params: Params, *, strategies: Sequence[Strategy | str], direction: ShiftDirection | str,
               initial_angle_rad: float, out_dir: Path, law: TrackingLaw | str = TrackingLaw.BACKSTEPPING,
-              recordings: Recordings | None = None, figures_on: bool = True, sensing: bool = False) -> dict:
+              recordings: Recordings | None = None, figures_on: bool = True) -> dict:
     """One shift per strategy from the same initial state; returns the JSON-able result (also written).
-
-    ``sensing``: through the sensor models and the estimator, the environment apart (``run_shift(sensing=True)``).
 
     ``recordings`` gets one recording per strategy (named "upshift active", …) and is finished here.
     """
@@ -76,7 +74,7 @@ def shift_job(params: Params, *, strategies: Sequence[Strategy | str], direction
     for strat in strategies:
         make, close = _observers(recordings, f"{direction.value}shift {strat.value}")
         runs[strat.value] = run_shift(params, strat, [initial_angle_rad], direction=direction, law=law,
-                                      observers=make, sensing=sensing)
+                                      observers=make)
         close()
     result = {name: run.metrics.summary(0) for name, run in runs.items()}
     for name, run in runs.items():

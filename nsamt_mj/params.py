@@ -14,6 +14,7 @@ value and the valid range.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import math
 import tomllib
@@ -25,7 +26,7 @@ from typing import Any
 
 import tomli_w
 
-from nsamt_mj.errors import ParameterError
+from nsamt_mj.errors import ParameterError, PlantOnlyError
 
 _INF = math.inf
 
@@ -472,6 +473,11 @@ class SensorParams(_Group):
     local_delay_ticks: int = _p(
         0, "whole control ticks of delay on the TCU's own inputs (tone wheel, shift-shaft angle)", 0, 20)
 
+    @property
+    def resolver_step_rad(self) -> float:
+        r"""The resolver's mechanical quantisation step :math:`2\pi/(2^b\,p)` [rad] (its data sheet's figure)."""
+        return 2.0 * math.pi / (2**self.resolver_bits_per_electrical_rev * self.resolver_pole_pairs)
+
 
 @dataclass(frozen=True)
 class EnvironmentParams(_Group):
@@ -543,6 +549,57 @@ class Params:
     def replace(self, **groups: dict[str, Any]) -> Params:
         """A copy with some fields of some groups replaced: ``p.replace(teeth={"tooth_count": 18})``."""
         return from_dict(_merge(to_dict(self), groups))
+
+
+PLANT_ONLY: tuple[str, ...] = ("environment", "disturbance", "drive_motor.true_torque_lag_scale",
+                                "drive_motor.true_torque_gain", "sensors.seed")
+"""What only the plant knows: the road load's variation, the sleeve interference, the drive motor's true lag and
+gain, the sensors' noise realisation. :func:`controller_view` hides them from the controllers."""
+
+
+class _PlantOnly:
+    """Stands in for a plant-only parameter in :func:`controller_view`: reading it in any way raises."""
+
+    __slots__ = ("_name",)
+
+    def __init__(self, name: str) -> None:
+        object.__setattr__(self, "_name", name)
+
+    def _refuse(self, *_args: object, **_kwargs: object) -> typing.NoReturn:
+        raise PlantOnlyError(f"{self._name} is the plant's, not the controller's: a transmission controller cannot "
+                             f"know it (params.PLANT_ONLY); estimate it from the sensors instead")
+
+    def __getattr__(self, name: str) -> typing.NoReturn:
+        if name.startswith("__"):
+            raise AttributeError(name)
+        self._refuse()
+
+    __setattr__ = __float__ = __int__ = __index__ = __bool__ = __array__ = __neg__ = __abs__ = _refuse
+    __add__ = __radd__ = __sub__ = __rsub__ = __mul__ = __rmul__ = __truediv__ = __rtruediv__ = _refuse
+    __pow__ = __rpow__ = __lt__ = __le__ = __gt__ = __ge__ = __format__ = __iter__ = __len__ = _refuse
+    __hash__ = object.__hash__
+
+    def __repr__(self) -> str:
+        return f"<plant-only {self._name}>"
+
+
+def controller_view(params: Params) -> Params:
+    """The parameters as a controller may know them: ``params`` with every :data:`PLANT_ONLY` field replaced by a
+    stand-in that raises :class:`~nsamt_mj.errors.PlantOnlyError` when a controller uses it.
+
+    Every controller of a shift (sequencer, planners, estimator) is built from this view, so a controller that
+    reads the plant's environment or its true drive motor fails at once instead of quietly knowing too much.
+    """
+    view = copy.copy(params)
+    for name in PLANT_ONLY:
+        group, _, key = name.partition(".")
+        if not key:
+            object.__setattr__(view, group, _PlantOnly(name))
+            continue
+        hidden = copy.copy(getattr(view, group))
+        object.__setattr__(hidden, key, _PlantOnly(name))
+        object.__setattr__(view, group, hidden)
+    return view
 
 
 GROUPS: dict[str, type] = {f.name: f.type for f in dataclasses.fields(Params)}  # type: ignore[misc]

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj.errors import ParameterError
+from nsamt_mj.interfaces import Readings
 from nsamt_mj.params import Params, SensorParams
 
 _MASK64 = np.uint64(0xFFFFFFFFFFFFFFFF)
@@ -69,8 +70,8 @@ def quantise(value: np.ndarray, step: float) -> np.ndarray:
 
 
 def resolver_step_rad(p: SensorParams) -> float:
-    r"""The resolver's mechanical quantisation step :math:`2\pi/(2^b\,p)` [rad]."""
-    return 2.0 * math.pi / (2**p.resolver_bits_per_electrical_rev * p.resolver_pole_pairs)
+    """The resolver's mechanical quantisation step [rad] (:attr:`SensorParams.resolver_step_rad`)."""
+    return p.resolver_step_rad
 
 
 def shift_angle_step_rad(p: SensorParams) -> float:
@@ -108,28 +109,8 @@ class Truth:
     motor_speed_rad_per_s: np.ndarray
     shift_shaft_angle_rad: np.ndarray
     drive_torque_n_m: np.ndarray
-
-
-@dataclass
-class Readings:
-    """What reaches the TCU at one tick. Every value has the time it describes beside it (absolute [s]).
-
-    Scalars per simulation are (nsim,); the tone wheel's edges delivered in this tick are (nsim, E), E ≥ 1, padded
-    with NaN (``output_time_s`` NaN where there is no edge). Speeds are NaN where the sensor does not measure
-    speed (everything but the ideal mode).
-    """
-
-    time_s: float
-    motor_angle_rad: np.ndarray
-    motor_speed_rad_per_s: np.ndarray
-    motor_time_s: np.ndarray
-    drive_torque_n_m: np.ndarray
-    drive_torque_time_s: np.ndarray
-    output_angle_rad: np.ndarray
-    output_speed_rad_per_s: np.ndarray
-    output_time_s: np.ndarray
-    shift_shaft_angle_rad: np.ndarray
-    shift_shaft_time_s: np.ndarray
+    shift_motor_current_a: np.ndarray | None = None
+    """the shift motor driver's current sense, passed on as measured (an analogue loop inside the driver)."""
 
 
 class _History:
@@ -283,7 +264,8 @@ class SensorModels:
             return Readings(t, truth.motor_angle_rad.copy(), truth.motor_speed_rad_per_s.copy(), full.copy(),
                             truth.drive_torque_n_m / self.torque_gain, full.copy(),
                             truth.output_angle_rad[:, None].copy(), truth.output_speed_rad_per_s[:, None].copy(),
-                            full[:, None].copy(), truth.shift_shaft_angle_rad.copy(), full.copy())
+                            full[:, None].copy(), truth.shift_shaft_angle_rad.copy(), full.copy(),
+                            truth.shift_motor_current_a)
         p = self.p
         k = self._tick
         self._tick += 1
@@ -313,7 +295,7 @@ class SensorModels:
         theta_m, t_m, torque, t_tq = _delay(self._can, inverter, p.can_delay_ticks)
         edge_a, edge_t, shift, t_s = _delay(self._local, local, p.local_delay_ticks, edges=(0, 1))
         return Readings(t, theta_m, nan.copy(), t_m, torque, t_tq, edge_a, np.full(edge_a.shape, np.nan), edge_t,
-                        shift, t_s)
+                        shift, t_s, truth.shift_motor_current_a)
 
 
 def _compact(times: np.ndarray, values: np.ndarray, *, min_width: int = 0) -> tuple[np.ndarray, np.ndarray]:

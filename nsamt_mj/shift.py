@@ -1,9 +1,11 @@
 """The full shift (Sec. 3.1, Fig. 11) on the MuJoCo plant: one or many simulations, one strategy per batch.
 
 :func:`run_shift` builds the model, the initial state (engaged in the old gear with the drive torque on the flanks,
-the vehicle coasting at the shift speed, a given relative angle to the target ring), runs the
-:class:`~nsamt_mj.controllers.sequencer.ShiftSequencer` in the batch closed loop and returns per-simulation metrics
-(:class:`ShiftMetrics`), the sequencer's event times and, for one chosen simulation, the per-step trace.
+the vehicle coasting at the shift speed, a given relative angle to the target ring), runs the TCU
+(:class:`~nsamt_mj.controllers.tcu.Tcu`: the state estimator and the
+:class:`~nsamt_mj.controllers.sequencer.ShiftSequencer`) behind the sensor models in the batch closed loop and
+returns per-simulation metrics (:class:`ShiftMetrics`), the sequencer's event times and, for one chosen
+simulation, the per-step trace.
 """
 
 from __future__ import annotations
@@ -18,13 +20,16 @@ from nsamt_mj import geometry
 from nsamt_mj.controllers.phases import ShiftPhase
 from nsamt_mj.controllers.sequencer import ShiftSequencer, Strategy, parse_enum
 from nsamt_mj.controllers.shift_times import ShiftEvent, ShiftTimes
+from nsamt_mj.controllers.tcu import Tcu
 from nsamt_mj.controllers.tracking import TrackingLaw
 from nsamt_mj.driveline import ShiftDirection, gear_ratios
+from nsamt_mj.environment import Environment, plant_model
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Observer, RunResult
 from nsamt_mj.metrics import ContactMetrics, ContactMetricsRecorder
 from nsamt_mj.model import compile_model
-from nsamt_mj.params import Params
+from nsamt_mj.params import Params, controller_view
+from nsamt_mj.sensor_models import SensorModels
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder, contact_wrench
 from nsamt_mj.state import InitialState, make_state
 
@@ -63,18 +68,21 @@ SETTLE_FALL = 0.01
 
 
 class SettleMonitor:
-    """Observer that ends recovered shifts once their metrics are settled (``ShiftSequencer.settled``), at the
-    latest after ``shift.settle_time_s``: the peak circumferential torque is behind, the teeth carry the torque,
-    nothing rattles. The contact peaks (axial, circumferential, clunk) and the event times stay those of the fixed
-    settle time; the vehicle's low-passed acceleration and jerk peak later, with the half-shafts' wind-up (measured on
-    conventional shifts: their max 12 % and 25 % lower at the median), and the run integrals (energy, tracking RMS)
-    cover the shorter run. Hence off by default, studies included."""
+    """Observer of the plant that ends recovered shifts once their metrics are settled (:attr:`settled`), at the latest
+    after ``shift.settle_time_s``: the peak circumferential torque is behind, the teeth carry the torque, nothing
+    rattles. It ends the simulation (the run's business), not the shift: the TCU never hears of it. The contact
+    peaks (axial, circumferential, clunk) and the event times stay those of the fixed settle time; the vehicle's
+    low-passed acceleration and jerk peak later, with the half-shafts' wind-up (measured on conventional shifts:
+    their max 12 % and 25 % lower at the median), and the run integrals (energy, tracking RMS) cover the shorter
+    run. Hence off by default, studies included."""
 
     def __init__(self, loop: ClosedLoop, params: Params, seq: ShiftSequencer, ring: int) -> None:
         self.seq, self.ring, self.index = seq, ring, loop.index
         self.expected = expected_teeth_torque_n_m(params, seq.direction)
         n = loop.nsim
         self.peak, self.last_mean, self.last_quiet = np.zeros(n), np.full(n, np.inf), np.zeros(n, bool)
+        self.settled = np.zeros(n, bool)
+        """the recovered shifts whose metrics cannot change any more."""
         self._dt = params.simulation.timestep_s
 
     def on_tick(self, record) -> None:
@@ -89,7 +97,7 @@ class SettleMonitor:
         after = record.time_s[0] - self._dt >= self.seq.times.torque_recovered_s  # False while NaN
         e = self.expected
         behind = (self.peak >= SETTLE_CLUNK * e) | ((mean < self.last_mean) & (mean <= self.peak - SETTLE_FALL * e))
-        self.seq.settled |= on & after & quiet & self.last_quiet & (mean >= SETTLE_LEVEL * e) & behind
+        self.settled |= on & after & quiet & self.last_quiet & (mean >= SETTLE_LEVEL * e) & behind
         self.last_mean = np.where(on, mean, self.last_mean)
         self.last_quiet = np.where(on, quiet, self.last_quiet)
 
@@ -211,6 +219,32 @@ class ShiftRun:
     trace_sim: int | None
     torque_recovered_s: np.ndarray | None = None
     """when the delivered drive torque reached the new gear's (the sequencer's view), (nsim,) [s], NaN if never."""
+    tcu: Tcu | None = None
+    """the batch's TCU after the run (its estimator's last state, for diagnostics)."""
+    settled: np.ndarray | None = None
+    """(nsim,) the simulations the settle criterion ended (``shift.end_when_settled``), None without it."""
+
+    @property
+    def finished(self) -> np.ndarray:
+        """(nsim,) the sequencer finished the shift, or the settle criterion ended it after the torque was back."""
+        done = np.isfinite(self.phase_start_s[:, ShiftPhase.DONE])
+        if self.settled is not None and self.torque_recovered_s is not None:
+            done |= self.settled & np.isfinite(self.torque_recovered_s)
+        return done
+
+
+class _EndWhenSettled:
+    """The TCU as the loop's controller, with simulations also ended when the plant's metrics have settled."""
+
+    def __init__(self, tcu: Tcu, monitor: SettleMonitor) -> None:
+        self.tcu, self.monitor = tcu, monitor
+
+    def step(self, readings):
+        return self.tcu.step(readings)
+
+    @property
+    def done(self) -> np.ndarray:
+        return self.tcu.done | self.monitor.settled
 
 
 def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Sequence[float] | np.ndarray, *,
@@ -219,20 +253,23 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
               nthread: int = 0, duration_s: float = MAX_SHIFT_DURATION_S,
               output_speed_rad_per_s: Sequence[float] | np.ndarray | None = None,
               road_load_n_m: Sequence[float] | np.ndarray | None = None,
-              sensing: bool = False) -> ShiftRun:
-    """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch.
+              sim_ids: Sequence[int] | np.ndarray | None = None) -> ShiftRun:
+    """Run ``len(initial_angle_rad)`` shifts with one strategy in one batch, as a TCU runs them.
 
-    ``sensing`` runs the shift as a TCU sees the gearbox: the plant's environment (road load and its step, sleeve
-    interference, the drive motor's true lag and gain) apart from the controllers, which read the sensor models of
-    ``params.sensors`` through the state estimator (:class:`~nsamt_mj.robustness.SensedShiftController`). Without it
-    the controllers read the model's MuJoCo sensors exactly and the sequencer commands the road load it assumes.
+    The plant is the model with the drive motor's true torque lag and gain (:func:`~nsamt_mj.environment.plant_model`)
+    in its environment (road load with its step and variation, sleeve interference:
+    :class:`~nsamt_mj.environment.Environment`); the TCU (:class:`~nsamt_mj.controllers.tcu.Tcu`: estimator and
+    sequencer, built from :func:`~nsamt_mj.params.controller_view`) reads only the sensor models of
+    ``params.sensors`` (``mode = "realistic"`` by default, ``"ideal"`` for the exact state at the tick).
 
-    With ``shift.end_when_settled`` each shift ends once its contact metrics have settled (:class:`SettleMonitor`:
+    With ``shift.end_when_settled`` each simulation ends once its contact metrics have settled (:class:`SettleMonitor`:
     not the vehicle acceleration and jerk) instead of always ``shift.settle_time_s`` after the torque is recovered.
 
     ``observers`` makes extra observers (e.g. a Rerun recorder) for the batch's closed loop.
     ``output_speed_rad_per_s`` and ``road_load_n_m`` (nsim,) vary the shift speed (hence the speed difference the
-    drive motor must remove) and the road load per simulation; by default all use ``params.driveline``'s.
+    drive motor must remove) and the plant's road load per simulation; by default all use ``params.driveline``'s.
+    ``sim_ids`` (nsim,) name the simulations' sensor-noise streams (default 0 … nsim−1; a study passes its sample
+    numbers, so that a shift's result does not depend on the batch it ran in).
     """
     strategy = parse_enum(Strategy, "strategy", strategy)
     direction = parse_enum(ShiftDirection, "direction", direction)
@@ -243,15 +280,6 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
     if trace_sim is not None and not 0 <= trace_sim < nsim:
         raise ParameterError(f"trace_sim = {trace_sim} is not a simulation of this batch; valid range "
                              f"[0, {nsim - 1}]")
-    model = compile_model(params)
-    if sensing:
-        # Imported here: the sensed path builds on this module (initial states).
-        from nsamt_mj.environment import Environment, plant_model
-
-        environment = Environment(params, nsim, road_load_n_m=road_load_n_m)
-        loop = ClosedLoop(plant_model(model, params), params, nsim, nthread=nthread, environment=environment)
-    else:
-        loop = ClosedLoop(model, params, nsim, nthread=nthread)
     for name, values in (("output_speed_rad_per_s", output_speed_rad_per_s), ("road_load_n_m", road_load_n_m)):
         if values is not None and np.shape(values) != (nsim,):
             raise ParameterError(f"{name} has shape {np.shape(values)}; expected ({nsim},), one per initial angle")
@@ -259,26 +287,27 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
         raise ParameterError(f"output_speed_rad_per_s = {output_speed_rad_per_s!r}; valid range (0, inf)")
     if road_load_n_m is not None and np.any(np.asarray(road_load_n_m) < 0):
         raise ParameterError(f"road_load_n_m = {road_load_n_m!r}; valid range [0, inf)")
+    model = compile_model(params)
+    environment = Environment(params, nsim, road_load_n_m=road_load_n_m)
+    sensors = SensorModels(params, nsim, sim_ids=None if sim_ids is None else np.asarray(sim_ids))
+    loop = ClosedLoop(plant_model(model, params), params, nsim, nthread=nthread, environment=environment,
+                      sensors=sensors)
     initial = shift_initial_state(params, direction, angles, model, output_speed_rad_per_s=output_speed_rad_per_s)
-    # Behind the sensors the sequencer gets the estimator's road load every tick, never the environment's.
-    told_load = None if road_load_n_m is None or sensing else np.asarray(road_load_n_m, float)
-    seq = ShiftSequencer(params, nsim, strategy, direction, law, road_load_n_m=told_load)
+    seq = ShiftSequencer(controller_view(params), nsim, strategy, direction, law)
+    w_out = initial.qvel[:, loop.index.qvel["output_shaft"]].copy()
+    i_old, _ = gear_ratios(params.driveline, direction)
+    # The TCU has been driving before the shift: its prior is the speeds its sensors showed.
+    tcu = Tcu(seq, initial_output_speed_rad_per_s=w_out, initial_motor_speed_rad_per_s=i_old * w_out)
     contact = ContactMetricsRecorder(loop, params, direction.target_ring,
                                      clash_threshold_n=params.shift.clash_force_threshold_n,
                                      engaged_m=seq.xi_engaged)
     recorders: list[Observer] = [contact]
-    controller = seq
-    if sensing:
-        from nsamt_mj.robustness import SensedShiftController
-
-        w_out = initial.qvel[:, loop.index.qvel["output_shaft"]].copy()
-        i_old, _ = gear_ratios(params.driveline, direction)
-        # The TCU has been driving before the shift: its prior is the speeds its sensors showed.
-        controller = SensedShiftController(seq, params, loop.index, direction, initial_output_speed_rad_per_s=w_out,
-                                           initial_motor_speed_rad_per_s=i_old * w_out)
-        recorders.insert(0, controller)
+    controller: Tcu | _EndWhenSettled = tcu
+    settle = None
     if params.shift.end_when_settled:
-        recorders.append(SettleMonitor(loop, params, seq, direction.target_ring))
+        settle = SettleMonitor(loop, params, seq, direction.target_ring)
+        recorders.append(settle)
+        controller = _EndWhenSettled(tcu, settle)
     tracer = None
     if trace_sim is not None:
         tracer = TraceRecorder(loop, trace_sim)
@@ -289,19 +318,21 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
     reasons = [r or f for r, f in zip(result.failure_reason, seq.failure, strict=True)]
     metrics = shift_metrics(params, direction, angles, contact.result(), times=times, phase=seq.phase,
                             failure_reason=reasons, failed=result.failed | (seq.phase == ShiftPhase.FAILED),
-                            duration_s=duration_s)
+                            duration_s=duration_s, settled=None if settle is None else settle.settled)
     return ShiftRun(strategy, direction, metrics, times.phase_start_s, times.events, result,
-                    tracer.trace() if tracer else None, trace_sim, times.torque_recovered_s.copy())
+                    tracer.trace() if tracer else None, trace_sim, times.torque_recovered_s.copy(), tcu,
+                    None if settle is None else settle.settled.copy())
 
 
 def shift_metrics(params: Params, direction: ShiftDirection, angles: np.ndarray, cm: ContactMetrics, *,
                   times: ShiftTimes | None, phase: np.ndarray | None, failure_reason: list[str], failed: np.ndarray,
-                  duration_s: float) -> ShiftMetrics:
+                  duration_s: float, settled: np.ndarray | None = None) -> ShiftMetrics:
     """The metrics of a shift batch from the plant's contact metrics ``cm`` and the sequencer's bookkeeping.
 
     ``times`` and ``phase`` are the sequencer's (None when it ran elsewhere: the real-time run's plant side, then
     the shift time and the state at the tips are unknown); ``failure_reason`` and ``failed`` are the loop's and the
-    sequencer's merged. A shift counts as done only if it finished and the target ring's teeth carry the torque.
+    sequencer's merged; ``settled`` (nsim,) the simulations a :class:`SettleMonitor` ended after the torque was
+    recovered (finished too). A shift counts as done only if it finished and the target ring's teeth carry the torque.
     """
     reasons = list(failure_reason)
     teeth = cm.final_circumferential_torque_n_m
@@ -309,7 +340,10 @@ def shift_metrics(params: Params, direction: ShiftDirection, angles: np.ndarray,
     if times is None:
         shift_time, tips_w, tips_th, recovered, predicted = nan, nan, nan, None, np.zeros(len(angles), bool)
     else:
-        done_t = np.where(np.isnan(times.phase_start_s[:, ShiftPhase.DONE]), np.nan, times.torque_recovered_s)
+        finished = ~np.isnan(times.phase_start_s[:, ShiftPhase.DONE])
+        if settled is not None:
+            finished |= settled & ~np.isnan(times.torque_recovered_s)
+        done_t = np.where(finished, times.torque_recovered_s, np.nan)
         not_done = np.isnan(done_t)
         for i in np.flatnonzero(not_done):
             if not reasons[i]:

@@ -1,7 +1,10 @@
 """The one closed loop: a batch of simulations on ``mujoco.batch.Batch``, numpy control at every tick.
 
 Every simulation is a batch; a single shift is a batch of one. At each control tick (period T = substeps·dt) the
-controller reads :class:`Measurements` (nsim,) and returns :class:`Commands`; then ``Batch.rollout`` advances all
+controller reads the model's sensors (:class:`Measurements`, exact) or, where the loop has sensor models, what they
+deliver (:class:`Readings`: quantised, noisy, late, as a TCU receives them), and returns :class:`Commands` (the
+shift motor's voltage, the drive motor's torque demand); the loop's :class:`~nsamt_mj.environment.Environment`
+writes what else acts on the plant (road load, sleeve interference). Then ``Batch.rollout`` advances all
 simulations ``substeps`` physics steps in C with the controls held (zero-order hold, as a real controller's DAC),
 recording the state after every physics step. Observers (metrics, the per-step trace of one simulation, Rerun)
 receive those per-step records; nothing in the physics or control code knows about them.
@@ -27,6 +30,7 @@ from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Controller, Measurements, Observer, RunResult, TickRecord
 from nsamt_mj.model import JOINTS, Index
 from nsamt_mj.params import Params
+from nsamt_mj.sensor_models import SensorModels, StepAngles, Truth
 from nsamt_mj.sensors import CONTACT_POINTS, NET_CONTACT
 from nsamt_mj.state import InitialState
 
@@ -45,20 +49,25 @@ class ClosedLoop:
       params: the parameters it was built from (timestep, control period).
       nsim: number of simulations.
       nthread: batch threads, 0 for all CPUs.
-      environment: the plant's environment (:class:`~nsamt_mj.environment.Environment`): when given, the loop
-        writes its road load and sleeve interference into the plant and ignores the controller's
-        (``Commands.road_load_n_m``, ``sleeve_disturbance_n``), so no controller decides what acts on the plant.
+      environment: the plant's environment (:class:`~nsamt_mj.environment.Environment`; default: the base road
+        load of ``params.driveline`` with ``params.environment``'s variation and ``params.disturbance``'s sleeve
+        interference): the loop writes its road load and sleeve interference into the plant at every tick.
+      sensors: sensor models (:class:`~nsamt_mj.sensor_models.SensorModels`) on the plant's side of the loop: the
+        controller then receives their :class:`~nsamt_mj.interfaces.Readings` instead of the exact sensors.
     """
 
     def __init__(self, model: mujoco.MjModel, params: Params, nsim: int, *, nthread: int = 0,
-                 environment: Environment | None = None) -> None:
+                 environment: Environment | None = None, sensors: SensorModels | None = None) -> None:
         if nsim < 1:
             raise ParameterError(f"nsim = {nsim} must be ≥ 1")
         self.model = model
         self.params = params
         self.nsim = nsim
         self.index = Index.of(model)
-        self.environment = environment
+        self.environment = environment if environment is not None else Environment(params, nsim)
+        if self.environment.nsim != nsim or (sensors is not None and sensors.nsim != nsim):
+            raise ParameterError(f"the environment and the sensor models must be for nsim = {nsim} simulations")
+        self.sensors = sensors
         self.substeps = params.simulation.substeps
         self.batch = mjbatch.Batch(model, nsim, nthread=nthread)
         self._warn_names = _warning_names()
@@ -101,7 +110,7 @@ class ClosedLoop:
         for k in range(nticks):
             t0 = k * period
             meas = self.measurements(t0)
-            cmd = controller.step(meas)
+            cmd = controller.step(meas if self.sensors is None else self.sensors.read(self._truth(meas)))
             active = ~(failed | controller.done)
             end_time[~active & (end_time > t0)] = t0
             if not active.any():
@@ -109,13 +118,9 @@ class ClosedLoop:
             ctrl = b.ctrl
             ctrl[:, idx.ctrl["shift_motor"]] = cmd.shift_voltage_v
             ctrl[:, idx.ctrl["drive_motor"]] = cmd.drive_torque_demand_n_m
-            if self.environment is not None:
-                env = self.environment.controls(t0, meas.output_speed_rad_per_s)
-                ctrl[:, idx.ctrl["road_load"]] = env.road_load_n_m
-                ctrl[:, idx.ctrl["sleeve_disturbance"]] = env.sleeve_disturbance_n
-            else:
-                ctrl[:, idx.ctrl["road_load"]] = cmd.road_load_n_m
-                ctrl[:, idx.ctrl["sleeve_disturbance"]] = cmd.sleeve_disturbance_n
+            env = self.environment.controls(t0, meas.output_speed_rad_per_s)
+            ctrl[:, idx.ctrl["road_load"]] = env.road_load_n_m
+            ctrl[:, idx.ctrl["sleeve_disturbance"]] = env.sleeve_disturbance_n
             ids = np.flatnonzero(active)
             out = self._out if len(ids) == self.nsim else self._subset_buffers(len(ids))
             try:
@@ -153,9 +158,25 @@ class ClosedLoop:
             record = TickRecord(times, full["qpos"], full["qvel"], full["act"], full["ctrl"], full["sensordata"],
                                 full["xpos"], full["xquat"], cmd, active & ~failed)
             steps += self.substeps
+            if self.sensors is not None:
+                self._observe_sensors(times, full["sensordata"])
             for obs in observers:
                 obs.on_tick(record)
         return RunResult(self.nsim, nticks * period, steps, failed, reasons, end_time)
+
+    def _truth(self, meas: Measurements) -> Truth:
+        """The exact sensors at the tick, what the sensor models turn into readings."""
+        return Truth(float(meas.time_s[0]), meas.output_angle_rad, meas.output_speed_rad_per_s, meas.motor_angle_rad,
+                     meas.motor_speed_rad_per_s, meas.shift_shaft_angle_rad, meas.drive_torque_n_m,
+                     meas.shift_motor_current_a)
+
+    def _observe_sensors(self, times: np.ndarray, sensordata: np.ndarray) -> None:
+        """Feed the sensor models the tick's per-step samples (each computed at the state its step started from)."""
+        s = self.index.sensor
+        column = {name: sensordata[:, :, s[name]][..., 0]
+                  for name in ("output_shaft_pos", "drive_motor_pos", "drive_motor_torque")}
+        self.sensors.observe(StepAngles(times - self.model.opt.timestep, column["output_shaft_pos"],
+                                        column["drive_motor_pos"], column["drive_motor_torque"]))
 
     def _subset_buffers(self, n: int) -> dict[str, np.ndarray]:
         """Record buffers for a call on n < nsim simulations, allocated once per size (the hot path)."""

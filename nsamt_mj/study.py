@@ -437,7 +437,8 @@ def run_chunk(chunk: Chunk) -> dict[str, list]:
             params = params.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH})
         run = run_shift(params, chunk.strategy, np.asarray(rows["initial_angle_rad"]), direction=chunk.direction,
                         trace_sim=None, output_speed_rad_per_s=np.asarray(rows["output_speed_rad_per_s"]),
-                        road_load_n_m=np.asarray(rows["road_load_n_m"]))
+                        road_load_n_m=np.asarray(rows["road_load_n_m"]),
+                        sim_ids=np.asarray(rows["sample"], np.int64))
         m = run.metrics
         steps = np.rint(run.run.end_time_s / params.simulation.timestep_s).astype(np.int64)
         for col in METRIC_COLUMNS:

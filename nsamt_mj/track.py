@@ -16,6 +16,7 @@ from nsamt_mj.controllers.sequencer import parse_enum
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
 from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
 from nsamt_mj.driveline import tracking_error_m
+from nsamt_mj.environment import Environment
 from nsamt_mj.interfaces import Commands, Measurements, Observer
 from nsamt_mj.model import compile_model
 from nsamt_mj.params import Params
@@ -40,14 +41,9 @@ class TrackingController:
 
     def step(self, meas: Measurements) -> Commands:
         u = self.tracker.step(meas.time_s, meas.shift_shaft_angle_rad)
-        z = np.zeros(self.nsim)
-        force = disturbance.sleeve_force_n(meas.time_s, self.params.disturbance)
         sig = self.tracker.signals()
         sig["tracking_active"] = np.ones(self.nsim)
-        sig["disturbance_force_n"] = force
-        sig["disturbance_rad_per_s3"] = disturbance.lumped_disturbance_rad_per_s3(meas.time_s, self.params)
-        return Commands(shift_voltage_v=u, drive_torque_demand_n_m=z, road_load_n_m=z, sleeve_disturbance_n=force,
-                        signals=sig)
+        return Commands(shift_voltage_v=u, drive_torque_demand_n_m=np.zeros(self.nsim), signals=sig)
 
 
 @dataclass
@@ -83,6 +79,13 @@ def settling_time_s(time_s: np.ndarray, error_m: np.ndarray, t_end: float, band_
     return max(0.0, float(time_s[last + 1] - t_end))
 
 
+def tick_times_s(step_times_s: np.ndarray, params: Params) -> np.ndarray:
+    """The start of the control tick each physics step (at ``step_times_s``, the times after the steps) belongs to:
+    when the controller read the sensors the step's controls came from."""
+    period = params.simulation.control_period_s
+    return np.floor((step_times_s - 0.5 * params.simulation.timestep_s) / period) * period
+
+
 def tracking_model(params: Params) -> mujoco.MjModel:
     """The model of the tracking run, with collision detection off.
 
@@ -101,7 +104,8 @@ def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.3,
     law = parse_enum(TrackingLaw, "law", law)
     model = tracking_model(params)
     layout = geometry.axial_layout(params.teeth)
-    loop = ClosedLoop(model, params, 1)
+    # The sleeve interference of Sec. 4 is the environment's (no drive torque, no road load in this run).
+    loop = ClosedLoop(model, params, 1, environment=Environment(params, 1, road_load_n_m=0.0))
     initial = make_state(model, params, sleeve_position_m=0.0, output_speed_rad_per_s=0.0,
                          motor_speed_rad_per_s=0.0)
     t_start = 0.01  # a few ticks of holding first: the observer starts from rest, as the plant does
@@ -119,7 +123,7 @@ def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.3,
     # The ESO's disturbance estimate against the injected one, both as d [rad/s³], at the control ticks (the
     # estimate is held between ticks) while the disturbance acts.
     d_hat = tr["signal/eso_disturbance_rad_per_s3"]
-    d_true = tr["signal/disturbance_rad_per_s3"]
+    d_true = disturbance.lumped_disturbance_rad_per_s3(tick_times_s(tr["time_s"], params), params)
     on = tr["time_s"] >= max(params.disturbance.onset_s, t_start)
     corr = float(np.corrcoef(d_hat[on], d_true[on])[0, 1]) if np.std(d_true[on]) > 0 else float("nan")
     return TrackingResult(

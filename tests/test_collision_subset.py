@@ -11,7 +11,7 @@ from nsamt_mj.model import colliding_sleeve_teeth, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.shift import run_shift
 
-FULL = Params()
+FULL = Params().replace(sensors={"mode": "ideal"})  # the contact, not the sensing, is under test
 SUBSET = FULL.replace(simulation={"colliding_sleeve_teeth": 3})
 
 

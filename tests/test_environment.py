@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -51,8 +53,9 @@ def test_plant_model_has_the_true_lag_and_gain():
     np.testing.assert_array_equal(same.actuator_gainprm, model.actuator_gainprm)
 
 
-def test_the_closed_loop_writes_the_environment_not_the_controller_s_guess():
-    """With an environment the loop ignores what a controller says about road load and interference."""
+def test_the_closed_loop_writes_the_environment_and_a_controller_only_its_motors():
+    """The loop writes its environment's road load and interference; a controller commands only the two motors
+    (``Commands`` has no other control), so it cannot decide, or know, what acts on the plant."""
     from nsamt_mj.interfaces import Commands
     from nsamt_mj.sim import ClosedLoop
     from nsamt_mj.state import make_state
@@ -62,11 +65,13 @@ def test_the_closed_loop_writes_the_environment_not_the_controller_s_guess():
     env = Environment(p, 2, road_load_n_m=np.array([10.0, 30.0]))
     loop = ClosedLoop(model, p, 2, environment=env)
 
-    class Liar:
+    assert [f.name for f in dataclasses.fields(Commands)] == ["shift_voltage_v", "drive_torque_demand_n_m", "signals"]
+
+    class Idle:
         done = np.zeros(2, bool)
 
         def step(self, meas):
-            return Commands(np.zeros(2), np.zeros(2), np.full(2, 1e4), np.full(2, -1e4))
+            return Commands(np.zeros(2), np.zeros(2))
 
     class Tape:
         def __init__(self):
@@ -80,7 +85,7 @@ def test_the_closed_loop_writes_the_environment_not_the_controller_s_guess():
     tape = Tape()
     initial = make_state(model, p, sleeve_position_m=0.0, output_speed_rad_per_s=100.0, motor_speed_rad_per_s=200.0,
                          nsim=2)
-    loop.run(Liar(), initial, 0.004, [tape])
+    loop.run(Idle(), initial, 0.004, [tape])
     for t, road, force in zip(tape.t, tape.road, tape.force, strict=True):
         np.testing.assert_allclose(road, -env.road_load_magnitude_n_m(t))
         np.testing.assert_allclose(force, disturbance.sleeve_force_n(np.full(2, t), p.disturbance))

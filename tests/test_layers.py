@@ -71,7 +71,19 @@ def _lint(site: Path) -> subprocess.CompletedProcess:
 def test_import_contract_holds(installed_layout):
     result = _lint(installed_layout)
     assert result.returncode == 0, result.stdout + result.stderr
-    assert "1 kept, 0 broken" in result.stdout
+    assert "2 kept, 0 broken" in result.stdout
+
+
+def test_a_controller_importing_the_plant_breaks_the_contract(installed_layout, tmp_path):
+    """The controllers may not import the loop, the model, the environment or MuJoCo (what a TCU cannot see)."""
+    for plant in ("nsamt_mj.environment", "mujoco"):
+        site = tmp_path / plant
+        shutil.copytree(installed_layout, site)
+        tcu = site / "nsamt_mj" / "controllers" / "tcu.py"
+        tcu.write_text(tcu.read_text() + f"\nimport {plant}  # noqa\n")
+        result = _lint(site)
+        assert result.returncode != 0, plant
+        assert "the controllers see neither the plant nor its environment BROKEN" in result.stdout, result.stdout
 
 
 def test_an_upward_import_breaks_the_contract(installed_layout, tmp_path):

@@ -59,7 +59,6 @@ class ConstantPush:
         delta_omega = meas.output_speed_rad_per_s - meas.motor_speed_rad_per_s / ratio
         delta_theta = meas.output_angle_rad - meas.motor_angle_rad / ratio
         return Commands(shift_voltage_v=self.voltage_v.copy(), drive_torque_demand_n_m=np.zeros(n),
-                        road_load_n_m=np.zeros(n), sleeve_disturbance_n=np.zeros(n),
                         signals={"phase": np.full(n, int(phase)),
                                  "sleeve_reference_m": np.full(n, 1e-3 * meas.time_s[0]),
                                  "delta_omega_rad_per_s": delta_omega,

@@ -4,6 +4,8 @@ run in order; shifts the drive motor cannot synchronise in time are stretched or
 hold in the traces; bad input is rejected.
 
 Each strategy runs its 24 angles in one batch (one ``run_shift`` call), shared by the tests through module fixtures.
+The TCU reads ideal sensors here (the exact state at each tick, through the estimator): these tests are about the
+strategies; what realistic sensors change is ``tests/test_robustness.py``'s.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.shift import ShiftRun, run_shift
 
-P = Params()
+P = Params().replace(sensors={"mode": "ideal"})
 PITCH = geometry.pitch_rad(P.teeth)
 LAYOUT = geometry.axial_layout(P.teeth)
 N_ANGLES = 24
@@ -291,20 +293,28 @@ def test_both_strategies_implement_the_strategy_protocol():
             assert list(inspect.signature(getattr(cls, name)).parameters) == list(sig.parameters), (cls, name)
 
 
-def test_the_control_does_not_read_its_event_record(active):
-    """A sequencer whose phase entries and events are not recorded commands exactly the same shift (as the
-    recorded one of the batch: a simulation does not depend on its batch)."""
+def test_the_control_does_not_read_its_event_record():
+    """A sequencer whose phase entries and events are not recorded commands exactly the same shift as the
+    recorded one."""
     from nsamt_mj.controllers.sequencer import ShiftSequencer
+    from nsamt_mj.controllers.tcu import Tcu
+    from nsamt_mj.environment import plant_model
     from nsamt_mj.model import compile_model
+    from nsamt_mj.params import controller_view
+    from nsamt_mj.sensor_models import SensorModels
     from nsamt_mj.shift import shift_initial_state
     from nsamt_mj.sim import ClosedLoop, TraceRecorder
 
     model = compile_model(P)
-    loop = ClosedLoop(model, P, 1)
-    seq = ShiftSequencer(P, 1, Strategy.ACTIVE)
+    loop = ClosedLoop(plant_model(model, P), P, 1, sensors=SensorModels(P, 1))
+    seq = ShiftSequencer(controller_view(P), 1, Strategy.ACTIVE)
     seq.machine.observers.clear()
+    w_out = np.array([P.driveline.output_speed_rad_per_s])
+    tcu = Tcu(seq, initial_output_speed_rad_per_s=w_out, initial_motor_speed_rad_per_s=P.driveline.gear1_ratio * w_out)
     tracer = TraceRecorder(loop, 0)
-    loop.run(seq, shift_initial_state(P, ShiftDirection.UP, ANGLES[:1], model), 0.25, [tracer])
-    assert np.isnan(seq.times.phase_start_s[0, ShiftPhase.ENGAGE]) and active.phase_start_s[0, ShiftPhase.ENGAGE] < 0.25
+    loop.run(tcu, shift_initial_state(P, ShiftDirection.UP, ANGLES[:1], model), 0.25, [tracer])
+    recorded = run_shift(P, Strategy.ACTIVE, ANGLES[:1], duration_s=0.25)
+    assert np.isnan(seq.times.phase_start_s[0, ShiftPhase.ENGAGE])
+    assert recorded.phase_start_s[0, ShiftPhase.ENGAGE] < 0.25
     demand = tracer.trace()["drive_torque_demand_n_m"]
-    np.testing.assert_array_equal(demand, active.trace["drive_torque_demand_n_m"][:len(demand)])
+    np.testing.assert_array_equal(demand, recorded.trace["drive_torque_demand_n_m"])

@@ -7,7 +7,7 @@ from nsamt_mj.controllers.phases import ShiftPhase
 from nsamt_mj.params import Params
 from nsamt_mj.shift import run_shift
 
-P = Params().replace(simulation={"colliding_sleeve_teeth": 3})
+P = Params().replace(simulation={"colliding_sleeve_teeth": 3}, sensors={"mode": "ideal"})
 
 
 def test_settled_shifts_end_early_with_the_same_peaks_and_times():
@@ -19,7 +19,9 @@ def test_settled_shifts_end_early_with_the_same_peaks_and_times():
                  "clash_events", "shift_time_s", "engagement_time_s", "torque_recovered"):
         np.testing.assert_array_equal(getattr(early.metrics, name), getattr(fixed.metrics, name), err_msg=name)
     assert np.all(early.metrics.torque_recovered)
-    settle = early.phase_start_s[:, ShiftPhase.DONE] - early.phase_start_s[:, ShiftPhase.TORQUE_RECOVERY]
+    # The settle criterion ends the simulation, not the shift: the TCU never hears of it.
+    assert np.all(early.finished & early.settled) and np.all(np.isnan(early.phase_start_s[:, ShiftPhase.DONE]))
+    settle = early.run.end_time_s - early.phase_start_s[:, ShiftPhase.TORQUE_RECOVERY]
     fixed_settle = fixed.phase_start_s[:, ShiftPhase.DONE] - fixed.phase_start_s[:, ShiftPhase.TORQUE_RECOVERY]
     assert np.all(settle < fixed_settle - 0.005)
     assert np.all(early.run.end_time_s < fixed.run.end_time_s)

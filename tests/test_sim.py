@@ -26,8 +26,7 @@ class Push:
         u = np.full(self.nsim, 6.0)
         if meas.time_s[0] >= self.t_bad:
             u[self.bad] = np.nan
-        z = np.zeros(self.nsim)
-        return Commands(u, z, z, z, {"u": u})
+        return Commands(u, np.zeros(self.nsim), {"u": u})
 
 
 def test_a_failing_simulation_is_frozen_with_its_reason_and_the_others_run_on():

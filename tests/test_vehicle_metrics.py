@@ -25,9 +25,8 @@ class Hold:
         self.nsim, self.done = nsim, np.zeros(nsim, bool)
 
     def step(self, meas):
-        z = np.zeros(self.nsim)
-        return Commands(z, np.full(self.nsim, P.drive_motor.drive_torque_n_m),
-                        np.full(self.nsim, -P.driveline.road_load_n_m), z)
+        # The road load is the loop's environment's (driveline.road_load_n_m, opposing the motion).
+        return Commands(np.zeros(self.nsim), np.full(self.nsim, P.drive_motor.drive_torque_n_m))
 
 
 @pytest.fixture(scope="module")

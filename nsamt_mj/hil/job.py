@@ -15,17 +15,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nsamt_mj import disturbance, geometry
+from nsamt_mj import geometry
 from nsamt_mj.controllers.phases import ShiftPhase
 from nsamt_mj.controllers.sequencer import ShiftSequencer, Strategy, parse_enum
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
 from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
 from nsamt_mj.driveline import ShiftDirection, tracking_error_m
+from nsamt_mj.environment import Environment, plant_model
 from nsamt_mj.errors import ParameterError
-from nsamt_mj.interfaces import Controller, Measurements, Observer, TickRecord
+from nsamt_mj.interfaces import Controller, Observer, TickRecord
 from nsamt_mj.metrics import ContactMetrics, ContactMetricsRecorder
 from nsamt_mj.model import compile_model
-from nsamt_mj.params import Params, dumps
+from nsamt_mj.params import Params, controller_view, dumps
 from nsamt_mj.shift import MAX_SHIFT_DURATION_S, run_shift, shift_initial_state, shift_metrics
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import InitialState, make_state
@@ -81,7 +82,7 @@ def make_controller(job: HilJob, params: Params) -> Controller:
     """The offline run's controller for ``job``, a batch of one."""
     if job.job == "track":
         return TrackingController(params, 1, job.law, track_trajectory(params), np.zeros(1))
-    return ShiftSequencer(params, 1, job.strategy, job.direction, job.law)
+    return ShiftSequencer(controller_view(params), 1, job.strategy, job.direction, job.law)
 
 
 @dataclass
@@ -102,7 +103,11 @@ class Plant:
 def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
     """The plant of ``job`` as the offline run builds it (``nthread`` does not change the result)."""
     model = tracking_model(params) if job.job == "track" else compile_model(params)
-    loop = ClosedLoop(model, params, 1, nthread=nthread)
+    # The road load and the sleeve interference are the plant's environment, as offline.
+    if job.job == "track":
+        loop = ClosedLoop(model, params, 1, nthread=nthread, environment=Environment(params, 1, road_load_n_m=0.0))
+    else:
+        loop = ClosedLoop(plant_model(model, params), params, 1, nthread=nthread)
     if job.job == "track":
         initial = make_state(model, params, sleeve_position_m=0.0, output_speed_rad_per_s=0.0,
                              motor_speed_rad_per_s=0.0)
@@ -118,18 +123,6 @@ def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
     if job.duration_s is not None:
         duration = min(duration, job.duration_s)
     return Plant(loop, initial, duration, TraceRecorder(loop, 0), contact)
-
-
-def environment(job: HilJob, params: Params, meas: Measurements) -> tuple[np.ndarray, np.ndarray]:
-    """(road load [N·m], sleeve interference force [N]) acting on the plant at the tick, (nsim,) each.
-
-    On the bench these are the plant's, not the controller's outputs, so the plant side computes them, as the
-    offline controllers do (``ShiftSequencer.step``, ``TrackingController.step``).
-    """
-    force = disturbance.sleeve_force_n(meas.time_s, params.disturbance)
-    if job.job == "track":
-        return np.zeros_like(force), force
-    return -params.driveline.road_load_n_m * np.sign(meas.output_speed_rad_per_s), force
 
 
 class TickTimer:

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles, realtime_priority
-from nsamt_mj.hil.job import HilJob, Plant, environment
+from nsamt_mj.hil.job import HilJob, Plant
 from nsamt_mj.hil.protocol import (
     CONTROL_FIELDS,
     FLAG_DONE,
@@ -158,9 +158,7 @@ class BenchPlantSide:
             # Before the first answer the bench's outputs hold the state they start in: no shift voltage, the
             # drive motor's present torque.
             volt, torque = 0.0, float(meas.drive_torque_n_m[0])
-        road, force = environment(self.job, self.params, meas)
-        return Commands(shift_voltage_v=np.array([volt]), drive_torque_demand_n_m=np.array([torque]),
-                        road_load_n_m=road, sleeve_disturbance_n=force, signals={})
+        return Commands(shift_voltage_v=np.array([volt]), drive_torque_demand_n_m=np.array([torque]), signals={})
 
     def on_tick(self, record: TickRecord) -> None:
         # The loop reuses its record buffers: keep copies until the tick is passed on.
@@ -185,7 +183,6 @@ class BenchPlantSide:
             if answer is not None:
                 self._held_signals = unpack_signals(answer.payload[n], answer.payload[n + 1:])
             rec.commands = Commands(rec.commands.shift_voltage_v, rec.commands.drive_torque_demand_n_m,
-                                    rec.commands.road_load_n_m, rec.commands.sleeve_disturbance_n,
                                     dict(self._held_signals))
             for obs in self.observers:
                 obs.on_tick(rec)

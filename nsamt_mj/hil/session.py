@@ -49,8 +49,7 @@ class _Replay:
     """Replays an offline trace's controls tick by tick (for timing the plant alone)."""
 
     def __init__(self, trace: dict[str, np.ndarray], substeps: int) -> None:
-        self.cols = {k: trace[k][::substeps] for k in ("shift_voltage_v", "drive_torque_demand_n_m",
-                                                        "road_load_n_m", "sleeve_disturbance_n")}
+        self.cols = {k: trace[k][::substeps] for k in ("shift_voltage_v", "drive_torque_demand_n_m")}
         self.n = len(self.cols["shift_voltage_v"])
         self.k = 0
         self.done = np.zeros(1, bool)
