@@ -9,6 +9,7 @@ import sys
 import textwrap
 from pathlib import Path
 
+from nsamt_mj.hil.clock import DEFAULT_SPIN_S
 from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
 from nsamt_mj.hil.settings import ROLES, Faults, LinkSettings
 from nsamt_mj.tables import table
@@ -46,7 +47,8 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
                    help="report the other side lost after this long without a packet during the run [s]")
     p.add_argument("--phase", type=float, default=0.5, metavar="FRACTION",
                    help="the controller's tick within the plant's period, as a fraction of it")
-    p.add_argument("--spin-us", type=float, default=200.0, metavar="US", help="busy-wait before each deadline [µs]")
+    p.add_argument("--spin-us", type=float, default=DEFAULT_SPIN_S * 1e6, metavar="US",
+                   help="busy-wait before each deadline [µs]")
     p.add_argument("--rt-priority", type=int, default=None, metavar="N",
                    help="run both sides' ticks under SCHED_FIFO at priority N (1-99): fewer missed deadlines on a "
                         "busy machine, at the expense of everything else running on it")

@@ -9,14 +9,23 @@ the next deadline is a deadline miss, and the next tick starts at once (it is al
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import gc
 import os
+import sys
 import time
 from collections.abc import Iterator
 
 import numpy as np
 
-DEFAULT_SPIN_S = 200e-6
-"""Busy-wait before each deadline [s]: longer than a sleep's usual lateness on an idle Linux box."""
+DEFAULT_SPIN_S = 100e-6
+"""Busy-wait before each deadline [s]: longer than a sleep's usual lateness with the timer slack at 1 ns
+(:func:`real_time_process`; p90 ≈ 30 µs, against ≈ 85 µs at Linux's default slack of 50 µs, on this project's
+2-core machine under load)."""
+TIMER_SLACK_NS = 1
+"""The process's timer slack while it ticks [ns]: Linux lets a normal task's sleep end up to its slack (default
+50 µs) late, to batch wake-ups; a tick wants the wake-up it asked for."""
+_PR_SET_TIMERSLACK, _PR_GET_TIMERSLACK = 29, 30
 
 
 class TickClock:
@@ -97,23 +106,27 @@ class CpuMeter:
     """This process's CPU time and the whole machine's busy share between :meth:`start` and :meth:`stop`.
 
     The machine's share comes from ``/proc/stat`` (all CPUs; None where it does not exist), so what others ran
-    during the run is the machine's share minus this run's processes'.
+    during the run is the machine's share minus this run's processes'. Its steal share is the time a virtual
+    machine's CPUs were ready but not run by the host: then every process stalls at once, real-time or not
+    (counted in the kernel's 10 ms ticks, so a short run sees it coarsely).
     """
 
     def __init__(self) -> None:
         self._t0 = self._c0 = 0.0
-        self._m0: tuple[int, int] | None = None
+        self._m0: tuple[int, int, int] | None = None
         self.result: dict = {}
 
     @staticmethod
-    def _machine() -> tuple[int, int] | None:
+    def _machine() -> tuple[int, int, int] | None:
+        """(busy, steal, total) jiffies of all CPUs since boot."""
         try:
             with open("/proc/stat") as f:
                 values = [int(v) for v in f.readline().split()[1:]]
         except (OSError, ValueError):
             return None
         idle = values[3] + (values[4] if len(values) > 4 else 0)
-        return sum(values) - idle, sum(values)
+        steal = values[7] if len(values) > 7 else 0
+        return sum(values) - idle, steal, sum(values)
 
     def start(self) -> None:
         self._t0, self._c0, self._m0 = time.perf_counter(), time.process_time(), self._machine()
@@ -122,11 +135,14 @@ class CpuMeter:
         wall = time.perf_counter() - self._t0
         cpu = time.process_time() - self._c0
         m1 = self._machine()
-        busy = None
-        if self._m0 is not None and m1 is not None and m1[1] > self._m0[1]:
-            busy = 100.0 * (m1[0] - self._m0[0]) / (m1[1] - self._m0[1])
+        busy = steal = None
+        if self._m0 is not None and m1 is not None and m1[2] > self._m0[2]:
+            total = m1[2] - self._m0[2]
+            busy = 100.0 * (m1[0] - self._m0[0]) / total
+            steal = 100.0 * (m1[1] - self._m0[1]) / total
         self.result = {"wall_time_s": wall, "cpu_time_s": cpu, "cpu_percent_of_one_core": 100.0 * cpu / wall
-                       if wall > 0 else None, "machine_busy_percent": busy, "cpus": os.cpu_count()}
+                       if wall > 0 else None, "machine_busy_percent": busy, "machine_steal_percent": steal,
+                       "cpus": os.cpu_count()}
         return self.result
 
 
@@ -171,3 +187,43 @@ def _restore(old: dict[int, tuple[int, os.sched_param]]) -> None:
     for tid, (policy, param) in old.items():
         with contextlib.suppress(OSError):  # a thread that has ended
             os.sched_setscheduler(tid, policy, param)
+
+
+@contextlib.contextmanager
+def real_time_process(priority: int | None) -> Iterator[str]:
+    """Prepare this process to tick: the garbage collector paused, the timer slack at :data:`TIMER_SLACK_NS` and,
+    with ``priority``, ``SCHED_FIFO`` (:func:`realtime_priority`); all undone afterwards.
+
+    Enter it before the handshake: the collection that pauses the collector (``gc.collect``, then ``gc.freeze``
+    so that nothing allocated before is scanned again) takes tens of milliseconds, and during the ticks a
+    collection of the older generations would cost a deadline. A run of a few thousand ticks allocates far too
+    little in reference cycles to need one. Yields what the scheduler granted.
+    """
+    gc.collect()
+    gc.freeze()
+    was_enabled = gc.isenabled()
+    gc.disable()
+    old_slack = _timer_slack(TIMER_SLACK_NS)
+    try:
+        with realtime_priority(priority) as granted:
+            yield granted
+    finally:
+        if old_slack is not None:
+            _timer_slack(old_slack)
+        if was_enabled:
+            gc.enable()
+        gc.unfreeze()
+
+
+def _timer_slack(ns: int) -> int | None:
+    """Set this thread's timer slack [ns] (Linux ``prctl``); returns the previous one, None where unsupported."""
+    if not sys.platform.startswith("linux"):
+        return None
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        old = libc.prctl(_PR_GET_TIMERSLACK, 0, 0, 0, 0)
+        if old < 0 or libc.prctl(_PR_SET_TIMERSLACK, ns, 0, 0, 0) != 0:
+            return None
+    except (OSError, AttributeError):
+        return None
+    return int(old)

@@ -8,7 +8,11 @@ followed by a payload whose layout depends only on the kind:
 
 - HELLO (controller → plant, repeated until answered): job fingerprint u64.
 - START (plant → controller): job fingerprint u64, first tick in ns from now i64, tick period ns i64, ticks u32.
-- MEAS (plant → controller, one per plant tick, ``seq`` = tick): the float64 sensor values of :data:`MEAS_FIELDS`.
+- MEAS (plant → controller, one per plant tick, ``seq`` = tick): the float64 sensor values of :data:`MEAS_FIELDS`
+  (the model's exact sensors, for the tracking job).
+- READINGS (plant → controller, one per plant tick, ``seq`` = tick): what the sensor models deliver to a TCU
+  (:class:`~nsamt_mj.interfaces.Readings`, for the shift job): the float64 values of :data:`READING_FIELDS`, the
+  number of tone-wheel edge slots u8, and :data:`MAX_EDGES` slots of each of :data:`EDGE_FIELDS` (NaN beyond).
 - CMD (controller → plant, one per controller step, ``seq`` = the measurement answered): the two commands of
   :data:`CONTROL_FIELDS`, a u32 mask of the signals present and the float64 values of :data:`SIGNALS`.
 - STOP (either way): a reason code u8 (:class:`StopReason`).
@@ -32,10 +36,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj.errors import NsamtError
-from nsamt_mj.interfaces import Measurements
+from nsamt_mj.interfaces import Measurements, Readings
 
 MAGIC = b"NSHL"
-VERSION = 1
+VERSION = 2
 HOST = "127.0.0.1"
 DEFAULT_PLANT_PORT = 47810
 DEFAULT_CONTROLLER_PORT = 47811
@@ -45,6 +49,15 @@ _HEADER = struct.Struct("<4sBBHIqd")
 MEAS_FIELDS = tuple(f.name for f in dataclasses.fields(Measurements) if f.name != "time_s")
 """The sensor values of a MEAS packet, in order: the fields of :class:`~nsamt_mj.interfaces.Measurements` (the
 time is the header's ``sim_time_s``)."""
+READING_FIELDS = ("motor_angle_rad", "motor_speed_rad_per_s", "motor_time_s", "drive_torque_n_m",
+                  "drive_torque_time_s", "shift_shaft_angle_rad", "shift_shaft_time_s", "shift_motor_current_a")
+"""The per-simulation values of a READINGS packet (the time is the header's ``sim_time_s``; an absent current is
+NaN)."""
+EDGE_FIELDS = ("output_angle_rad", "output_speed_rad_per_s", "output_time_s")
+"""The tone-wheel edge columns of a READINGS packet, :data:`MAX_EDGES` slots each."""
+MAX_EDGES = 16
+"""Tone-wheel edges a READINGS packet carries: the default wheel (60 teeth) at the shift's 100 rad/s passes about
+one per 1 ms tick; more in one tick are dropped and counted (``edges_dropped``)."""
 CONTROL_FIELDS = ("shift_voltage_v", "drive_torque_demand_n_m")
 """The actuator commands of a CMD packet (the road load and the interference are the plant's own)."""
 SIGNALS = ("sleeve_reference_m", "sleeve_reference_velocity_m_per_s", "sleeve_reference_acceleration_m_per_s2",
@@ -57,6 +70,7 @@ SIGNALS = ("sleeve_reference_m", "sleeve_reference_velocity_m_per_s", "sleeve_re
 _HELLO = struct.Struct("<Q")
 _START = struct.Struct("<QqqI")
 _MEAS = struct.Struct(f"<{len(MEAS_FIELDS)}d")
+_READINGS = struct.Struct(f"<{len(READING_FIELDS)}dB{len(EDGE_FIELDS) * MAX_EDGES}d")
 _CMD = struct.Struct(f"<{len(CONTROL_FIELDS)}dI{len(SIGNALS)}d")
 _STOP = struct.Struct("<B")
 
@@ -72,6 +86,7 @@ class Kind(enum.IntEnum):
     MEAS = 3
     CMD = 4
     STOP = 5
+    READINGS = 6
 
 
 class StopReason(enum.IntEnum):
@@ -102,7 +117,9 @@ def job_fingerprint(text: str) -> int:
     return int.from_bytes(hashlib.blake2b(text.encode(), digest_size=8).digest(), "little")
 
 
-_BODY = {Kind.HELLO: _HELLO, Kind.START: _START, Kind.MEAS: _MEAS, Kind.CMD: _CMD, Kind.STOP: _STOP}
+_BODY = {Kind.HELLO: _HELLO, Kind.START: _START, Kind.MEAS: _MEAS, Kind.CMD: _CMD, Kind.STOP: _STOP,
+         Kind.READINGS: _READINGS}
+_RECV_BYTES = _HEADER.size + max(b.size for b in _BODY.values())
 
 
 def encode(kind: Kind, seq: int, sim_time_s: float, payload: tuple, flags: int = 0, sent_ns: int | None = None
@@ -139,6 +156,52 @@ def pack_signals(signals: dict[str, np.ndarray]) -> tuple[int, list[float]]:
 
 def unpack_signals(mask: int, values: tuple[float, ...]) -> dict[str, np.ndarray]:
     return {name: np.array([values[i]]) for i, name in enumerate(SIGNALS) if mask >> i & 1}
+
+
+def pack_readings(readings: Readings) -> tuple[tuple, int]:
+    """(payload, edges dropped) of simulation 0's readings for a READINGS packet."""
+    values = [float("nan") if getattr(readings, n) is None else float(getattr(readings, n)[0])
+              for n in READING_FIELDS]
+    width = readings.output_time_s.shape[1]
+    kept = min(width, MAX_EDGES)
+    dropped = int(np.count_nonzero(~np.isnan(readings.output_time_s[0, kept:])))
+    edges = np.full((len(EDGE_FIELDS), MAX_EDGES), np.nan)
+    for i, n in enumerate(EDGE_FIELDS):
+        edges[i, :kept] = getattr(readings, n)[0, :kept]
+    return (*values, kept, *edges.reshape(-1).tolist()), dropped
+
+
+def unpack_readings(time_s: float, payload: tuple) -> Readings:
+    """The :class:`~nsamt_mj.interfaces.Readings` (a batch of one) of a READINGS packet's payload."""
+    n = len(READING_FIELDS)
+    scalars = {name: np.array([payload[i]]) for i, name in enumerate(READING_FIELDS)}
+    width = payload[n]
+    edges = np.asarray(payload[n + 1:]).reshape(len(EDGE_FIELDS), MAX_EDGES)[:, :width]
+    return Readings(time_s=time_s, **scalars, **{name: edges[i][None, :].copy() for i, name in enumerate(EDGE_FIELDS)})
+
+
+def merged_readings(time_s: float, payloads: list[tuple]) -> Readings:
+    """The readings of several READINGS packets delivered at once (oldest first: the late ones, then the newest):
+    the newest values, and every packet's tone-wheel edges, in order (a TCU captures each edge once)."""
+    if len(payloads) == 1:
+        return unpack_readings(time_s, payloads[0])
+    parts = [unpack_readings(time_s, p) for p in payloads]
+    newest = parts[-1]
+    times = np.concatenate([r.output_time_s[0] for r in parts])
+    keep = ~np.isnan(times)
+    if not keep.any():
+        keep[0] = True
+    edges = {n: np.concatenate([getattr(r, n)[0] for r in parts])[keep][None, :] for n in EDGE_FIELDS}
+    return dataclasses.replace(newest, **edges)
+
+
+def stale_readings(last: Readings, time_s: float) -> Readings:
+    """What a TCU has at ``time_s`` when the tick's readings did not arrive: the last values with the times they
+    describe, and no new tone-wheel edge (an edge is delivered once)."""
+    none = np.full((1, 1), np.nan)
+    return Readings(time_s, last.motor_angle_rad, last.motor_speed_rad_per_s, last.motor_time_s, last.drive_torque_n_m,
+                    last.drive_torque_time_s, none, none.copy(), none.copy(), last.shift_shaft_angle_rad,
+                    last.shift_shaft_time_s, last.shift_motor_current_a)
 
 
 class Link:
@@ -180,7 +243,7 @@ class Link:
         out = []
         while True:
             try:
-                data, anc, _, _ = self.sock.recvmsg(256, socket.CMSG_SPACE(16))
+                data, anc, _, _ = self.sock.recvmsg(_RECV_BYTES, socket.CMSG_SPACE(16))
             except (BlockingIOError, InterruptedError):
                 return out
             except ConnectionRefusedError:
