@@ -5,6 +5,7 @@ Timing assertions are lenient (a shared 2-core machine): counts of injected faul
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import socket
@@ -19,12 +20,13 @@ from nsamt_mj.hil import protocol
 from nsamt_mj.hil.clock import TickClock, realtime_priority
 from nsamt_mj.hil.compare import best_shift_s, compare
 from nsamt_mj.hil.controller import run_controller
-from nsamt_mj.hil.job import HilJob, make_plant
+from nsamt_mj.hil.job import HilJob, make_controller, make_plant
 from nsamt_mj.hil.plant import await_controller, run_plant
 from nsamt_mj.hil.protocol import HilError, job_fingerprint
 from nsamt_mj.hil.session import choose_real_time_factor, run_job
 from nsamt_mj.hil.settings import Faults, LinkSettings
 from nsamt_mj.hil.trace_log import COLUMNS, StepLog
+from nsamt_mj.interfaces import Readings
 from nsamt_mj.track import run_tracking
 
 
@@ -59,6 +61,32 @@ def test_packets_round_trip_with_a_fixed_layout():
     assert protocol.decode(b"XXXX" + data[4:], 0) is None
     mask, vals = protocol.pack_signals({"phase": np.array([3.0]), "not_a_logged_signal": np.array([1.0])})
     assert protocol.unpack_signals(mask, tuple(vals)) == {"phase": np.array([3.0])}
+
+
+def _readings(edges: int) -> Readings:
+    one = np.array([0.5])
+    t = 0.25 - 1e-3 + 1e-4 * np.arange(edges)[None, :]
+    return Readings(0.25, one * 1.0, one * np.nan, one * 0.2499, one * 40.0, one * 0.2499, 0.1 * t, t * np.nan, t,
+                    one * 0.01, one * 0.25, one * 2.0)
+
+
+def test_readings_cross_the_link_as_they_left_and_extra_edges_are_counted():
+    r = _readings(3)
+    payload, dropped = protocol.pack_readings(r)
+    data = protocol.encode(protocol.Kind.READINGS, 250, r.time_s, payload)
+    back = protocol.unpack_readings(r.time_s, protocol.decode(data, 0).payload)
+    assert dropped == 0
+    for f in dataclasses.fields(Readings):
+        np.testing.assert_array_equal(getattr(back, f.name), getattr(r, f.name), err_msg=f.name)
+    _, dropped = protocol.pack_readings(_readings(protocol.MAX_EDGES + 2))
+    assert dropped == 2
+    # A late packet delivered with the next: the newest values, every edge once, in order.
+    later = dataclasses.replace(_readings(1), motor_angle_rad=np.array([2.0]))
+    merged = protocol.merged_readings(0.251, [protocol.pack_readings(r)[0], protocol.pack_readings(later)[0]])
+    assert merged.motor_angle_rad[0] == 2.0
+    np.testing.assert_array_equal(merged.output_time_s[0], np.concatenate([r.output_time_s[0], later.output_time_s[0]]))
+    stale = protocol.stale_readings(r, 0.251)
+    assert stale.time_s == 0.251 and stale.motor_time_s[0] == r.motor_time_s[0] and np.isnan(stale.output_time_s).all()
 
 
 def test_clock_counts_a_late_tick_as_a_deadline_miss():
@@ -108,6 +136,15 @@ def test_the_plants_step_log_is_the_offline_trace_bit_for_bit(params):
         assert np.array_equal(values, res.trace[name]), name
 
 
+def test_the_real_time_runs_objects_run_offline_as_the_offline_tracking(params):
+    job = HilJob("track", hold_s=0.02)
+    plant = make_plant(job, params)
+    plant.loop.run(make_controller(job, params), plant.initial, plant.duration_s, [plant.log])
+    offline = run_tracking(params, "backstepping", hold_s=0.02).trace
+    for name, values in plant.log.columns().items():
+        assert np.array_equal(values, offline[name]), name
+
+
 def test_real_time_factor_is_the_fastest_the_plant_holds():
     assert choose_real_time_factor(np.full(100, 0.3e-3), 1e-3) == 1.0
     assert choose_real_time_factor(np.full(100, 3.5e-3), 1e-3) == 0.2
@@ -154,6 +191,28 @@ def test_dropped_packet_and_late_tick_are_counted(params):
     # While the controller stalled its commands came too late, unless the plant was itself behind its deadlines.
     assert p.counters["commands_late"] >= 1 or p.timing["deadline_misses"] >= 1
     assert p.ticks == 60
+
+
+def test_a_shift_runs_the_tcu_on_the_plants_sensor_readings(params):
+    # Both sides in one process here (threads sharing the interpreter): slow enough that neither starves the other.
+    job = HilJob("shift", duration_s=0.02)
+    settings = _settings(real_time_factor=0.02)
+    fp = job_fingerprint(job.description(params))
+    plant = make_plant(job, params)
+    out = {}
+
+    def plant_side():
+        out["plant"] = run_plant(job, params, plant, settings, real_time_factor=0.02, fingerprint=fp)
+
+    th = threading.Thread(target=plant_side)
+    th.start()
+    ctrl = run_controller(job, params, settings, fingerprint=fp)
+    th.join(timeout=30)
+    p = out["plant"]
+    assert p.ticks == 20 and p.counters["measurements_sent"] == 20 and p.counters["edges_dropped"] == 0
+    assert 1 <= ctrl.counters["measurements_received"] <= 20
+    assert ctrl.sequencer is not None and p.counters["commands_received"] >= 1
+    assert np.isfinite(plant.log.columns()["sleeve_position_m"]).all()
 
 
 def test_a_missing_peer_is_a_clear_error_not_a_hang(params):

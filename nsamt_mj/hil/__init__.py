@@ -4,10 +4,12 @@ Two processes, started by ``nsamt-mj hil`` (``multiprocessing``, spawn) or one a
 order:
 
 - the controller process (:mod:`~nsamt_mj.hil.controller`) steps the offline run's own controller object
-  (:class:`~nsamt_mj.track.TrackingController` or :class:`~nsamt_mj.controllers.sequencer.ShiftSequencer`, built by
-  :func:`~nsamt_mj.hil.job.make_controller`) once per tick on the measurement of the plant's tick;
+  (:class:`~nsamt_mj.track.TrackingController`, or a shift's TCU :class:`~nsamt_mj.controllers.tcu.Tcu`, built by
+  :func:`~nsamt_mj.hil.job.make_controller`) once per tick on what the plant sent for its tick: the exact sensors
+  for tracking, the sensor models' readings for a shift, as offline;
 - the plant process (:mod:`~nsamt_mj.hil.plant`) runs the offline closed loop (:class:`~nsamt_mj.sim.ClosedLoop`,
-  a batch of one) with the same initial state and observers, paced in wall-clock time.
+  a batch of one) with the same environment, sensor models and initial state, paced in wall-clock time, and logs
+  the columns of the comparison (:mod:`~nsamt_mj.hil.trace_log`).
 
 Both tick on absolute deadlines (:mod:`~nsamt_mj.hil.clock`) of period T/f, T = 1 ms of simulated time and f the
 real-time factor (1 when the plant can hold real time; else the fastest pace it can hold, measured by replaying the

@@ -6,6 +6,10 @@ At each of its ticks (absolute deadlines, phase-locked to the plant's by the sta
 t_k = k·T and sends the command. A measurement that is not there in time is replaced by the newest older one (a
 stale sensor value) and counted; so are measurements that arrive late or never, and ticks whose work overruns the
 next deadline (a late controller catches up, tick by tick: its commands then arrive too late to be used).
+
+A shift's TCU reads the sensor models' readings (READINGS packets): a late packet is still delivered, with the
+next one (its tone-wheel edges are the TCU's own captures; the inverter's values are the newest), and a tick
+without any new packet gets the last values with their own timestamps and no edge.
 """
 
 from __future__ import annotations
@@ -16,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles, realtime_priority
+from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles, real_time_process
 from nsamt_mj.hil.job import HilJob, make_controller, sequencer_summary
 from nsamt_mj.hil.protocol import (
     CONTROL_FIELDS,
@@ -27,10 +31,12 @@ from nsamt_mj.hil.protocol import (
     Link,
     Packet,
     StopReason,
+    merged_readings,
     pack_signals,
+    stale_readings,
 )
 from nsamt_mj.hil.settings import LinkSettings
-from nsamt_mj.interfaces import Measurements
+from nsamt_mj.interfaces import Measurements, Readings
 from nsamt_mj.params import Params
 
 
@@ -75,6 +81,21 @@ def _measurements(values: tuple[float, ...], time_s: float) -> Measurements:
     return Measurements(time_s=np.array([time_s]), **fields)
 
 
+def _sensor_input(new: list[Packet], held: Packet | None, last: Measurements | Readings | None, time_s: float
+                  ) -> Measurements | Readings | None:
+    """What the controller reads at ``time_s``: from the packets not yet delivered (oldest first), else from the
+    last one delivered (``held``, read as ``last``); None before the first packet."""
+    if new:
+        if new[-1].kind is Kind.READINGS:
+            return merged_readings(time_s, [p.payload for p in new if p.kind is Kind.READINGS])
+        return _measurements(new[-1].payload, time_s)
+    if held is None:
+        return None
+    if held.kind is Kind.MEAS:
+        return _measurements(held.payload, time_s)
+    return stale_readings(last, time_s)
+
+
 def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, fingerprint: int) -> ControllerOutcome:
     """Build the job's controller, wait for the plant, run until the plant's stop."""
     controller = make_controller(job, params)
@@ -92,14 +113,15 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
     stopped = False
     priority = contextlib.ExitStack()
     try:
+        granted = priority.enter_context(real_time_process(settings.rt_priority))
         epoch, period_ns = await_plant(link, fingerprint, settings)
         clock = TickClock(period_ns * 1e-9, spin_s=settings.spin_s)
         clock.start(epoch + round(settings.controller_phase * period_ns))
         meter = CpuMeter()
-        granted = priority.enter_context(realtime_priority(settings.rt_priority))
         meter.start()
         waiting: dict[int, Packet] = {}
-        held = None
+        held: Packet | None = None
+        sensed: Measurements | Readings | None = None
         last_heard = time.perf_counter() + 0.5
         k = 0
         stop = None
@@ -113,7 +135,7 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
             for pkt in link.poll():
                 if pkt.kind is Kind.STOP:
                     stop = pkt.payload[0]
-                elif pkt.kind is Kind.MEAS:
+                elif pkt.kind in (Kind.MEAS, Kind.READINGS):
                     last_heard = time.perf_counter()
                     counters["measurements_received"] += 1
                     received.add(pkt.seq)
@@ -126,21 +148,18 @@ def run_controller(job: HilJob, params: Params, settings: LinkSettings, *, finge
             # Tick k reads the measurement of the plant's tick k; when it is not there (late, lost) the newest
             # older one, as a controller reads a sensor that has not been updated. Every tick steps once, at its
             # own time, so the controller's observer and planners keep their time base.
-            pkt = waiting.get(k)
-            if pkt is None:
-                older = [s for s in waiting if s < k]
-                if older:
-                    held = waiting[max(older)]
-                if held is not None:
-                    stale.append(k)
-            else:
-                held = pkt
+            new = [waiting[s] for s in sorted(waiting) if s <= k]
+            if k not in waiting and sensed is not None:
+                stale.append(k)
             waiting = {s: p for s, p in waiting.items() if s > k}
-            if held is None:
+            sensed = _sensor_input(new, held, sensed, k * period_sim)
+            if new:
+                held = new[-1]
+            if sensed is None:
                 counters["ticks_before_first_measurement"] += 1
             else:
                 t0 = time.perf_counter_ns()
-                cmd = controller.step(_measurements(held.payload, k * period_sim))
+                cmd = controller.step(sensed)
                 compute_ns.append(time.perf_counter_ns() - t0)
                 mask, values = pack_signals(cmd.signals)
                 controls = tuple(float(np.asarray(getattr(cmd, name))[0]) for name in CONTROL_FIELDS)

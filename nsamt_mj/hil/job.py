@@ -1,9 +1,13 @@
 """What a real-time run runs: the job (tracking or shift), its controller and its plant, built exactly as the offline
 runs of :mod:`nsamt_mj.track` and :mod:`nsamt_mj.shift` build them, and the offline run itself.
 
-The controller objects are the offline ones (:class:`~nsamt_mj.track.TrackingController`,
-:class:`~nsamt_mj.controllers.sequencer.ShiftSequencer`) made with the same arguments; the plant is the same
-:class:`~nsamt_mj.sim.ClosedLoop` (a batch of one) from the same initial state, with the same observers.
+The controller objects are the offline ones (:class:`~nsamt_mj.track.TrackingController`; for a shift the
+:class:`~nsamt_mj.controllers.tcu.Tcu`, estimator and sequencer, built from the controller's view of the parameters)
+made with the same arguments; the plant is the same :class:`~nsamt_mj.sim.ClosedLoop` (a batch of one) with the same
+environment (:class:`~nsamt_mj.environment.Environment`) and, for a shift, the same sensor models
+(:class:`~nsamt_mj.sensor_models.SensorModels`), from the same initial state. So the controller process receives
+what the offline controller receives (exact sensors for tracking, the TCU's readings for a shift), and the comparison
+isolates timing.
 """
 
 from __future__ import annotations
@@ -18,17 +22,20 @@ import numpy as np
 from nsamt_mj import geometry
 from nsamt_mj.controllers.phases import ShiftPhase
 from nsamt_mj.controllers.sequencer import ShiftSequencer, Strategy, parse_enum
+from nsamt_mj.controllers.tcu import Tcu
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
 from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
-from nsamt_mj.driveline import ShiftDirection, tracking_error_m
+from nsamt_mj.driveline import ShiftDirection, gear_ratios, tracking_error_m
 from nsamt_mj.environment import Environment, plant_model
 from nsamt_mj.errors import ParameterError
+from nsamt_mj.hil.trace_log import StepLog
 from nsamt_mj.interfaces import Controller, Observer, TickRecord
 from nsamt_mj.metrics import ContactMetrics, ContactMetricsRecorder
 from nsamt_mj.model import compile_model
 from nsamt_mj.params import Params, controller_view, dumps
+from nsamt_mj.sensor_models import SensorModels
 from nsamt_mj.shift import MAX_SHIFT_DURATION_S, run_shift, shift_initial_state, shift_metrics
-from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
+from nsamt_mj.sim import ClosedLoop, Trace
 from nsamt_mj.state import InitialState, make_state
 from nsamt_mj.track import TrackingController, run_tracking, settling_time_s, tracking_model
 
@@ -79,10 +86,16 @@ class HilJob:
 
 
 def make_controller(job: HilJob, params: Params) -> Controller:
-    """The offline run's controller for ``job``, a batch of one."""
+    """The offline run's controller for ``job``, a batch of one: :func:`~nsamt_mj.track.run_tracking`'s
+    :class:`~nsamt_mj.track.TrackingController`, or :func:`~nsamt_mj.shift.run_shift`'s TCU."""
     if job.job == "track":
         return TrackingController(params, 1, job.law, track_trajectory(params), np.zeros(1))
-    return ShiftSequencer(controller_view(params), 1, job.strategy, job.direction, job.law)
+    seq = ShiftSequencer(controller_view(params), 1, job.strategy, job.direction, job.law)
+    # The TCU's prior, as run_shift gives it: the speeds its sensors showed before the shift (the shift speed the
+    # initial state is built with).
+    w_out = np.full(1, params.driveline.output_speed_rad_per_s)
+    i_old, _ = gear_ratios(params.driveline, parse_enum(ShiftDirection, "direction", job.direction))
+    return Tcu(seq, initial_output_speed_rad_per_s=w_out, initial_motor_speed_rad_per_s=i_old * w_out)
 
 
 @dataclass
@@ -92,22 +105,31 @@ class Plant:
     loop: ClosedLoop
     initial: InitialState
     duration_s: float
-    trace: TraceRecorder
+    log: StepLog
+    """the per-step columns of the comparison, logged as each tick is stepped."""
     contact: ContactMetricsRecorder | None
 
     @property
     def observers(self) -> list[Observer]:
-        return [self.trace] if self.contact is None else [self.contact, self.trace]
+        """The observers that need each tick with its command's logged signals (the shift's contact metrics)."""
+        return [] if self.contact is None else [self.contact]
+
+    @property
+    def initial_drive_torque_n_m(self) -> float:
+        """The drive motor's torque in the initial state [N·m]: what its command holds before the first answer."""
+        return float(self.initial.act[0, self.loop.index.act["drive_motor"]])
 
 
 def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
     """The plant of ``job`` as the offline run builds it (``nthread`` does not change the result)."""
     model = tracking_model(params) if job.job == "track" else compile_model(params)
-    # The road load and the sleeve interference are the plant's environment, as offline.
+    # The road load and the sleeve interference are the plant's environment, as offline; a shift's TCU reads the
+    # sensor models.
     if job.job == "track":
         loop = ClosedLoop(model, params, 1, nthread=nthread, environment=Environment(params, 1, road_load_n_m=0.0))
     else:
-        loop = ClosedLoop(plant_model(model, params), params, 1, nthread=nthread)
+        loop = ClosedLoop(plant_model(model, params), params, 1, nthread=nthread, environment=Environment(params, 1),
+                          sensors=SensorModels(params, 1))
     if job.job == "track":
         initial = make_state(model, params, sleeve_position_m=0.0, output_speed_rad_per_s=0.0,
                              motor_speed_rad_per_s=0.0)
@@ -117,12 +139,14 @@ def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
         direction = parse_enum(ShiftDirection, "direction", job.direction)
         initial = shift_initial_state(params, direction, np.array([job.initial_angle_rad]), model)
         duration = MAX_SHIFT_DURATION_S
-        engaged_m = ShiftSequencer(params, 1, job.strategy, job.direction, job.law).xi_engaged
+        engaged_m = ShiftSequencer(controller_view(params), 1, job.strategy, job.direction, job.law).xi_engaged
         contact = ContactMetricsRecorder(loop, params, direction.target_ring,
                                          clash_threshold_n=params.shift.clash_force_threshold_n, engaged_m=engaged_m)
     if job.duration_s is not None:
         duration = min(duration, job.duration_s)
-    return Plant(loop, initial, duration, TraceRecorder(loop, 0), contact)
+    log = StepLog(loop.index, finger_length_m=params.shift_actuator.finger_length_m,
+                  nticks=round(duration / params.simulation.control_period_s), substeps=loop.substeps)
+    return Plant(loop, initial, duration, log, contact)
 
 
 class TickTimer:
@@ -215,9 +239,10 @@ def shift_summary(job: HilJob, params: Params, cm: ContactMetrics, sequencer: di
 
 def sequencer_summary(controller: Controller) -> dict | None:
     """What the plant side needs of a shift controller's bookkeeping after the run (picklable)."""
-    if not isinstance(controller, ShiftSequencer):
+    if not isinstance(controller, Tcu):
         return None
-    return {"times": controller.times, "phase": controller.phase.copy(), "failure": list(controller.failure)}
+    seq = controller.sequencer
+    return {"times": seq.times, "phase": seq.phase.copy(), "failure": list(seq.failure)}
 
 
 def trace_columns(trace: Trace, names: Sequence[str] = ("time_s", "sleeve_position_m", "sleeve_travel_sensor_m",

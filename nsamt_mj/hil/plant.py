@@ -1,25 +1,28 @@
 """The plant process: MuJoCo (the offline closed loop's :class:`~nsamt_mj.sim.ClosedLoop`, a batch of one) paced in
 wall-clock time, talking to the controller process over the bench link.
 
-At each tick k, due at ``epoch + k·T/rtf``, the plant sends the measurements of its state at t_k, applies the newest
-command it has (on time: the answer to the measurement of tick k−1, computed by the controller during tick k−1;
-late: the one before, held as a DAC holds its output) and advances T of simulated time. So the control path has
-the one-tick delay of a bench whose controller samples, computes and writes its outputs within its own tick. The
-road load and the sleeve's interference are the plant's own inputs (not delayed).
+At each tick k, due at ``epoch + k·T/rtf``, the plant sends what its controller would read at t_k (the exact sensors
+for tracking, the sensor models' readings for a shift: the loop's own), applies the newest command it has (on time:
+the answer to the measurement of tick k−1, computed by the controller during tick k−1; late: the one before, held
+as a DAC holds its output) and advances T of simulated time. So the control path has the one-tick delay of a bench
+whose controller samples, computes and writes its outputs within its own tick. The road load and the sleeve's
+interference are the plant's environment (:class:`~nsamt_mj.environment.Environment`, not delayed).
 
-The observers (trace, contact metrics) see each tick once its command's logged signals (the reference the
-controller tracked at that tick, its phase) have arrived, one tick later.
+The step log (:class:`~nsamt_mj.hil.trace_log.StepLog`) takes every tick as it is stepped; the controller's logged
+signals (the reference it tracked at a tick, its phase) are added to it after the run. Observers that need them
+during the run (a shift's contact metrics) see each tick once its command's signals have arrived, one tick later.
 """
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import time
 from dataclasses import dataclass
 
 import numpy as np
 
-from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles, realtime_priority
+from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles, real_time_process
 from nsamt_mj.hil.job import HilJob, Plant
 from nsamt_mj.hil.protocol import (
     CONTROL_FIELDS,
@@ -30,10 +33,12 @@ from nsamt_mj.hil.protocol import (
     Link,
     Packet,
     StopReason,
+    pack_readings,
     unpack_signals,
 )
 from nsamt_mj.hil.settings import LinkSettings
-from nsamt_mj.interfaces import Commands, Measurements, Observer, RunResult, TickRecord
+from nsamt_mj.hil.trace_log import StepLog
+from nsamt_mj.interfaces import Commands, Measurements, Observer, Readings, RunResult, TickRecord
 from nsamt_mj.params import Params
 
 START_LEAD_S = 0.2
@@ -75,15 +80,20 @@ def await_controller(link: Link, fingerprint: int, settings: LinkSettings) -> No
 
 class BenchPlantSide:
     """The controller as the plant sees it: a :class:`~nsamt_mj.interfaces.Controller` for the closed loop that
-    paces the ticks, sends measurements and applies the commands received; also the loop's only observer, passing
-    each tick on to ``observers`` with its command's signals.
+    paces the ticks, sends measurements and applies the commands received; also the loop's only observer, logging
+    each tick into ``log`` and passing it on to ``observers`` with its command's signals.
+
+    Args:
+      hold_drive_torque_n_m: the drive motor's command before the first answer (its torque in the initial state).
     """
 
-    def __init__(self, job: HilJob, params: Params, link: Link, clock: TickClock, observers: list[Observer],
-                 settings: LinkSettings) -> None:
+    def __init__(self, job: HilJob, params: Params, link: Link, clock: TickClock, log: StepLog,
+                 observers: list[Observer], settings: LinkSettings, *, hold_drive_torque_n_m: float) -> None:
         self.job, self.params, self.link, self.clock = job, params, link, clock
+        self.log = log
         self.observers = observers
         self.settings = settings
+        self.hold_drive_torque_n_m = hold_drive_torque_n_m
         self.k = 0
         self._done = np.zeros(1, bool)
         self._applied: Packet | None = None  # newest answer applied
@@ -95,10 +105,11 @@ class BenchPlantSide:
         self.rtt_ns: list[int] = []
         self.latency_ns: list[int] = []
         self._answered: set[int] = set()
+        self._signals: dict[int, tuple] = {}  # (mask, values) of every answer, by the tick it answers
         self.counters = {"measurements_sent": 0, "measurements_dropped_injected": 0, "commands_received": 0,
                          "commands_late": 0, "commands_lost": 0, "commands_superseded": 0,
                          "commands_applied_1_tick_old": 0, "commands_applied_older": 0,
-                         "commands_applied_ahead_of_the_plant": 0,
+                         "commands_applied_ahead_of_the_plant": 0, "edges_dropped": 0,
                          "malformed_packets": 0, "send_errors": 0}
 
     @property
@@ -119,22 +130,29 @@ class BenchPlantSide:
             self._answered.add(pkt.seq)
             if pkt.seq in self._sent_ns:
                 self.rtt_ns.append(pkt.recv_ns - self._sent_ns[pkt.seq])
+            n = len(CONTROL_FIELDS)
+            self._signals[pkt.seq] = (pkt.payload[n], pkt.payload[n + 1:])
             if self._applied is not None and pkt.seq <= self._applied.seq:
                 # Arrived after a newer answer was applied: too late to be used.
                 self.counters["commands_superseded"] += 1
                 continue
             self._answers[pkt.seq] = pkt
 
-    def step(self, meas: Measurements) -> Commands:
+    def step(self, meas: Measurements | Readings) -> Commands:
         k = self.k
         self.clock.wait(k)
-        t = float(meas.time_s[0])
         if k in self.settings.faults.drop_measurements:
             self.counters["measurements_dropped_injected"] += 1
+        elif isinstance(meas, Readings):
+            values, dropped = pack_readings(meas)
+            self.counters["edges_dropped"] += dropped
+            self._sent_ns[k] = self.link.send(Kind.READINGS, k, meas.time_s, values)
+            self.counters["measurements_sent"] += 1
         else:
             values = tuple(float(getattr(meas, name)[0]) for name in MEAS_FIELDS)
-            self._sent_ns[k] = self.link.send(Kind.MEAS, k, t, values)
+            self._sent_ns[k] = self.link.send(Kind.MEAS, k, float(meas.time_s[0]), values)
             self.counters["measurements_sent"] += 1
+        t = k * self.params.simulation.control_period_s
         self._receive()
         if k > 0 and time.perf_counter() - self._last_heard > self.settings.lost_timeout_s:
             raise HilError(f"the controller stopped answering: nothing for {self.settings.lost_timeout_s:g} s "
@@ -157,14 +175,16 @@ class BenchPlantSide:
         else:
             # Before the first answer the bench's outputs hold the state they start in: no shift voltage, the
             # drive motor's present torque.
-            volt, torque = 0.0, float(meas.drive_torque_n_m[0])
+            volt, torque = 0.0, self.hold_drive_torque_n_m
         return Commands(shift_voltage_v=np.array([volt]), drive_torque_demand_n_m=np.array([torque]), signals={})
 
     def on_tick(self, record: TickRecord) -> None:
-        # The loop reuses its record buffers: keep copies until the tick is passed on.
-        self._pending.append((self.k, dataclasses.replace(record, **{
-            f.name: getattr(record, f.name).copy() for f in dataclasses.fields(record)
-            if isinstance(getattr(record, f.name), np.ndarray)})))
+        self.log.on_tick(record)
+        if self.observers:
+            # The loop reuses its record buffers: keep copies until the tick is passed on with its signals.
+            self._pending.append((self.k, dataclasses.replace(record, **{
+                f.name: getattr(record, f.name).copy() for f in dataclasses.fields(record)
+                if isinstance(getattr(record, f.name), np.ndarray)})))
         self.k += 1
 
     def _forward(self, final: bool = False) -> None:
@@ -197,6 +217,20 @@ class BenchPlantSide:
             self._receive_quietly()
         self._forward(final=True)
         self.counters["commands_lost"] = len(set(self._sent_ns) - self._answered)
+        self._log_signals()
+
+    def _log_signals(self) -> None:
+        """Each logged tick's signals: those of the answer to its measurement, else the last tick's (what the
+        controller had when the plant was at that tick); before the first answer, the first answer's."""
+
+        def values(tick: int) -> dict[str, float]:
+            return {name: float(v[0]) for name, v in unpack_signals(*self._signals[tick]).items()}
+
+        held = values(min(self._signals)) if self._signals else {}
+        for tick in range(self.log.ticks):
+            if tick in self._signals:
+                held = values(tick)
+            self.log.set_signals(tick, held)
 
     def _receive_quietly(self) -> None:
         try:
@@ -212,12 +246,15 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
     period = period_sim / real_time_factor
     link = Link(settings.plant_port, settings.controller_port)
     stopped = False
+    process = contextlib.ExitStack()
     try:
+        granted = process.enter_context(real_time_process(settings.rt_priority))
         await_controller(link, fingerprint, settings)
         nticks = round(plant.duration_s / period_sim)
         clock = TickClock(period, spin_s=settings.spin_s)
         epoch = time.perf_counter_ns() + round(START_LEAD_S * 1e9)
-        bench = BenchPlantSide(job, params, link, clock, plant.observers, settings)
+        bench = BenchPlantSide(job, params, link, clock, plant.log, plant.observers, settings,
+                               hold_drive_torque_n_m=plant.initial_drive_torque_n_m)
         clock.start(epoch)
         link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
         while time.perf_counter_ns() < epoch - 20_000_000:
@@ -226,11 +263,11 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
                 link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
         bench._last_heard = time.perf_counter()
         meter = CpuMeter()
-        with realtime_priority(settings.rt_priority) as granted:
-            meter.start()
-            result = plant.loop.run(bench, plant.initial, plant.duration_s, [bench])
-            clock.finish()
-            meter.stop()
+        meter.start()
+        result = plant.loop.run(bench, plant.initial, plant.duration_s, [bench])
+        clock.finish()
+        meter.stop()
+        process.close()
         meter.result["scheduling"] = granted
         bench.flush()
         for _ in range(3):
@@ -241,6 +278,7 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
         stopped = True
         raise
     finally:
+        process.close()
         if not stopped:
             link.send(Kind.STOP, 0, 0.0, (StopReason.ERROR,))
         link.close()

@@ -67,7 +67,7 @@ def plant_tick_cost_s(job: HilJob, params: Params, offline: OfflineRun) -> np.nd
     plant = make_plant(job, params)
     timer = TickTimer()
     plant.loop.run(_Replay(offline.trace.columns, plant.loop.substeps), plant.initial, plant.duration_s,
-                   [*plant.observers, timer])
+                   [plant.log, *plant.observers, timer])
     return timer.costs_s()[1:]
 
 
@@ -105,7 +105,7 @@ def _side(role: str, job: HilJob, params: Params, settings: LinkSettings, rtf: f
         return run_controller(job, params, settings, fingerprint=fp)
     plant = make_plant(job, params)
     out = run_plant(job, params, plant, settings, real_time_factor=rtf, fingerprint=fp)
-    return out, trace_columns(plant.trace.trace()), plant.contact.result() if plant.contact else None
+    return out, plant.log.columns(), plant.contact.result() if plant.contact else None
 
 
 def _child(role: str, job: HilJob, params: Params, settings: LinkSettings, rtf: float | None, q) -> None:
@@ -180,7 +180,8 @@ def load_summary(plant_cpu: dict, controller_cpu: dict | None) -> dict:
     busy = plant_cpu["machine_busy_percent"]
     ours_share = ours / ncpu
     return {"cpus": ncpu, "machine_busy_percent": busy, "this_run_percent": ours_share,
-            "other_work_percent": None if busy is None else max(0.0, busy - ours_share)}
+            "other_work_percent": None if busy is None else max(0.0, busy - ours_share),
+            "steal_percent": plant_cpu.get("machine_steal_percent")}
 
 
 def _outcome_dict(o: PlantOutcome | ControllerOutcome) -> dict:
