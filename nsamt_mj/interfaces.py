@@ -90,7 +90,7 @@ class TickRecord:
     ``qpos``, ``qvel``, ``act``, ``ctrl`` are the state after each step. ``sensordata``, ``xpos`` (nsim, substeps,
     nbody, 3) [m] and ``xquat`` (…, nbody, 4) (w, x, y, z) are MuJoCo's derived fields of each step, computed at the
     state the step started from (as ``Batch.rollout`` records them): the contact forces that acted during the step,
-    and the body poses they acted at.
+    and the body poses they acted at (None unless the loop records poses: traces, Rerun).
     """
 
     time_s: np.ndarray  # (substeps,) times after each step, shared by all simulations
@@ -99,8 +99,8 @@ class TickRecord:
     act: np.ndarray
     ctrl: np.ndarray
     sensordata: np.ndarray
-    xpos: np.ndarray
-    xquat: np.ndarray
+    xpos: np.ndarray | None
+    xquat: np.ndarray | None
     commands: Commands
     active: np.ndarray  # (nsim,) simulations that stepped in this tick
 

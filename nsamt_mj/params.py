@@ -334,6 +334,10 @@ class SimulationParams(_Group):
            "so the ring's summed force and torque are unchanged; rounded up to a divisor of teeth.tooth_count. "
            "0: all teeth for single shifts and recordings, 3 in studies (4-5x fewer contacts per step); "
            "≥ tooth_count: all", 0, 1000)
+    contact_gate: bool = _p(
+        True, "run the control ticks in which no sleeve tooth can touch a ring tooth (axially apart, or inside the "
+              "gaps' clash-free window, with a guard) without MuJoCo's collision detection: the same steps bit for "
+              "bit, at about half the cost of a free step")
 
     @property
     def substeps(self) -> int:

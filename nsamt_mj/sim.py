@@ -23,7 +23,7 @@ import mujoco
 import numpy as np
 from mujoco import batch as mjbatch
 
-from nsamt_mj import sensors
+from nsamt_mj import geometry, sensors
 from nsamt_mj.driveline import JerkFilter, VehicleCoefficients, sleeve_travel_m
 from nsamt_mj.environment import Environment
 from nsamt_mj.errors import ParameterError
@@ -34,11 +34,91 @@ from nsamt_mj.sensor_models import SensorModels, StepAngles, Truth
 from nsamt_mj.sensors import CONTACT_POINTS, NET_CONTACT
 from nsamt_mj.state import InitialState
 
-_RECORD = ("qpos", "qvel", "act", "ctrl", "sensordata", "xpos", "xquat")
+STATE_RECORD = ("qpos", "qvel", "act", "ctrl", "sensordata")
+"""What the loop records at every physics step for its observers (the metrics' inputs)."""
+POSE_RECORD = ("xpos", "xquat")
+"""Recorded besides with ``ClosedLoop.record_poses`` (traces, Rerun): MuJoCo's body poses."""
 
 
 def _warning_names() -> list[str]:
     return [mujoco.mjtWarning(i).name for i in range(mujoco.mjtWarning.mjNWARNING.value)]
+
+
+CONTACT_GATE_GUARD_M = 0.1e-3
+"""Axial distance [m] the sleeve's tooth tips must keep from a ring's tips, at the start of a tick, beyond the reach
+of their speed (:data:`CONTACT_GATE_REACH`), for :class:`ContactGate` to switch that ring off."""
+CONTACT_GATE_GUARD_RAD = 2e-3
+"""Angle [rad] a sleeve tooth must keep from the edge of a ring's clash-free window (its teeth inside the gaps),
+beyond the reach of the relative speed, for :class:`ContactGate` to switch that ring off (a drive motor at its torque
+limit moves Δθ by < 1 mrad more in a tick than Δω alone)."""
+CONTACT_GATE_REACH = 3.0
+"""Travel counted over a tick: this many times the speed at its start times the tick."""
+
+
+class ContactGate:
+    """MuJoCo's collision detection off, per simulation and tick, while no sleeve tooth can touch a ring tooth.
+
+    The only contacts of the model are sleeve tooth on ring tooth (:mod:`nsamt_mj.model`), and a sleeve tooth can
+    touch ring k only if it reaches that ring axially (s·x_slv ≥ h_ca, ring 1 on the negative side) and is outside
+    the ring's clash-free window, |wrap(Δθ_k)| > :func:`~nsamt_mj.geometry.engagement_half_window_rad` (the full-
+    width tooth sections overlap seen along the axis; the chamfers only narrow them). Where neither ring can be
+    touched over the coming tick (the state at its start with :data:`CONTACT_GATE_GUARD_M`,
+    :data:`CONTACT_GATE_GUARD_RAD` and :data:`CONTACT_GATE_REACH` times the speeds), ``mjDSBL_CONTACT`` is set for
+    that simulation: its collision detection would find nothing, so the step is the same bit for bit, without the
+    broad- and narrowphase of the tooth pairs (≈ half of a free step). Every recorded step of a gated tick is
+    checked afterwards without the guards (:meth:`verify`); a simulation that came nearer is reported, so a gate
+    never passes silently over a contact.
+
+    Args:
+      model, params, index: the model, the parameters it was built from and its addresses.
+    """
+
+    def __init__(self, model: mujoco.MjModel, params: Params, index: Index) -> None:
+        self.index, self.teeth = index, params.teeth
+        margin = max(float(np.max(model.geom_margin, initial=0.0)), float(np.max(model.pair_margin, initial=0.0)))
+        self.tips_m = geometry.axial_layout(params.teeth).tips_meet_m - margin
+        self.half_window_rad = geometry.engagement_half_window_rad(params.teeth)
+
+    @staticmethod
+    def applies_to(model: mujoco.MjModel) -> bool:
+        """Whether every colliding geom of ``model`` is a tooth of the sleeve or a ring (what the gate assumes)."""
+        names = {model.body(i).name: i for i in range(model.nbody)}
+        if not {"sleeve", "ring1", "ring2"} <= set(names):
+            return False
+        bodies = {names["sleeve"], names["ring1"], names["ring2"]}
+        colliding = {int(g) for g in np.flatnonzero((model.geom_contype != 0) | (model.geom_conaffinity != 0))}
+        colliding |= {int(g) for g in (*model.pair_geom1, *model.pair_geom2)}
+        return all(int(model.geom_bodyid[g]) in bodies for g in colliding)
+
+    def free(self, qpos: np.ndarray, qvel: np.ndarray | None = None, *, reach_s: float = 0.0) -> np.ndarray:
+        """Can no sleeve tooth touch a ring tooth? qpos (..., nq), optionally qvel (..., nv) → (...) bool.
+
+        With ``qvel`` the guards and the travel over ``reach_s`` [s] at those speeds are kept.
+        """
+        q = self.index.qpos
+        x, theta = qpos[..., q["sleeve"]], qpos[..., q["output_shaft"]]
+        axial_m, angle_rad = self.tips_m, self.half_window_rad
+        if qvel is not None:
+            v = self.index.qvel
+            axial_m = axial_m - CONTACT_GATE_GUARD_M - CONTACT_GATE_REACH * reach_s * np.abs(qvel[..., v["sleeve"]])
+            angle_rad = angle_rad - CONTACT_GATE_GUARD_RAD
+        free = np.ones(x.shape, bool)
+        for ring, side in ((1, -1.0), (2, 1.0)):
+            apart = side * x < axial_m
+            lim = angle_rad
+            if qvel is not None:
+                lim = lim - CONTACT_GATE_REACH * reach_s * np.abs(qvel[..., v["output_shaft"]]
+                                                                  - qvel[..., v[f"ring{ring}"]])
+            inside = np.abs(geometry.wrap_relative_angle(theta - qpos[..., q[f"ring{ring}"]], self.teeth)) < lim
+            free &= apart | inside
+        return free
+
+    def verify(self, qpos: np.ndarray, gated: np.ndarray) -> np.ndarray:
+        """Gated simulations whose recorded steps qpos (n, substeps, nq) came where a tooth can touch: (n,) bool."""
+        bad = gated.copy()
+        if bad.any():
+            bad[bad] = ~self.free(qpos[bad]).all(axis=1)
+        return bad
 
 
 class ClosedLoop:
@@ -54,10 +134,16 @@ class ClosedLoop:
         interference): the loop writes its road load and sleeve interference into the plant at every tick.
       sensors: sensor models (:class:`~nsamt_mj.sensor_models.SensorModels`) on the plant's side of the loop: the
         controller then receives their :class:`~nsamt_mj.interfaces.Readings` instead of the exact sensors.
+      contact_gate: run the ticks in which no tooth can touch without MuJoCo's collision detection
+        (:class:`ContactGate`; the same steps bit for bit). Default ``params.simulation.contact_gate``.
+
+    The body poses (``TickRecord.xpos``, ``xquat``) are recorded only with ``record_poses`` (set by every
+    :class:`TraceRecorder` of the loop: traces, Rerun); otherwise they are None.
     """
 
     def __init__(self, model: mujoco.MjModel, params: Params, nsim: int, *, nthread: int = 0,
-                 environment: Environment | None = None, sensors: SensorModels | None = None) -> None:
+                 environment: Environment | None = None, sensors: SensorModels | None = None,
+                 contact_gate: bool | None = None) -> None:
         if nsim < 1:
             raise ParameterError(f"nsim = {nsim} must be ≥ 1")
         self.model = model
@@ -72,13 +158,28 @@ class ClosedLoop:
         self.batch = mjbatch.Batch(model, nsim, nthread=nthread)
         self._warn_names = _warning_names()
         n, s = nsim, self.substeps
-        self._out = {"qpos": np.zeros((n, s, model.nq)), "qvel": np.zeros((n, s, model.nv)),
+        self._buffers = {"qpos": np.zeros((n, s, model.nq)), "qvel": np.zeros((n, s, model.nv)),
                      "act": np.zeros((n, s, model.na)), "ctrl": np.zeros((n, s, model.nu)),
                      "sensordata": np.zeros((n, s, model.nsensordata)), "xpos": np.zeros((n, s, model.nbody, 3)),
                      "xquat": np.zeros((n, s, model.nbody, 4))}
         self._subset_out: dict[int, dict[str, np.ndarray]] = {}
         # Live view, refreshed by every batch call on a simulation (the forward after each tick's rollout).
         self._sensordata = self.batch.bind("sensordata")
+        # MuJoCo's collision detection, per simulation: off in gated ticks and in the sensors' forward.
+        self._flags = self.batch.expand("opt.disableflags")
+        self._detect_on = int(model.opt.disableflags)
+        self._detect_off = self._detect_on | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+        gate = params.simulation.contact_gate if contact_gate is None else contact_gate
+        self.contact_gate = ContactGate(model, params, self.index) if gate and ContactGate.applies_to(model) \
+            else None
+        self.detection_off = np.zeros(nsim, bool)
+        """(nsim,) the simulations that stepped without collision detection in the last tick (the gate's)."""
+        self.record_poses = False
+        """Record the body poses too (:data:`POSE_RECORD`; a :class:`TraceRecorder` of this loop sets it)."""
+        self.recorded: tuple[str, ...] = STATE_RECORD
+        """The fields recorded at every step in the last run."""
+        self.gated_steps = 0
+        """Simulation steps of the last run stepped without collision detection (the contact gate's)."""
 
     def measurements(self, time_s: float) -> Measurements:
         """The sensors of every simulation at its current state (as of its last forward)."""
@@ -98,7 +199,13 @@ class ClosedLoop:
         b.qvel[:] = initial.qvel
         b.act[:] = initial.act
         b.ctrl[:] = 0.0
+        self._flags[:] = self._detect_on
+        self.detection_off[:] = False
         b.forward()
+        self.recorded = STATE_RECORD + POSE_RECORD if self.record_poses else STATE_RECORD
+        self._out = {k: self._buffers[k] for k in self.recorded}
+        self._subset_out = {}
+        self.gated_steps = 0
         dt = self.model.opt.timestep
         period = dt * self.substeps
         nticks = round(duration_s / period)
@@ -123,8 +230,14 @@ class ClosedLoop:
             ctrl[:, idx.ctrl["sleeve_disturbance"]] = env.sleeve_disturbance_n
             ids = np.flatnonzero(active)
             out = self._out if len(ids) == self.nsim else self._subset_buffers(len(ids))
+            gated = np.zeros(len(ids), bool) if self.contact_gate is None else \
+                self.contact_gate.free(b.qpos[ids], b.qvel[ids], reach_s=period)
+            self._flags[ids] = np.where(gated, self._detect_off, self._detect_on)
+            self.detection_off[:] = False
+            self.detection_off[ids] = gated
+            self.gated_steps += int(gated.sum()) * self.substeps
             try:
-                rec = b.rollout(self.substeps, record=_RECORD, ids=ids, out=out)
+                rec = b.rollout(self.substeps, record=self.recorded, ids=ids, out=out)
             except mjbatch.SimulationError as exc:
                 # The others ran to completion into ``out``; the failed ones keep their state and stop here.
                 for i in exc.ids:
@@ -145,18 +258,27 @@ class ClosedLoop:
                 i = ids[j]
                 failed[i] = True
                 reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
+            if self.contact_gate is not None:
+                for j in np.flatnonzero(self.contact_gate.verify(rec["qpos"], gated)):
+                    i = ids[j]
+                    failed[i] = True
+                    reasons[i] = reasons[i] or (f"contact gate: a tooth came within reach with the collision detection "
+                                                f"off in the tick starting at t = {t0:.6f} s")
             full = self._expand(rec, ids)
             # The sensors at the state after the tick (rollout's derived fields are one step behind it); mj_forward
-            # changes no state, so the next step is the same with or without it.
+            # changes no state, so the next step is the same with or without it. The sensors read are joint
+            # positions, speeds and actuator forces, none of which depends on contacts: no collision detection.
+            fwd = ids[~failed[ids]]
+            self._flags[fwd] = self._detect_off
             try:
-                b.forward(ids[~failed[ids]])
+                b.forward(fwd)
             except mjbatch.SimulationError as exc:
                 for i in exc.ids:
                     failed[i] = True
                     reasons[i] = reasons[i] or f"MuJoCo error at t = {t0 + period:.6f} s: {b.error(int(i))}"
             times = t0 + dt * np.arange(1, self.substeps + 1)
             record = TickRecord(times, full["qpos"], full["qvel"], full["act"], full["ctrl"], full["sensordata"],
-                                full["xpos"], full["xquat"], cmd, active & ~failed)
+                                full.get("xpos"), full.get("xquat"), cmd, active & ~failed)
             steps += self.substeps
             if self.sensors is not None:
                 self._observe_sensors(times, full["sensordata"])
@@ -235,12 +357,14 @@ def contact_points(sensordata: np.ndarray, index: Index, ring: int) -> tuple[np.
 
 
 class TraceRecorder:
-    """Observer keeping every physics step of one simulation (chosen by index) as a :class:`Trace`."""
+    """Observer keeping every physics step of one simulation (chosen by index) as a :class:`Trace`, body poses
+    included (it makes its loop record them)."""
 
     def __init__(self, loop: ClosedLoop, sim: int = 0) -> None:
         if not 0 <= sim < loop.nsim:
             raise ParameterError(f"sim = {sim} is not a simulation of this batch; valid range [0, {loop.nsim - 1}]")
         self.loop, self.sim = loop, sim
+        loop.record_poses = True
         self._chunks: list[dict[str, np.ndarray]] = []
         self.vehicle = VehicleCoefficients(loop.model, loop.params)
         # The jerk filter has memory: it lives here, not in trace_columns, so a trace sent in blocks is the same.
