@@ -279,7 +279,7 @@ def cmd_study(args: argparse.Namespace) -> int:
     if args.executor == "dask":
         executor, close, name = study.dask_executor(args.scheduler)  # refused after 3 s
     else:
-        executor, name = study.local_executor, "local (all cores per batch)"
+        executor, name = study.local_executor, study.LOCAL_EXECUTOR_NAME
     try:
         _, summ = study.study_job(p, spec, out_dir=out, executor=executor, executor_name=name,
                                   resume=args.resume is not None, progress=args.progress,

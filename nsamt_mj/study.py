@@ -20,6 +20,7 @@ import itertools
 import json
 import math
 import os
+import signal
 import sys
 import time
 import tomllib
@@ -427,8 +428,9 @@ def failed_chunk_rows(chunk: Chunk, exc: BaseException, detail: str | None = Non
     return rows
 
 
-def run_chunk(chunk: Chunk) -> dict[str, list]:
-    """Simulate one chunk; never raises: a chunk that fails is returned as failed rows with the error."""
+def run_chunk(chunk: Chunk, nthread: int = 0) -> dict[str, list]:
+    """Simulate one chunk, its batch on ``nthread`` threads (0: all CPUs); never raises: a chunk that fails is
+    returned as failed rows with the error."""
     n = len(chunk.rows["sample"])
     rows = _chunk_rows(chunk)
     try:
@@ -438,7 +440,7 @@ def run_chunk(chunk: Chunk) -> dict[str, list]:
         run = run_shift(params, chunk.strategy, np.asarray(rows["initial_angle_rad"]), direction=chunk.direction,
                         trace_sim=None, output_speed_rad_per_s=np.asarray(rows["output_speed_rad_per_s"]),
                         road_load_n_m=np.asarray(rows["road_load_n_m"]),
-                        sim_ids=np.asarray(rows["sample"], np.int64))
+                        sim_ids=np.asarray(rows["sample"], np.int64), nthread=nthread)
         m = run.metrics
         steps = np.rint(run.run.end_time_s / params.simulation.timestep_s).astype(np.int64)
         for col in METRIC_COLUMNS:
@@ -457,11 +459,47 @@ def run_chunk(chunk: Chunk) -> dict[str, list]:
 Executor = Callable[[Sequence[Chunk]], Iterator[tuple[int, dict[str, list]]]]
 """Runs chunks and yields (index into the given chunks, rows) as each finishes, in any order."""
 
+LOCAL_EXECUTOR_NAME = "local (a worker process per core)"
+"""How :func:`local_executor` runs a study of several chunks (the summary's and the metadata's executor name)."""
 
-def local_executor(chunks: Sequence[Chunk]) -> Iterator[tuple[int, dict[str, list]]]:
-    """Run the chunks one after the other in this process; each batch uses all cores."""
-    for i, chunk in enumerate(chunks):
-        yield i, run_chunk(chunk)
+
+def _ignore_sigint() -> None:
+    # Ctrl-C reaches the whole process group: the study process reports it once and ends its workers.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def local_executor(chunks: Sequence[Chunk], *, workers: int | None = None) -> Iterator[tuple[int, dict[str, list]]]:
+    """Run the chunks on this machine.
+
+    With more than one chunk and CPU, ``workers`` (default: one per CPU) worker processes run one chunk each at a
+    time, its batch on one thread: every core always steps a batch, with no core waiting while the other runs a
+    tick's Python or while a batch's last simulations finish. A single chunk (or a single CPU) runs in this process
+    on all cores. A simulation's result does not depend on the threads, so the table is the same either way. A
+    worker that dies makes the chunks it had failed rows.
+    """
+    n = min(workers or os.cpu_count() or 1, len(chunks))
+    if n <= 1:
+        for i, chunk in enumerate(chunks):
+            yield i, run_chunk(chunk)
+        return
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures.process import BrokenProcessPool
+
+    pool = ProcessPoolExecutor(n, mp_context=multiprocessing.get_context("fork"), initializer=_ignore_sigint)
+    try:
+        futures = {pool.submit(run_chunk, c, 1): i for i, c in enumerate(chunks)}
+        for fut in as_completed(futures):
+            i = futures[fut]
+            try:
+                rows = fut.result()
+            except BrokenProcessPool as exc:
+                rows = failed_chunk_rows(chunks[i], exc)
+            yield i, rows
+    finally:
+        for proc in list(getattr(pool, "_processes", {}).values()):  # a chunk still running is not waited for
+            proc.terminate()
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def dask_executor(scheduler: str | None, *, timeout_s: float = SCHEDULER_TIMEOUT_S

@@ -1,6 +1,7 @@
 """Monte Carlo studies: reproducible from the seed, the same on any executor, chunking and after an interruption,
 failures recorded as rows, bad specs refused before anything runs. Tiny studies: every shift costs ~1 s of CPU."""
 
+import functools
 import io
 import json
 import time
@@ -22,6 +23,7 @@ from nsamt_mj.study import (
     StudySpec,
     dask_executor,
     load_spec,
+    local_executor,
     plan_study,
     run_chunk,
     run_study,
@@ -189,7 +191,8 @@ def test_a_geometry_sweep_builds_one_model_per_geometry(monkeypatch, tmp_path):
     monkeypatch.setattr(shift, "compile_model", counting)
     spec = StudySpec(samples=1, seed=3, strategies=("conventional",), chunk_size=8,
                      parameters={"teeth.tooth_count": Distribution("grid", (20, 24))})
-    result, summ = study_job(P, spec, out_dir=tmp_path, progress="off")
+    in_process = functools.partial(local_executor, workers=1)  # the count is kept in this process
+    result, summ = study_job(P, spec, out_dir=tmp_path, executor=in_process, progress="off")
     assert sorted(built) == [20, 24]
     assert result.table["teeth.tooth_count"].to_pylist() == [20, 24]
     assert summ["totals"]["models"] == 2
