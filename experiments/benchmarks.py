@@ -16,8 +16,10 @@ Rows:
 - ``study_throughput``: physics steps per second of the default study's first chunk of each strategy as
   ``nsamt-mj study`` runs it (its samples, chunk size and model, all CPUs) through the closed loop
   vs ``Batch.rollout`` alone replaying the controls it recorded, tick by tick on the same simulations, from the same
-  initial states, with the same model, batch size and threads, recording the same per-step fields (ratio; the
-  closed loop includes the model compile); ``*_qpos_only`` rows: the replay recording qpos only.
+  initial states, with the same model, batch size and threads, recording the same per-step fields and with MuJoCo's
+  collision detection off in the same simulation ticks as the loop's contact gate had it (ratio; the closed loop
+  includes the model compile); ``*_qpos_only`` rows: the replay recording qpos only; ``*_gated_steps`` the share of
+  physics steps the contact gate ran without collision detection.
 
 "The default shift" is the active 1→2 upshift from the default initial angle, as ``nsamt-mj shift`` runs it
 (``run_shift`` with the per-step trace of simulation 0; the model compile, ≈10 ms, is included).
@@ -53,8 +55,6 @@ from nsamt_mj.state import make_state
 from nsamt_mj.study import STUDY_COLLIDING_SLEEVE_TEETH, StudySpec, plan_study
 
 DEFAULT_ANGLE_RAD = math.radians(DEFAULT_INITIAL_ANGLE_DEG)
-CLOSED_LOOP_RECORD = ("qpos", "qvel", "act", "ctrl", "sensordata", "xpos", "xquat")
-"""What ``nsamt_mj.sim.ClosedLoop`` records at every physics step (so does the replay of ``study_throughput``)."""
 OPEN_LOOP_STEPS = 2000
 """Steps per simulation of the open-loop reference rollout in ``batch_throughput`` (40 ms, flanks engaged)."""
 
@@ -241,14 +241,16 @@ def bench_batch_throughput(nsim: int = 64) -> dict[str, float]:
 
 
 class _ControlRecorder:
-    """Observer keeping each tick's controls (held over the tick) and the simulations that stepped in it."""
+    """Observer keeping each tick's controls (held over the tick), the simulations that stepped in it and which of
+    them stepped without collision detection (the loop's contact gate)."""
 
-    def __init__(self) -> None:
-        self.ticks: list[tuple[np.ndarray, np.ndarray]] = []
+    def __init__(self, loop) -> None:
+        self.loop = loop
+        self.ticks: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
 
     def on_tick(self, record) -> None:
         ids = np.flatnonzero(record.active)
-        self.ticks.append((ids, record.ctrl[ids, 0].copy()))
+        self.ticks.append((ids, record.ctrl[ids, 0].copy(), self.loop.detection_off[ids].copy()))
         self.last_qpos = record.qpos[:, -1].copy()  # of every simulation, at its last tick
 
 
@@ -264,30 +266,42 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
         chunk = next(c for c in plan.chunks if c.strategy == strategy)
         rows = {k: np.asarray(v) for k, v in chunk.rows.items()}
         angles, speeds, loads = rows["initial_angle_rad"], rows["output_speed_rad_per_s"], rows["road_load_n_m"]
-        rec = _ControlRecorder()
+        recs: list[_ControlRecorder] = []
+
+        def recorder(loop, recs=recs):
+            recs.append(_ControlRecorder(loop))
+            return recs
+
         t0, c0 = time.perf_counter(), time.process_time()
         run_shift(p, strategy, angles, direction=spec.direction, trace_sim=None, output_speed_rad_per_s=speeds,
-                  road_load_n_m=loads, observers=lambda loop, rec=rec: [rec])
+                  road_load_n_m=loads, observers=recorder)
         closed, closed_cpu = time.perf_counter() - t0, time.process_time() - c0
+        rec = recs[0]
+        recorded = rec.loop.recorded
         model = compile_model(p)
         substeps = p.simulation.substeps
-        steps = float(sum(len(ids) for ids, _ in rec.ticks) * substeps)
+        steps = float(sum(len(ids) for ids, _, _ in rec.ticks) * substeps)
+        out[f"study_{strategy}_gated_steps"] = float(sum(int(off.sum()) for _, _, off in rec.ticks) * substeps) / steps
         batch = mjbatch.Batch(model, len(angles))
+        flags = batch.expand("opt.disableflags")
+        detect_on = int(model.opt.disableflags)
+        detect_off = detect_on | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
         initial = shift_initial_state(p, ShiftDirection(spec.direction), angles, model, output_speed_rad_per_s=speeds)
         out[f"study_{strategy}_physics_steps_per_shift"] = steps / len(angles)
         out[f"study_{strategy}_closed_loop_steps_per_s"] = steps / closed
         totals["closed"][0] += steps
         totals["closed"][1] += closed
         # The replay records what the closed loop records (the metrics' inputs), and, for reference, qpos only.
-        for label, record in (("", CLOSED_LOOP_RECORD), ("_qpos_only", ("qpos",))):
+        for label, record in (("", recorded), ("_qpos_only", ("qpos",))):
             batch.reset()
             batch.qpos[:], batch.qvel[:], batch.act[:] = initial.qpos, initial.qvel, initial.act
             batch.ctrl[:] = 0.0
             batch.forward()
             buffers: dict[int, dict[str, np.ndarray]] = {}
             t0, c0 = time.perf_counter(), time.process_time()
-            for ids, ctrl in rec.ticks:
+            for ids, ctrl, off in rec.ticks:
                 batch.ctrl[ids] = ctrl
+                flags[ids] = np.where(off, detect_off, detect_on)
                 buf = buffers.get(len(ids))
                 buffers[len(ids)] = batch.rollout(substeps, record=record, ids=ids, out=buf)
             replay, replay_cpu = time.perf_counter() - t0, time.process_time() - c0
