@@ -32,11 +32,29 @@ from nsamt_mj import geometry
 from nsamt_mj.params import Params, TeethParams
 
 ROOF_BAND_M = 1.0e-4
-"""The roof piece reaches this far below the chamfer's base as a full-width band [m]. The flank piece, below it, then
-has no edge on the chamfer: a sleeve chamfer sliding off the ring's chamfer touches roof only, and every contact of
-the flank piece has a circumferential normal. (A flank-piece contact with an axial normal would put the flank
-mode's damping on the 0.5 kg sleeve, explicitly: N·C_fl·dt/m_slv ≈ 9 per step, unstable.) An engaged flank touches
-both pieces at the same depth, so their stiffnesses add up (:func:`flank_piece_spring`)."""
+"""The roof piece reaches this far below the chamfer's base as a full-width band above the flank piece [m]. The flank
+piece then has no edge on the chamfer: a sleeve chamfer sliding off the ring's chamfer touches roof only, and every
+contact of the flank piece has a nearly circumferential normal. (A flank-piece contact with an axial normal would put
+the flank mode's damping on the 0.5 kg sleeve, explicitly: N·C_fl·dt/m_slv ≈ 9 per step, unstable.)"""
+
+FLANK_LEAD_IN_DEPTH_M = 2.5e-5
+r"""How far the flank piece's top edges sit inside the tooth's flanks [m]: its lead-in runs out from this depth at
+its top to the flanks themselves at half the engagement overlap below the chamfer base (0.65 mm below the top, a
+1:26 incline at the defaults; never steeper than 1:20). The roof piece covers the full width down to the lead-in's
+bottom, so the two pieces overlap there and their union is still the tooth (:func:`ring_tooth_pieces`).
+
+Why: a sleeve tooth sliding to depth along a loaded flank presses into it by the flank load's deflection (4.5 µm at
+13 N per tooth on the roof band's K_ax/N). Were the flank piece's top a square edge of the flank, that edge would
+poke into the sleeve's chamfer face just as the sleeve's flank edge crossed it, by less than the deflection, so the
+contact's shortest way out, its normal, would be the chamfer's (0.87 axial): the flank mode's damping on the sleeve
+at 0.4 m/s, a one-step 22 kN axial spike. With the lead-in, a sleeve flank pressed in by less than this depth meets
+only the inclined face (≤ 0.05 of the flank piece's force axial, pushing the sleeve out), and the flank piece's
+share of the flank spring comes in over the lead-in instead of in one step. The lead-in ends where the flanks count
+as engaged (half the overlap), above where the returning drive torque lands on them; from there on the engaged
+flanks touch both pieces at the same depth, so their stiffnesses add up (:func:`flank_piece_spring`)."""
+
+FLANK_LEAD_IN_MAX_SLOPE = 0.05
+"""Steepest lead-in incline (inset per height): the axial share of the flank piece's force on the lead-in."""
 
 SOLIMP_WIDTH_M = 0.001
 """solimp width; with d0 = dwidth the impedance does not depend on the penetration, so it has no effect."""
@@ -50,14 +68,19 @@ def _hull(section: list[tuple[float, float]], teeth: TeethParams) -> trimesh.Tri
 
 
 def ring_tooth_pieces(teeth: TeethParams) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
-    """(roof, flank): the ring tooth of :func:`~nsamt_mj.geometry.ring_tooth_mesh` as two convex pieces whose union
-    is that tooth, in its frame (root at z = 0, tip at z = +L_ring) [m]."""
+    """(roof, flank): the ring tooth of :func:`~nsamt_mj.geometry.ring_tooth_mesh` as two overlapping convex pieces
+    whose union is that tooth, in its frame (root at z = 0, tip at z = +L_ring) [m]: the roof from the tip down to
+    the bottom of the flank piece's lead-in (:data:`FLANK_LEAD_IN_DEPTH_M`), the flank piece from the root up to
+    :data:`ROOF_BAND_M` below the chamfer."""
     w, length = teeth.ring_tooth_width_m, teeth.ring_tooth_length_m
     z_base = length - geometry.chamfer_height_m(w, teeth)
-    z_cut = z_base - min(ROOF_BAND_M, 0.5 * z_base)
+    z_top = z_base - min(ROOF_BAND_M, 0.5 * z_base)
+    z_lead = max(z_base - 0.5 * teeth.engagement_overlap_m, 0.5 * z_top)
     half, land = w / 2, teeth.tip_land_width_m / 2
-    flank = _hull([(-half, 0.0), (half, 0.0), (half, z_cut), (-half, z_cut)], teeth)
-    roof = _hull([(-half, z_cut), (half, z_cut), (half, z_base), (-half, z_base), (-land, length), (land, length)],
+    inset = min(FLANK_LEAD_IN_DEPTH_M, FLANK_LEAD_IN_MAX_SLOPE * (z_top - z_lead))
+    flank = _hull([(-half, 0.0), (half, 0.0), (half, z_lead), (half - inset, z_top), (-half + inset, z_top),
+                   (-half, z_lead)], teeth)
+    roof = _hull([(-half, z_lead), (half, z_lead), (half, z_base), (-half, z_base), (-land, length), (land, length)],
                  teeth)
     return roof, flank
 

@@ -31,16 +31,16 @@ def test_one_convex_mesh_geom_per_sleeve_tooth_and_two_per_ring_tooth(model):
         assert len(teeth) == pieces * n
 
 
-def test_ring_tooth_pieces_are_convex_and_make_up_the_tooth():
+def test_ring_tooth_pieces_are_convex_and_span_the_tooth():
     t = Params().teeth
     roof, flank = ring_tooth_pieces(t)
     whole = G.ring_tooth_mesh(t)
     assert roof.is_convex and flank.is_convex
-    assert roof.volume + flank.volume == pytest.approx(whole.volume, rel=1e-9)
     assert roof.bounds[1][2] == pytest.approx(whole.bounds[1][2])
-    # The flank piece ends below the chamfer, under the roof's full-width band: it has no edge on the chamfer.
+    assert flank.bounds[0][2] == pytest.approx(whole.bounds[0][2])
+    # The flank piece ends below the chamfer, under the roof's full-width band: it has no edge on the chamfer
+    # (tests/test_contact_pieces.py: the union is the tooth, the lead-in).
     chamfer_base = t.ring_tooth_length_m - G.chamfer_height_m(t.ring_tooth_width_m, t)
-    assert flank.bounds[1][2] == pytest.approx(roof.bounds[0][2])
     assert flank.bounds[1][2] < chamfer_base - 5e-5
 
 
