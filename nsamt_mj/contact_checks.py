@@ -10,6 +10,7 @@ rollouts and read the contact sensors.
 - impact in both directions, undamped: axial (sleeve on the tip lands) and circumferential (ring side on the
   engaged flanks): peak v·√(K·m_eff);
 - a quasi-static chamfer slide, the ring retreating at a set speed: contact in every step, force std/mean small;
+- a sleeve sliding to depth along loaded flanks: no flank-piece contact steeper than the lead-in;
 - engaged flanks under drive-torque steps landing from gaps across the backlash: ripple after 5 ms;
 - hub friction: stick at 0.6·f_s, stopping distance v²/(2·a), never pushing with the motion;
 - the half-shaft's torsional natural frequency √(k/J)·√(1 − ζ²);
@@ -208,6 +209,55 @@ def chamfer_slide(params: Params, axial_speed_m_per_s: float = 0.01, force_n: fl
     axial, _ = contact_wrench(rec["sensordata"][0], idx, 2)
     a = axial[int(0.005 / model.opt.timestep):]
     return single_step_losses(a), int(np.sum(a <= 0.0)), float(np.std(a) / np.mean(a)), float(np.mean(a))
+
+
+def flank_piece_normals(params: Params, penetrations_m: tuple[float, ...] = (5e-6, 20e-6), step_m: float = 2e-6
+                        ) -> dict[float, float]:
+    """A sleeve sliding to depth along ring 1's flanks, pressed ``penetration`` into them: the largest axial
+    component |n_z| of any flank-piece contact normal, per penetration [-].
+
+    The sleeve is placed (no dynamics) at every ``step_m`` of its flank edge's depth from the ring's chamfer base
+    to half the engagement overlap below the lead-in's bottom, turned against the driving flanks by
+    ``penetration``/r_i, and the contacts found by MuJoCo's collision. Reference: the lead-in's incline
+    (:data:`~nsamt_mj.tooth_contact.FLANK_LEAD_IN_DEPTH_M`), the steepest face the flank piece has; a square-edged
+    flank piece gives the sleeve chamfer's normal (sin β_dog = 0.87 axial).
+    """
+    model = compile_model(params)
+    idx = Index.of(model)
+    data = mujoco.MjData(model)
+    t = params.teeth
+    layout = geometry.axial_layout(t)
+    h_s, h_r = geometry.chamfer_height_m(t.sleeve_tooth_width_m, t), geometry.chamfer_height_m(t.ring_tooth_width_m, t)
+    flank = np.array([model.geom(g).name.endswith("_flank") for g in range(model.ngeom)])
+    depths = np.arange(h_r, h_r + t.engagement_overlap_m, step_m)
+    out = {}
+    for pen in penetrations_m:
+        make_state(model, params, sleeve_position_m=-layout.tips_meet_m, output_speed_rad_per_s=0.0,
+                   motor_speed_rad_per_s=0.0,
+                   relative_angle_ring1_rad=-geometry.engagement_half_window_rad(t) - pen / t.inner_radius_m
+                   ).load(model, data)
+        worst = 0.0
+        for depth in depths:
+            data.qpos[idx.qpos["sleeve"]] = -(layout.tips_meet_m + h_s + depth)
+            mujoco.mj_kinematics(model, data)
+            mujoco.mj_collision(model, data)
+            for c in data.contact[:data.ncon]:
+                if flank[c.geom[0]] or flank[c.geom[1]]:
+                    worst = max(worst, abs(float(c.frame[2])))
+        out[pen] = worst
+    return out
+
+
+def lead_in_normal_z(params: Params) -> float:
+    """Axial component of the flank piece's lead-in face normal, the reference of :func:`flank_piece_normals`."""
+    _, flank = tooth_contact.ring_tooth_pieces(params.teeth)
+    z_top = flank.bounds[1][2]
+    v = flank.vertices
+    top_half = np.max(np.abs(v[np.isclose(v[:, 2], z_top), 1]))
+    full = params.teeth.ring_tooth_width_m / 2
+    z_lead = np.max(v[np.isclose(np.abs(v[:, 1]), full), 2])
+    slope = (full - top_half) / (z_top - z_lead)
+    return slope / math.sqrt(1.0 + slope**2)
 
 
 def _moving_mean(x: np.ndarray, n: int) -> np.ndarray:
