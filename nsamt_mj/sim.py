@@ -31,7 +31,7 @@ from nsamt_mj.interfaces import Controller, Measurements, Observer, RunResult, T
 from nsamt_mj.model import JOINTS, Index
 from nsamt_mj.params import Params
 from nsamt_mj.sensor_models import SensorModels, StepAngles, Truth
-from nsamt_mj.sensors import CONTACT_POINTS, NET_CONTACT
+from nsamt_mj.sensors import CONTACT_POINTS, NET_CONTACT, SHIFT_MOTOR_FORCE
 from nsamt_mj.state import InitialState
 
 STATE_RECORD = ("qpos", "qvel", "act", "ctrl", "sensordata")
@@ -165,7 +165,18 @@ class ClosedLoop:
         self._subset_out: dict[int, dict[str, np.ndarray]] = {}
         # Live view, refreshed by every batch call on a simulation (the forward after each tick's rollout).
         self._sensordata = self.batch.bind("sensordata")
-        # MuJoCo's collision detection, per simulation: off in gated ticks and in the sensors' forward.
+        # The controllers' sensors are joint positions and speeds (the state), the drive motor's torque (gain·act
+        # for a plain filter actuator) and the shift motor's current (force/K of dcmotor, which integrates the
+        # current before it computes the force: the force recorded for the tick's last step is the current at the
+        # tick's end). Read from the state and the records, they need no forward after each tick.
+        a = model.actuator("drive_motor").id
+        plain = (model.actuator_gaintype[a] == mujoco.mjtGain.mjGAIN_FIXED
+                 and model.actuator_biastype[a] == mujoco.mjtBias.mjBIAS_NONE
+                 and not model.actuator_forcelimited[a] and not model.actuator_actearly[a])
+        self._drive_gain = float(model.actuator_gainprm[a, 0]) if plain else None
+        self._force_column = self.index.sensor[SHIFT_MOTOR_FORCE].start
+        self._shift_force = np.zeros(nsim)
+        # MuJoCo's collision detection, per simulation: off in gated ticks (and in the sensors' forward).
         self._flags = self.batch.expand("opt.disableflags")
         self._detect_on = int(model.opt.disableflags)
         self._detect_off = self._detect_on | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
@@ -182,9 +193,21 @@ class ClosedLoop:
         """Simulation steps of the last run stepped without collision detection (the contact gate's)."""
 
     def measurements(self, time_s: float) -> Measurements:
-        """The sensors of every simulation at its current state (as of its last forward)."""
-        return sensors.measurements(time_s, self._sensordata, self.index.sensor,
-                                    motor_constant=self.params.shift_actuator.motor_constant)
+        """The sensors of every simulation at its current state: what MuJoCo's sensors show after a forward."""
+        k = self.params.shift_actuator.motor_constant
+        if self._drive_gain is None:
+            return sensors.measurements(time_s, self._sensordata, self.index.sensor, motor_constant=k)
+        b, q, v = self.batch, self.index.qpos, self.index.qvel
+        qpos, qvel = b.qpos, b.qvel
+        return Measurements(
+            time_s=np.full(self.nsim, time_s),
+            shift_shaft_angle_rad=qpos[:, q["shift_shaft"]].copy(),
+            shift_shaft_speed_rad_per_s=qvel[:, v["shift_shaft"]].copy(),
+            motor_angle_rad=qpos[:, q["drive_motor"]].copy(), motor_speed_rad_per_s=qvel[:, v["drive_motor"]].copy(),
+            output_angle_rad=qpos[:, q["output_shaft"]].copy(),
+            output_speed_rad_per_s=qvel[:, v["output_shaft"]].copy(),
+            shift_motor_current_a=self._shift_force / k,
+            drive_torque_n_m=self._drive_gain * b.act[:, self.index.act["drive_motor"]])
 
     def run(self, controller: Controller, initial: InitialState, duration_s: float,
             observers: Sequence[Observer] = ()) -> RunResult:
@@ -202,6 +225,7 @@ class ClosedLoop:
         self._flags[:] = self._detect_on
         self.detection_off[:] = False
         b.forward()
+        self._shift_force = self._sensordata[:, self._force_column].copy()
         self.recorded = STATE_RECORD + POSE_RECORD if self.record_poses else STATE_RECORD
         self._out = {k: self._buffers[k] for k in self.recorded}
         self._subset_out = {}
@@ -265,17 +289,18 @@ class ClosedLoop:
                     reasons[i] = reasons[i] or (f"contact gate: a tooth came within reach with the collision detection "
                                                 f"off in the tick starting at t = {t0:.6f} s")
             full = self._expand(rec, ids)
-            # The sensors at the state after the tick (rollout's derived fields are one step behind it); mj_forward
-            # changes no state, so the next step is the same with or without it. The sensors read are joint
-            # positions, speeds and actuator forces, none of which depends on contacts: no collision detection.
-            fwd = ids[~failed[ids]]
-            self._flags[fwd] = self._detect_off
-            try:
-                b.forward(fwd)
-            except mjbatch.SimulationError as exc:
-                for i in exc.ids:
-                    failed[i] = True
-                    reasons[i] = reasons[i] or f"MuJoCo error at t = {t0 + period:.6f} s: {b.error(int(i))}"
+            self._shift_force[ids] = rec["sensordata"][:, -1, self._force_column]
+            if self._drive_gain is None:
+                # The sensors at the state after the tick (rollout's derived fields are one step behind it):
+                # mj_forward changes no state, and the sensors read depend on no contact (no collision detection).
+                fwd = ids[~failed[ids]]
+                self._flags[fwd] = self._detect_off
+                try:
+                    b.forward(fwd)
+                except mjbatch.SimulationError as exc:
+                    for i in exc.ids:
+                        failed[i] = True
+                        reasons[i] = reasons[i] or f"MuJoCo error at t = {t0 + period:.6f} s: {b.error(int(i))}"
             times = t0 + dt * np.arange(1, self.substeps + 1)
             record = TickRecord(times, full["qpos"], full["qvel"], full["act"], full["ctrl"], full["sensordata"],
                                 full.get("xpos"), full.get("xquat"), cmd, active & ~failed)
