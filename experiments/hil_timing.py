@@ -1,13 +1,14 @@
 """How often the real-time tracking run (Fig. 14) holds a true 1 kHz, per scheduling setting, on this machine now.
 
-    python experiments/hil_timing.py [--repeats 3] [--settings default rt rt-pin] [--rt-priority 10]
+    python experiments/hil_timing.py [--repeats 3] [--settings normal rt rt-pin] [--rt-priority 10]
         [--config FILE] [--out DIR] [--json]
 
 Runs ``nsamt-mj hil --job track --rtf 1`` ``--repeats`` times per setting, the settings interleaved (so that they
 share the machine's load as it comes and goes), and reports per run: the plant's and the controller's share of
 ticks that met their deadline, the plant's work per tick (p50/p99/max), its worst wake-up latency, the machine's
 load average and busy share during the ticks, and the sleeve against the offline run (lag, difference after it).
-Settings: ``default`` (the normal scheduler), ``rt`` (``--rt-priority``), ``rt-pin`` (also ``--pin``). Writes
+Settings: ``normal`` (the normal scheduler, ``--rt-priority 0``), ``rt`` (SCHED_FIFO, the default), ``rt-pin``
+(also ``--pin``). Writes
 ``<out>/hil_timing.json`` (default ``<repo>/out/hil/``).
 """
 
@@ -28,11 +29,11 @@ from nsamt_mj.hil.settings import LinkSettings
 from nsamt_mj.tables import table
 
 DEFAULT_OUT = Path(__file__).resolve().parent.parent / "out" / "hil"
-SETTINGS = ("default", "rt", "rt-pin")
+SETTINGS = ("normal", "rt", "rt-pin")
 
 
 def link_settings(name: str, priority: int) -> LinkSettings:
-    return LinkSettings(real_time_factor=1.0, rt_priority=None if name == "default" else priority,
+    return LinkSettings(real_time_factor=1.0, rt_priority=None if name == "normal" else priority,
                         pin_cpus=name == "rt-pin")
 
 

@@ -47,8 +47,10 @@ def params():
 
 def _settings(**kw) -> LinkSettings:
     plant, ctrl = _free_ports()
+    # The normal scheduler: several tests run both sides as threads of this process, and realtime_priority acts on
+    # every thread of it.
     base = {"plant_port": plant, "controller_port": ctrl, "peer_timeout_s": 15.0, "lost_timeout_s": 2.0,
-            "pin_cpus": False}
+            "pin_cpus": False, "rt_priority": None}
     return LinkSettings(**(base | kw))
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from nsamt_mj.hil.clock import DEFAULT_SPIN_S
 from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
-from nsamt_mj.hil.settings import ROLES, Faults, LinkSettings
+from nsamt_mj.hil.settings import DEFAULT_RT_PRIORITY, ROLES, Faults, LinkSettings
 from nsamt_mj.tables import table
 
 DEFAULT_OUT = Path("out") / "hil"
@@ -49,9 +49,9 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
                    help="the controller's tick within the plant's period, as a fraction of it")
     p.add_argument("--spin-us", type=float, default=DEFAULT_SPIN_S * 1e6, metavar="US",
                    help="busy-wait before each deadline [µs]")
-    p.add_argument("--rt-priority", type=int, default=None, metavar="N",
-                   help="run both sides' ticks under SCHED_FIFO at priority N (1-99): fewer missed deadlines on a "
-                        "busy machine, at the expense of everything else running on it")
+    p.add_argument("--rt-priority", type=int, default=DEFAULT_RT_PRIORITY, metavar="N",
+                   help="run both sides under SCHED_FIFO at priority N (1-99; 0: the normal scheduler): where "
+                        "granted, the other jobs of a busy machine cannot take the run's deadlines")
     p.add_argument("--pin", action="store_true",
                    help="pin the plant to the first CPU and the controller to the second (best on an idle machine)")
     p.add_argument("--inject-drop", type=int, action="append", default=[], metavar="TICK",
@@ -82,7 +82,7 @@ def settings_from_args(args: argparse.Namespace) -> LinkSettings:
     return LinkSettings(plant_port=args.plant_port, controller_port=args.controller_port,
                         peer_timeout_s=args.peer_timeout, lost_timeout_s=args.lost_timeout,
                         real_time_factor=args.rtf, controller_phase=args.phase, spin_s=args.spin_us * 1e-6,
-                        pin_cpus=args.pin, rt_priority=args.rt_priority,
+                        pin_cpus=args.pin, rt_priority=args.rt_priority or None,
                         faults=Faults(drop_measurements=frozenset(args.inject_drop),
                                       late_controller_ticks=frozenset(args.inject_late)))
 

@@ -9,6 +9,8 @@ from nsamt_mj.errors import ParameterError
 from nsamt_mj.hil.clock import DEFAULT_SPIN_S
 from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
 
+DEFAULT_RT_PRIORITY = 10
+"""SCHED_FIFO priority of both sides by default: any; no other real-time task runs on the machine."""
 ROLES = ("both", "plant", "controller")
 """Which side(s) a command runs: both (two spawned processes), or one of them (the other started separately)."""
 
@@ -40,8 +42,11 @@ class LinkSettings:
       controller_phase: the controller's tick within the plant's, as a fraction of the period: the measurement
         sent at the plant's tick is read that much later, its command applied at the plant's next tick.
       spin_s: busy-wait tail before each deadline [s].
-      rt_priority: run each side's ticks under SCHED_FIFO at this priority (1–99; None: the normal scheduler).
-        It takes CPU time from everything else on the machine; opt-in.
+      rt_priority: run each side under SCHED_FIFO at this priority (1–99; None: the normal scheduler). Where it
+        is refused (no CAP_SYS_NICE) the run goes on under the normal scheduler and says so. On by default: on a
+        2-core machine shared with other jobs the normal scheduler leaves a 1 kHz run next to no deadlines
+        (README, Real-time run); the CPU it takes from the rest is the run's own work and busy-waits, for the
+        seconds the run lasts (the kernel keeps 5 % of every second for the others).
       pin_cpus: run the plant on the first CPU and the controller on the second (when there are two); off by
         default: on a machine shared with other work a pinned process cannot escape a busy CPU.
     """
@@ -54,7 +59,7 @@ class LinkSettings:
     controller_phase: float = 0.5
     spin_s: float = DEFAULT_SPIN_S
     pin_cpus: bool = False
-    rt_priority: int | None = None
+    rt_priority: int | None = DEFAULT_RT_PRIORITY
     faults: Faults = field(default_factory=Faults)
 
     def __post_init__(self) -> None:
