@@ -15,8 +15,9 @@ analytic reference that does not depend on the simulation code:
 8. engaged flanks transmitting torque: the mean equals the rigid-body value, the ripple is small;
 9. the contact under load, hub friction and the half-shaft (:mod:`nsamt_mj.contact_checks`): static deflection
    axial and at the flanks vs F/K, an undamped step load vs 2F, the flank impact vs v·√(K·m_eff), a chamfer slide
-   without contact losses, torque steps on the flanks settling, Coulomb stick and stopping distance, the
-   half-shaft's natural frequency.
+   without contact losses, a sleeve sliding along loaded flanks meeting no flank-piece face steeper than the
+   lead-in, torque steps on the flanks settling, Coulomb stick and stopping distance, the half-shaft's natural
+   frequency.
 """
 
 from __future__ import annotations
@@ -513,6 +514,16 @@ def check_chamfer_slide(params: Params) -> list[Check]:
     return out
 
 
+def check_flank_pieces(params: Params) -> list[Check]:
+    """A sleeve sliding to depth along flanks it presses in by 5 and 20 µm: no contact of a ring tooth's flank piece
+    has a normal steeper than the lead-in's incline (a square-edged piece meets the sleeve's chamfer, 0.87 axial)."""
+    ref = contact_checks.lead_in_normal_z(params)
+    return [_relative_check(f"flank slide pressed in {pen * 1e6:g} µm: steepest flank-piece contact normal |n_z|",
+                            ref, got, 0.01, "the lead-in's incline; every edge depth from the chamfer base to full "
+                                            "engagement in 2 µm steps")
+            for pen, got in contact_checks.flank_piece_normals(params).items()]
+
+
 def check_torque_steps(params: Params) -> list[Check]:
     """Drive-torque steps of 30 and 200 N·m on engaged flanks landing from 1e-4, 0.1 and 0.5 of the backlash:
     ripple < 1 % from 5 ms after the landing."""
@@ -542,8 +553,10 @@ SHIFT_CONVERGENCE_METRICS = ("shift_time_s", "engagement_time_s", "peak_axial_fo
 
 SHIFT_CONVERGENCE_ANGLES_DEG = (2.0, 5.0, 9.0)
 """Initial relative angles of the convergence shifts [°]: near aligned, the default, near a tooth's edge."""
-CHECK_CONVERGENCE_ANGLES_DEG = (5.0, 9.0)
-"""The angles of ``validate``'s check: the default and one near the edge, ~10 s for both strategies at both steps."""
+CHECK_CONVERGENCE_ANGLES_DEG = (-3.0, 2.0, 5.0, 9.0)
+"""The angles of ``validate``'s check: the default, one near the edge and two more clashing ones, so that the
+conventional engagement peak's median is over three clashes, not one (a clash's peak moves by up to 12 % with dt
+where the ring's ratcheting lands the sleeve a fraction of a millisecond apart); ~20 s."""
 
 
 def shift_timestep_convergence(params: Params, angles_deg=SHIFT_CONVERGENCE_ANGLES_DEG,
@@ -611,6 +624,7 @@ CHECKS: dict[str, Callable[[Params], Check | list[Check]]] = {
     "flanks": check_flanks,
     "contact_load": check_contact_under_load,
     "chamfer_slide": check_chamfer_slide,
+    "flank_pieces": check_flank_pieces,
     "torque_steps": check_torque_steps,
     "hub_friction": check_hub_friction,
     "half_shaft": check_half_shaft,
