@@ -126,7 +126,9 @@ def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
     # The road load and the sleeve interference are the plant's environment, as offline; a shift's TCU reads the
     # sensor models.
     if job.job == "track":
-        loop = ClosedLoop(model, params, 1, nthread=nthread, environment=Environment(params, 1, road_load_n_m=0.0))
+        # The tracking model has collision detection off already: the contact gate would only test every tick.
+        loop = ClosedLoop(model, params, 1, nthread=nthread, environment=Environment(params, 1, road_load_n_m=0.0),
+                          contact_gate=False)
     else:
         loop = ClosedLoop(plant_model(model, params), params, 1, nthread=nthread, environment=Environment(params, 1),
                           sensors=SensorModels(params, 1))
