@@ -52,16 +52,28 @@ def standard_normal(seed: int, sim_ids: np.ndarray, channel: int, counter: np.nd
     A pure function of its arguments (Box–Muller on two splitmix64 streams), so any simulation's noise is the same
     in any batch.
     """
-    ids = np.asarray(sim_ids, dtype=np.uint64)
-    cnt = np.asarray(counter, dtype=np.uint64)
-    with np.errstate(over="ignore"):
-        key = _splitmix64(np.uint64(seed) * np.uint64(0x100000001B3) + np.uint64(channel))
-        base = _splitmix64(key ^ (ids * np.uint64(0xD1B54A32D192ED03)))
-        a = _splitmix64(base + cnt * np.uint64(2))
-        b = _splitmix64(base + cnt * np.uint64(2) + np.uint64(1))
-    u1 = ((a >> np.uint64(11)).astype(np.float64) + 0.5) / 2.0**53
-    u2 = (b >> np.uint64(11)).astype(np.float64) / 2.0**53
-    return np.sqrt(-2.0 * np.log(u1)) * np.cos(2.0 * math.pi * u2)
+    return NoiseStream(seed, sim_ids, channel).draw(counter)
+
+
+class NoiseStream:
+    """:func:`standard_normal` of one seed, channel and set of simulation ids, their stream keys hashed once (the
+    samplers draw every tick): ``NoiseStream(seed, ids, channel).draw(k)`` is ``standard_normal(seed, ids,
+    channel, k)`` bit for bit."""
+
+    def __init__(self, seed: int, sim_ids: np.ndarray, channel: int) -> None:
+        ids = np.asarray(sim_ids, dtype=np.uint64)
+        with np.errstate(over="ignore"):
+            key = _splitmix64(np.uint64(seed) * np.uint64(0x100000001B3) + np.uint64(channel))
+            self._base = _splitmix64(key ^ (ids * np.uint64(0xD1B54A32D192ED03)))
+
+    def draw(self, counter: np.ndarray | int) -> np.ndarray:
+        cnt = np.asarray(counter, dtype=np.uint64)
+        with np.errstate(over="ignore"):
+            a = _splitmix64(self._base + cnt * np.uint64(2))
+            b = _splitmix64(self._base + cnt * np.uint64(2) + np.uint64(1))
+        u1 = ((a >> np.uint64(11)).astype(np.float64) + 0.5) / 2.0**53
+        u2 = (b >> np.uint64(11)).astype(np.float64) / 2.0**53
+        return np.sqrt(-2.0 * np.log(u1)) * np.cos(2.0 * math.pi * u2)
 
 
 def quantise(value: np.ndarray, step: float) -> np.ndarray:
@@ -114,38 +126,58 @@ class Truth:
 
 
 class _History:
-    """The last ``keep`` per-step samples of a channel, (nsim, keep) values at shared times, linearly interpolated."""
+    """The last ``keep`` per-step samples of a channel, (nsim, keep) values at shared times, linearly interpolated.
+
+    The samples live in a buffer of twice that length, appended at its end and moved back to its start only when it
+    is full, so an append copies the new samples, not the whole history.
+    """
 
     def __init__(self, nsim: int, keep: int) -> None:
-        self.times = np.full(keep, -np.inf)
-        self.values = np.zeros((nsim, keep))
+        self.keep = keep
+        self._times = np.full(2 * keep, -np.inf)
+        self._values = np.zeros((nsim, 2 * keep))
+        self._end = keep
+
+    @property
+    def times(self) -> np.ndarray:
+        return self._times[self._end - self.keep:self._end]
+
+    @property
+    def values(self) -> np.ndarray:
+        return self._values[:, self._end - self.keep:self._end]
 
     def reset(self, time_s: float, value: np.ndarray, rate: np.ndarray, step_s: float) -> None:
         """A history of ``value`` changing at ``rate`` (nsim,) up to ``time_s``, one sample per ``step_s``."""
-        self.times[:] = time_s - np.arange(len(self.times))[::-1] * step_s
+        self._end = self.keep
+        self.times[:] = time_s - np.arange(self.keep)[::-1] * step_s
         self.values[:] = value[:, None] + rate[:, None] * (self.times - time_s)[None, :]
 
     def append(self, times: np.ndarray, values: np.ndarray) -> None:
-        n = len(times)
-        if n >= len(self.times):
-            self.times[:] = times[-len(self.times):]
-            self.values[:] = values[:, -len(self.times):]
+        n, keep = len(times), self.keep
+        if n >= keep:
+            self._end = keep
+            self.times[:] = times[-keep:]
+            self.values[:] = values[:, -keep:]
             return
-        self.times[:-n] = self.times[n:]
-        self.values[:, :-n] = self.values[:, n:]
-        self.times[-n:] = times
-        self.values[:, -n:] = values
+        if self._end + n > 2 * keep:
+            self._times[:keep - n] = self._times[self._end - keep + n:self._end]
+            self._values[:, :keep - n] = self._values[:, self._end - keep + n:self._end]
+            self._end = keep - n
+        self._times[self._end:self._end + n] = times
+        self._values[:, self._end:self._end + n] = values
+        self._end += n
 
     def at(self, t: float) -> np.ndarray:
         """Values at time t (clamped to the kept span) (nsim,)."""
-        j = int(np.searchsorted(self.times, t, side="right"))
+        times, values = self.times, self.values
+        j = int(np.searchsorted(times, t, side="right"))
         if j <= 0:
-            return self.values[:, 0].copy()
-        if j >= len(self.times):
-            return self.values[:, -1].copy()
-        t0, t1 = self.times[j - 1], self.times[j]
+            return values[:, 0].copy()
+        if j >= len(times):
+            return values[:, -1].copy()
+        t0, t1 = times[j - 1], times[j]
         w = 0.0 if t1 <= t0 else (t - t0) / (t1 - t0)
-        return self.values[:, j - 1] + w * (self.values[:, j] - self.values[:, j - 1])
+        return values[:, j - 1] + w * (values[:, j] - values[:, j - 1])
 
 
 class SensorModels:
@@ -180,6 +212,8 @@ class SensorModels:
         n = p.tone_wheel_tooth_count
         self._tooth_error = p.tone_wheel_pitch_error_rad * standard_normal(
             p.seed, self.sim_ids[:, None], _CHANNELS["tone_pitch"], np.arange(n)[None, :])
+        self._noise = {name: NoiseStream(p.seed, self.sim_ids, _CHANNELS[name])
+                       for name in ("resolver", "torque", "shift_angle")}
         self._edges_t = np.full((nsim, 0), np.nan)
         self._edges_a = np.full((nsim, 0), np.nan)
         self._last_out = np.zeros(nsim)
@@ -275,11 +309,9 @@ class SensorModels:
         t_res = t - p.resolver_latency_s
         theta_m = self._motor.at(t_res)
         noise = p.resolver_noise_electrical_rad / p.resolver_pole_pairs
-        theta_m = quantise(theta_m + noise * standard_normal(p.seed, self.sim_ids, _CHANNELS["resolver"], k),
-                           resolver_step_rad(p))
+        theta_m = quantise(theta_m + noise * self._noise["resolver"].draw(k), resolver_step_rad(p))
         torque = self._torque.at(t_res)
-        torque = torque / self.torque_gain + p.torque_estimate_noise_n_m * standard_normal(
-            p.seed, self.sim_ids, _CHANNELS["torque"], k)
+        torque = torque / self.torque_gain + p.torque_estimate_noise_n_m * self._noise["torque"].draw(k)
         inverter = (theta_m, np.full(n, t_res), torque, np.full(n, t_res))
         # TCU inputs: the edges that have reached it, the shift-shaft angle now.
         ready = self._edges_t <= t - p.tone_wheel_latency_s + 1e-12
@@ -289,8 +321,8 @@ class SensorModels:
         self._edges_a = np.where(ready, np.nan, self._edges_a)
         self._edges_t, self._edges_a = _compact(self._edges_t, self._edges_a)
         edge_t, edge_a = _compact(edge_t, edge_a, min_width=1)
-        shift = quantise(truth.shift_shaft_angle_rad + p.shift_angle_noise_rad * standard_normal(
-            p.seed, self.sim_ids, _CHANNELS["shift_angle"], k), shift_angle_step_rad(p))
+        shift = quantise(truth.shift_shaft_angle_rad + p.shift_angle_noise_rad * self._noise["shift_angle"].draw(k),
+                         shift_angle_step_rad(p))
         local = (edge_a, edge_t, shift, full.copy())
         theta_m, t_m, torque, t_tq = _delay(self._can, inverter, p.can_delay_ticks)
         edge_a, edge_t, shift, t_s = _delay(self._local, local, p.local_delay_ticks, edges=(0, 1))
