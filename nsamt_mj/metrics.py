@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj import geometry
-from nsamt_mj.driveline import JerkFilter, VehicleCoefficients, tracking_error_m
+from nsamt_mj.driveline import JerkFilter, VehicleCoefficients, output_inertia_kg_m2, tracking_error_m
 from nsamt_mj.interfaces import TickRecord
 from nsamt_mj.params import Params
 from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, contact_wrench, reference_between_ticks, vehicle_columns
@@ -83,6 +83,17 @@ class ContactMetrics:
     """when the half-shaft torque first fell below that level [s]."""
     clunk_torque_n_m: np.ndarray
     """max |torque| of the target ring's teeth on the sleeve once it is engaged [N·m]."""
+    tips_meet_s: np.ndarray | None = None
+    """first time the true sleeve position reaches the target ring's tips (ξ_B) [s]."""
+    flanks_s: np.ndarray | None = None
+    """first time the true sleeve position reaches H_l, where the full-width flanks overlap [s]."""
+    tips_delta_theta_rad: np.ndarray | None = None
+    """true relative angle sleeve − target ring when the tips met, wrapped to the pitch [rad]."""
+    tips_delta_omega_rad_per_s: np.ndarray | None = None
+    """true speed difference sleeve − target ring when the tips met [rad/s]."""
+    tips_delta_f_rad_per_s2: np.ndarray | None = None
+    """the relative acceleration the road load alone gives then, road load / J_out [rad/s²]: what the ring does
+    coasting, the drive motor's own torque left out (Eq. 20's Δf)."""
 
 
 class ContactMetricsRecorder:
@@ -99,6 +110,8 @@ class ContactMetricsRecorder:
         self.loop, self.ring = loop, target_ring
         self.sign = 1.0 if target_ring == 2 else -1.0
         layout = geometry.axial_layout(params.teeth)
+        self.teeth = params.teeth
+        self.tips_m = layout.tips_meet_m
         self.flanks_overlap_m = layout.flanks_overlap_m
         self.engaged_m = layout.engaged_m if engaged_m is None else engaged_m
         self._peak_loaded = np.zeros(n)
@@ -129,6 +142,9 @@ class ContactMetricsRecorder:
         self._below_first, self._below_last = np.full(n, np.nan), np.full(n, np.nan)
         self._below_now = np.zeros(n, bool)
         self._clunk = np.zeros(n)
+        self._tips_t, self._flanks_t = np.full(n, np.nan), np.full(n, np.nan)
+        self._tips_dtheta, self._tips_domega, self._tips_df = (np.full(n, np.nan) for _ in range(3))
+        self.output_inertia_kg_m2 = output_inertia_kg_m2(params)
 
     def on_tick(self, record: TickRecord) -> None:
         idx = self.loop.index
@@ -144,6 +160,7 @@ class ContactMetricsRecorder:
                                ((xi >= self.engaged_m) & act[:, None], self._engaged)):
             new = crossed.any(axis=1) & np.isnan(store)
             store[new] = record.time_s[crossed[new].argmax(axis=1)]
+        self._tips(record, xi, act)
         self._peak_f = np.maximum(self._peak_f, np.maximum(np.where(engaging, axial, 0.0).max(axis=1), 0.0))
         self._peak_loaded = np.maximum(self._peak_loaded, np.maximum(axial.max(axis=1), 0.0))
         self._peak_t = np.maximum(self._peak_t, np.abs(torque).max(axis=1))
@@ -180,6 +197,27 @@ class ContactMetricsRecorder:
             self._max = np.maximum(self._max, np.where(w, np.abs(err), 0.0).max(axis=1))
             self._count += np.where(w[:, 0], err.shape[1], 0)
 
+    def _tips(self, record: TickRecord, xi: np.ndarray, act: np.ndarray) -> None:
+        """The plant's relative state when the tips met (the truth, whatever the TCU estimated)."""
+        idx = self.loop.index
+        crossed = (xi >= self.tips_m) & act[:, None]
+        new = crossed.any(axis=1) & np.isnan(self._tips_t)
+        if new.any():
+            rows = np.flatnonzero(new)
+            step = crossed[rows].argmax(axis=1)
+            qo, qr = idx.qpos["output_shaft"], idx.qpos[f"ring{self.ring}"]
+            dtheta = record.qpos[rows, step, qo] - record.qpos[rows, step, qr]
+            t = record.time_s[step]
+            self._tips_t[rows] = t
+            self._tips_dtheta[rows] = geometry.wrap_relative_angle(dtheta, self.teeth)
+            out, ring = idx.qvel["output_shaft"], idx.qvel[f"ring{self.ring}"]
+            self._tips_domega[rows] = record.qvel[rows, step, out] - record.qvel[rows, step, ring]
+            road = record.ctrl[rows, step, idx.ctrl["road_load"]]
+            self._tips_df[rows] = road / self.output_inertia_kg_m2
+        crossed = (xi >= self.flanks_overlap_m) & act[:, None]
+        new = crossed.any(axis=1) & np.isnan(self._flanks_t)
+        self._flanks_t[new] = record.time_s[crossed[new].argmax(axis=1)]
+
     def _vehicle(self, record: TickRecord, act: np.ndarray) -> None:
         cols = vehicle_columns(self.vehicle, self._jerk, self.loop.index, record.qpos, record.qvel, record.ctrl, act)
         shifting = (record.time_s >= self.command_s)[None, :] & act[:, None]
@@ -208,7 +246,9 @@ class ContactMetricsRecorder:
                               self._max * 1e3, self._neutral.copy(), self._engaged.copy(), self._final_t.copy(),
                               np.where(np.isfinite(self._acc_min), self._acc_min, np.nan),
                               np.where(np.isfinite(self._acc_max), self._acc_max, np.nan), self._peak_jerk.copy(),
-                              self._interruption(), self._below_first.copy(), self._clunk.copy())
+                              self._interruption(), self._below_first.copy(), self._clunk.copy(),
+                              self._tips_t.copy(), self._flanks_t.copy(), self._tips_dtheta.copy(),
+                              self._tips_domega.copy(), self._tips_df.copy())
 
     def _interruption(self) -> np.ndarray:
         """From the first sample below the level to the last one (each sample stands for the step that ended at

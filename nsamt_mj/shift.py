@@ -147,10 +147,13 @@ class ShiftMetrics:
     tracking_rms_true_mm: np.ndarray
     shift_energy_j: np.ndarray
     tips_delta_omega_rad_per_s: np.ndarray
+    """the plant's true speed difference sleeve − target ring when the true sleeve reached the tips [rad/s]."""
     tips_delta_theta_rad: np.ndarray
+    """the plant's true relative angle then, wrapped to the pitch [rad] (what the TCU estimated is its own)."""
     predicted_clash: np.ndarray
     """the geometric predicate (straight push) at the relative angle the teeth would have when the sleeve reaches
-    H_l: the angle measured when the tips met, carried forward with the measured Δω and Δf (the ring coasts)."""
+    H_l: the true angle when the tips met, carried forward with the true Δω and the relative acceleration of the
+    tick before (the ring coasts)."""
     torque_recovered: np.ndarray | None = None
     """the shift finished and the target ring's teeth carry the new gear's torque (:data:`RECOVERED_TORQUE_FRACTION`
     of :func:`expected_teeth_torque_n_m`) at its end."""
@@ -197,11 +200,12 @@ def _num(x: float) -> float | None:
     return float(x) if np.isfinite(x) else None
 
 
-def _predicted_clash(times, params: Params) -> np.ndarray:
-    """The straight-push predicate at Δθ(t_H) = Δθ_tips + Δω_tips·τ + Δf·τ²/2, τ = t_H − t_tips."""
-    tau = np.nan_to_num(times.flanks_s - times.tips_meet_s)
-    angle = (times.tips_delta_theta_rad + times.tips_delta_omega_rad_per_s * tau
-             + 0.5 * np.nan_to_num(times.tips_delta_f_rad_per_s2) * tau**2)
+def _predicted_clash(cm: ContactMetrics, params: Params) -> np.ndarray:
+    """The straight-push predicate at Δθ(t_H) = Δθ_tips + Δω_tips·τ + Δf·τ²/2, τ = t_H − t_tips, from the plant's
+    true relative state when the tips met (the ring coasting on from there, as without the teeth's contact)."""
+    tau = np.nan_to_num(cm.flanks_s - cm.tips_meet_s)
+    angle = (cm.tips_delta_theta_rad + cm.tips_delta_omega_rad_per_s * tau
+             + 0.5 * np.nan_to_num(cm.tips_delta_f_rad_per_s2) * tau**2)
     return np.where(np.isfinite(angle), geometry.clashes(np.nan_to_num(angle), params.teeth), False)
 
 
@@ -337,8 +341,9 @@ def shift_metrics(params: Params, direction: ShiftDirection, angles: np.ndarray,
     reasons = list(failure_reason)
     teeth = cm.final_circumferential_torque_n_m
     nan = np.full(len(angles), np.nan)
+    tips_w, tips_th, predicted = cm.tips_delta_omega_rad_per_s, cm.tips_delta_theta_rad, _predicted_clash(cm, params)
     if times is None:
-        shift_time, tips_w, tips_th, recovered, predicted = nan, nan, nan, None, np.zeros(len(angles), bool)
+        shift_time, recovered = nan, None
     else:
         finished = ~np.isnan(times.phase_start_s[:, ShiftPhase.DONE])
         if settled is not None:
@@ -354,8 +359,6 @@ def shift_metrics(params: Params, direction: ShiftDirection, angles: np.ndarray,
             reasons[i] = reasons[i] or (f"torque not recovered: the target ring's teeth carry {teeth[i]:.1f} N·m at "
                                         f"the end, expected {expected:.1f} N·m (T_new·i_new)")
         shift_time = np.where(recovered, done_t, np.nan) - params.shift.command_time_s
-        tips_w, tips_th = times.tips_delta_omega_rad_per_s, times.tips_delta_theta_rad
-        predicted = _predicted_clash(times, params)
     return ShiftMetrics(
         initial_angle_rad=angles, shift_time_s=shift_time,
         engagement_time_s=cm.engaged_s - cm.neutral_s, peak_axial_force_n=cm.peak_axial_force_n,
