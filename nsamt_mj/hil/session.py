@@ -16,7 +16,7 @@ import numpy as np
 from nsamt_mj import geometry
 from nsamt_mj.driveline import ShiftDirection
 from nsamt_mj.errors import NsamtError
-from nsamt_mj.hil.clock import quantiles
+from nsamt_mj.hil.clock import quantiles, real_time_process
 from nsamt_mj.hil.compare import compare, overlay_figure
 from nsamt_mj.hil.controller import ControllerOutcome, run_controller
 from nsamt_mj.hil.job import (
@@ -216,10 +216,14 @@ def run_job(job: HilJob, params: Params, settings: LinkSettings, *, role: str = 
         rtf = settings.real_time_factor
         basis["chosen"] = "given"
     else:
-        cost = plant_tick_cost_s(job, params, offline)
+        # Timed as the plant will run: under the run's scheduling (on a busy machine the normal scheduler's
+        # preemptions, not the plant's work, would set the pace).
+        with real_time_process(settings.rt_priority) as granted:
+            cost = plant_tick_cost_s(job, params, offline)
         rtf = choose_real_time_factor(cost, period)
         basis |= {"chosen": "measured: the fastest pace at which the plant's work per tick (physics and observers, "
                             "replaying the offline run's controls) fits the budget share of a period at the quantile",
+                  "scheduling": granted,
                   "plant_tick_work_ms": quantiles(cost * 1e3) | {
                       f"p{TICK_COST_QUANTILE:g}": float(np.percentile(cost, TICK_COST_QUANTILE) * 1e3)},
                   "budget_share_of_period": TICK_BUDGET, "quantile_percent": TICK_COST_QUANTILE}
