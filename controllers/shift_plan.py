@@ -39,6 +39,11 @@ _SPEED_XTOL_REL = 1e-12
 BATCH_TOLERANCE_S = 1e-9
 """The closed-form plans from rest equal ruckig's within this [s] in every time, and within it times the speed [m]
 in every position (ruckig solves its profiles to ~1e-12 s)."""
+_MOVING_GRID = 64
+"""Crossing speeds tried (geometrically spaced) to bracket a stretched plan's speed from a moving start."""
+_MOVING_TOLERANCE_S = 1e-7
+"""A stretched plan from a moving start must reach B within this of the requested time before its cruise closes the
+rest [s] (a longer cruise at the same speed would pass B early)."""
 _BISECTIONS = 100
 """Bisection steps of the closed-form planner: enough to reach float resolution from any bracket."""
 _PEAK_RTOL = 1e-13
@@ -191,6 +196,33 @@ class EngagementPlanner:
         clear = _crossing_times(start, durations[:, :_CRUISE], jerks[:, :_CRUISE], self.clear_m)
         return durations, jerks, t1 + cruise, clear
 
+    def _moving_speed(self, start: np.ndarray, v_lo: float, v_hi: float, want: float, row: int) -> float:
+        """The crossing speed in [v_lo, v_hi] at which a plan from the moving ξ-state ``start`` reaches B ``want``
+        after its start [s].
+
+        From a moving start the arrival is not monotone in the crossing speed, and some speeds in between are not
+        admissible (the run-up would back up): the root is bracketed on a grid of admissible speeds first (the
+        fastest bracket: the least stretch), then found by Brent's method, and checked.
+
+        Raises:
+          InfeasibleRequestError: no admissible speed gives that arrival.
+        """
+        def late_by(v: float) -> float:
+            return self._one(start, v)[2] - want if self._feasible(start, v) else math.nan
+
+        if late_by(v_lo) <= 0:
+            return v_lo
+        grid = np.geomspace(v_lo, v_hi, _MOVING_GRID)
+        late = np.array([late_by(v) for v in grid])
+        brackets = np.flatnonzero((late[:-1] >= 0) & (late[1:] <= 0))
+        for k in brackets[::-1]:
+            v = scipy.optimize.brentq(late_by, grid[k], grid[k + 1], xtol=_SPEED_XTOL_REL * grid[k],
+                                      rtol=4 * np.finfo(float).eps) if late[k + 1] < 0 else grid[k + 1]
+            if abs(late_by(v)) <= _MOVING_TOLERANCE_S:
+                return float(v)
+        raise InfeasibleRequestError(f"arrival_s[{row}]: no crossing speed from the sleeve state {tuple(start)} "
+                                     f"reaches B {want:.6g} s after it moving forward only")
+
     def earliest_arrival_s(self, start_xi: np.ndarray, t0: np.ndarray) -> np.ndarray:
         """Earliest t_B (nsim,) from ξ-states ``start_xi`` (nsim, 3) at times ``t0`` (nsim,)."""
         return np.asarray(t0, float) + self._speeds_all(np.asarray(start_xi, float))[3]
@@ -230,10 +262,7 @@ class EngagementPlanner:
             v = v_his[i]
             dur, jerk, t_b, clear = self._one(start_xi[i], v)
             if want[i] > t_b + 1e-9:
-                late_by = lambda v, i=i: self._one(start_xi[i], v)[2] - want[i]  # noqa: E731
-                # the arrival falls monotonically from v_lo to v_best: one root between them
-                v = v_los[i] if late_by(v_los[i]) <= 0 else scipy.optimize.brentq(
-                    late_by, v_los[i], v, xtol=_SPEED_XTOL_REL * v_los[i], rtol=4 * np.finfo(float).eps)
+                v = self._moving_speed(start_xi[i], v_los[i], v, want[i], i)
                 dur, jerk, t_b, clear = self._one(start_xi[i], v)
                 dur[_CRUISE] += want[i] - t_b  # the cruise closes what is left of the root's tolerance: exact arrival
                 stretched[i] = True
@@ -336,25 +365,31 @@ def _golden_minimum(f, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
 
 def _falling_root(f, lo: np.ndarray, hi: np.ndarray, xtol: np.ndarray) -> np.ndarray:
     """The root of the falling vectorised f between lo and hi (f(lo) ≥ 0 ≥ f(hi)), every row at once: the
-    Illinois variant of false position, until no estimate moves by more than ``xtol`` (n,)."""
+    Illinois variant of false position, each row until its estimate moves by no more than ``xtol`` (n,). A row that
+    has converged is frozen, so its root does not depend on the other rows of the batch (a simulation's plan is the
+    same in any batch)."""
     f_lo, f_hi = f(lo), f(hi)
     x = 0.5 * (lo + hi)
     side = np.zeros(lo.shape, int)
+    done = np.zeros(np.shape(x), bool)
     for _ in range(_BISECTIONS):
         with np.errstate(divide="ignore", invalid="ignore"):
             new = hi - f_hi * (hi - lo) / (f_hi - f_lo)
         new = np.where(np.isfinite(new), np.clip(new, lo, hi), 0.5 * (lo + hi))
+        new = np.where(done, x, new)
         fx = f(new)
         moved = np.abs(new - x)
         x = new
-        if np.all((moved <= xtol) | (fx == 0)):
+        done |= (moved <= xtol) | (fx == 0)
+        if np.all(done):
             break
         below = fx > 0  # the root is above x
-        f_hi = np.where(below & (side == 1), 0.5 * f_hi, f_hi)  # hi kept twice in a row: halve its weight
-        f_lo = np.where(~below & (side == -1), 0.5 * f_lo, f_lo)
-        lo, f_lo = np.where(below, x, lo), np.where(below, fx, f_lo)
-        hi, f_hi = np.where(below, hi, x), np.where(below, f_hi, fx)
-        side = np.where(below, 1, -1)
+        live = ~done
+        f_hi = np.where(live & below & (side == 1), 0.5 * f_hi, f_hi)  # hi kept twice in a row: halve its weight
+        f_lo = np.where(live & ~below & (side == -1), 0.5 * f_lo, f_lo)
+        lo, f_lo = np.where(live & below, x, lo), np.where(live & below, fx, f_lo)
+        hi, f_hi = np.where(live & ~below, x, hi), np.where(live & ~below, fx, f_hi)
+        side = np.where(live, np.where(below, 1, -1), side)
     return x
 
 

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from nsamt_mj import geometry
-from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, Strategy
+from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, ShiftSequencer, Strategy
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.shift import ShiftRun, run_shift
@@ -322,3 +322,26 @@ def test_the_control_does_not_read_its_event_record():
     assert recorded.phase_start_s[0, ShiftPhase.ENGAGE] < 0.25
     demand = tracer.trace()["drive_torque_demand_n_m"]
     np.testing.assert_array_equal(demand, recorded.trace["drive_torque_demand_n_m"])
+
+
+def test_the_engagement_planner_plans_a_row_as_it_would_alone():
+    """The closed-form plans from rest find each row's crossing speed by its own iterations: a row's plan is
+    bit-identical alone and in a batch whose other rows converge slower or faster."""
+    planner = ShiftSequencer(P, 4, "active").strategy_impl.planner
+    start = np.array([[-3.5e-3, 0.0, 0.0], [-3.5e-3, 0.0, 0.0], [-3.2e-3, 0.0, 0.0], [-3.5e-3, 0.0, 0.0]])
+    t0 = np.full(4, 0.02)
+    arrival = np.array([0.2031, 0.2452, 0.2177, 0.3011])
+    both = planner.plan(start, t0, arrival, np.ones(4))
+    for i in range(4):
+        one = planner.plan(start[i:i + 1], t0[i:i + 1], arrival[i:i + 1], np.ones(1))
+        np.testing.assert_array_equal(one.trajectory.durations_s[0], both.trajectory.durations_s[i])
+        assert one.crossing_speed_m_per_s[0] == both.crossing_speed_m_per_s[i]
+
+
+def test_an_active_simulation_does_not_depend_on_its_batch():
+    angle = ANGLES[20]
+    alone = run_shift(P, "active", [angle], trace_sim=0)
+    batch = run_shift(P, "active", [ANGLES[3], angle, ANGLES[11]], trace_sim=1)
+    np.testing.assert_array_equal(alone.trace["signal/sleeve_reference_m"], batch.trace["signal/sleeve_reference_m"])
+    assert alone.metrics.shift_time_s[0] == batch.metrics.shift_time_s[1]
+    assert alone.metrics.peak_circumferential_torque_n_m[0] == batch.metrics.peak_circumferential_torque_n_m[1]
