@@ -14,6 +14,15 @@ in the order of the times they describe, each filter predicted to that time, so 
 channels cost accuracy, not bias. :meth:`DrivelineEstimator.at` predicts both filters to a common instant and gives
 the relative state of Eq. 20 (Δθ, Δω, Δf) with its standard deviations.
 
+**The motor's real torque gain** κ (delivered / what the inverter reports: the inverter's torque model has the
+nominal torque constant, so its estimate cannot show κ; only the acceleration it causes can). While the motor turns
+free (the sleeve in neutral: :meth:`DrivelineEstimator.set_motor_free`) its side obeys :math:`J_{in}\ddot\theta_m =
+\kappa T`, T the reported torque carried between reports through the fitted lag. With :math:`\Phi` the double
+integral of T, every second divided difference :math:`D` over three resolver samples removes the unknown angle and
+speed: :math:`D[\theta_m] = (\kappa/J_{in})\,D[\Phi]` + noise, a linear regression in κ solved by least squares
+(weights from the resolver's noise and :data:`GAIN_MODEL_ERROR`, prior :data:`GAIN_PRIOR_STD`). It settles within
+a few ticks of a torque step; the motor filter predicts with κ̂·T where the motor is free.
+
 Why a hand-written filter: every simulation of a batch has its own filters and up to a few samples per tick; one
 ``filterpy.kalman.KalmanFilter`` object per simulation and side would cost a Python call per sample per
 simulation (≈ 200 × 2 × 2 per tick in a 200-angle batch), more than the physics. The same equations on (nsim, 3, 3)
@@ -49,6 +58,17 @@ LAG_RANGE = (0.25, 8.0)
 """The fitted lag stays within these multiples of the nominal one."""
 IDEAL_NOISE = 1e-9
 """Standard deviation given to exact samples (ideal mode) so the filter follows them [rad, rad/s]."""
+GAIN_FIT_SPAN_TICKS = 2
+"""The torque-gain fit takes second differences of resolver samples this many samples apart: over 2 ms at full
+torque the motor turns ≈ 10 resolver steps further than it would coasting (12 bit, 4 pole pairs), over 1 ms 2.5."""
+GAIN_PRIOR_STD = 0.2
+"""Prior standard deviation of the torque gain around 1 [-]: the torque constant's spread over magnet temperature
+and the inverter's current sensing (±5-10 % each)."""
+GAIN_RANGE = (0.5, 2.0)
+"""The fitted torque gain stays within these bounds [-]."""
+GAIN_MODEL_ERROR = 0.02
+"""Relative error of the believed torque between two inverter reports (the fitted lag's residual) [-]: it bounds
+the weight of one second difference, so exact (ideal) samples do not make the fit overconfident."""
 
 
 def _transition(h: np.ndarray) -> np.ndarray:
@@ -223,6 +243,22 @@ class DrivelineEstimator:
         # Least squares of the one-report decay a = exp(−h/τ): sums of x·y and x² (prior: the nominal lag).
         self._lag_sxx = np.full(nsim, LAG_MIN_GAP_N_M**2 * 4)
         self._lag_sxy = self._lag_sxx * math.exp(-self.period / self.tau)
+        self.torque_gain = np.ones(nsim)
+        """the motor's real torque gain κ̂ fitted to its acceleration (module docstring) [-] (nsim,)."""
+        self._free = np.zeros(nsim, bool)
+        # Double integral Φ of the believed torque (and its single integral Ω) at the motor filter's time, and the
+        # last resolver samples (t, θ, Φ, free) for the second differences; the least-squares sums of the fit.
+        self._phi = np.zeros(nsim)
+        self._omega_int = np.zeros(nsim)
+        self._gain_samples: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
+        self._gain_sxx = np.full(nsim, 1.0 / GAIN_PRIOR_STD**2)
+        self._gain_sxy = self._gain_sxx.copy()
+
+    def set_motor_free(self, free: np.ndarray) -> None:
+        """Which simulations' drive motor turns free (nsim,) bool: only the target ring's idler and the other
+        gear's are on it (the sleeve in neutral). The torque gain is fitted there only; in gear the vehicle's
+        inertia is on the motor."""
+        self._free = np.asarray(free, bool).copy()
 
     # ------------------------------------------------------------------------------------------ torque belief
     def command(self, time_s: float, demand_n_m: np.ndarray) -> None:
@@ -302,9 +338,13 @@ class DrivelineEstimator:
         if t_m > t_f:
             torque_f = self._torque_from_report(t_f)
             i1, i2, _ = self._torque_integrals(t_f, t_m, torque_f)
-            inc = np.stack([i2, i1, np.zeros(n)], axis=1) / self.j_in
+            gain = np.where(self._free, self.torque_gain, 1.0)
+            inc = np.stack([i2, i1, np.zeros(n)], axis=1) * (gain / self.j_in)[:, None]
             self.motor.predict(np.full(n, t_m), ones, inc)
             self.motor.update(0, r.motor_angle_rad, self.motor_var + IDEAL_NOISE**2, ones)
+            self._phi = self._phi + self._omega_int * (t_m - t_f) + i2
+            self._omega_int = self._omega_int + i1
+            self._fit_gain(t_m, r.motor_angle_rad)
             if self.ideal:
                 self.motor.update(1, r.motor_speed_rad_per_s, IDEAL_NOISE**2, ones)
         t_q = float(r.drive_torque_time_s[0])
@@ -342,6 +382,25 @@ class DrivelineEstimator:
         lo, hi = LAG_RANGE
         self.torque_lag_s = np.clip(-h / np.log(a), lo * self.tau, hi * self.tau)
 
+    def _fit_gain(self, t_m: float, theta: np.ndarray) -> None:
+        """Add the second divided difference ending at the resolver sample (t_m, θ) to the torque-gain fit."""
+        span = GAIN_FIT_SPAN_TICKS
+        self._gain_samples.append((t_m, np.asarray(theta, float).copy(), self._phi.copy(), self._free.copy()))
+        if len(self._gain_samples) > 2 * span + 1:
+            del self._gain_samples[0]
+        if len(self._gain_samples) < 2 * span + 1:
+            return
+        (t0, th0, ph0, f0), (t1, th1, ph1, f1), (t2, th2, ph2, f2) = self._gain_samples[::span]
+        w = (1.0 / ((t0 - t1) * (t0 - t2)), 1.0 / ((t1 - t0) * (t1 - t2)), 1.0 / ((t2 - t0) * (t2 - t1)))
+        # Angles differenced relative to the middle sample: the large absolute angle cancels before rounding.
+        y = w[0] * (th0 - th1) + w[2] * (th2 - th1)
+        x = (w[0] * (ph0 - ph1) + w[2] * (ph2 - ph1)) / self.j_in
+        var = (self.motor_var + IDEAL_NOISE**2) * sum(wi * wi for wi in w) + (GAIN_MODEL_ERROR * x) ** 2
+        use = f0 & f1 & f2
+        self._gain_sxx = np.where(use, self._gain_sxx + x * x / var, self._gain_sxx)
+        self._gain_sxy = np.where(use, self._gain_sxy + x * y / var, self._gain_sxy)
+        self.torque_gain = np.clip(self._gain_sxy / self._gain_sxx, *GAIN_RANGE)
+
     def _torque_from_report(self, t: float) -> np.ndarray:
         """The delivered torque at t ≥ the last report's time, from that report through the nominal lag."""
         if t <= self._report_t:
@@ -357,8 +416,9 @@ class DrivelineEstimator:
         torque_f = self._torque_from_report(t_f)
         i1, i2, torque_now = self._torque_integrals(t_f, time_s, torque_f) if time_s > t_f else (
             np.zeros(n), np.zeros(n), torque_f)
+        gain = np.where(self._free, self.torque_gain, 1.0)
         xm, pm = self.motor.propagate(self.motor.x, self.motor.p, np.full(n, max(time_s - t_f, 0.0)),
-                                      np.stack([i2, i1, np.zeros(n)], axis=1) / self.j_in)
+                                      np.stack([i2, i1, np.zeros(n)], axis=1) * (gain / self.j_in)[:, None])
         xo, po = self.output.propagate(self.output.x, self.output.p, np.maximum(time_s - self.output.t, 0.0))
         return Estimate(np.full(n, time_s), xm, np.sqrt(np.diagonal(pm, axis1=1, axis2=2)), xo,
                         np.sqrt(np.diagonal(po, axis1=1, axis2=2)), pm, po, torque_now, self.j_out, self.j_in)

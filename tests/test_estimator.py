@@ -19,9 +19,10 @@ J_IN, J_OUT = driveline.input_inertia_kg_m2(P), driveline.output_inertia_kg_m2(P
 
 
 def _trajectory(p: Params, *, ticks: int, lag_scale: float = 1.0, gain: float = 1.0, load_step_n_m: float = 100.0,
-                w_out=(60.0, 100.0, 160.0)):
+                w_out=(60.0, 100.0, 160.0), free: bool = False):
     """A first-order-lag motor under a ±200 N·m square wave and a decelerating output shaft (road load 20 N·m,
-    +load_step at 0.1 s), stepped exactly, through the sensor models into the estimator: per-tick errors."""
+    +load_step at 0.1 s), stepped exactly, through the sensor models into the estimator: per-tick errors.
+    ``free``: the TCU tells the estimator the motor turns free (it fits the torque gain)."""
     dt, s_steps, period = p.simulation.timestep_s, p.simulation.substeps, p.simulation.control_period_s
     tau = p.drive_motor.torque_time_constant_s * lag_scale
     n = len(w_out)
@@ -35,6 +36,7 @@ def _trajectory(p: Params, *, ticks: int, lag_scale: float = 1.0, gain: float = 
         return Truth(t, th_o.copy(), w_o.copy(), th_m.copy(), w_m.copy(), np.zeros(n), gain * torque)
 
     sm.reset(truth(0.0))
+    est.set_motor_free(np.full(n, free))
     rows = []
     for k in range(ticks):
         t = k * period
@@ -45,7 +47,8 @@ def _trajectory(p: Params, *, ticks: int, lag_scale: float = 1.0, gain: float = 
         rows.append({"t": t, "theta_m": e.motor[:, 0] - th_m, "omega_m": e.motor[:, 1] - w_m,
                      "theta_o": e.output[:, 0] - th_o, "omega_o": e.output[:, 1] - w_o,
                      "d_theta": rel.delta_theta_rad - (th_o - th_m / 1.5), "d_theta_std": rel.delta_theta_std_rad,
-                     "road": e.road_load_n_m() - load, "lag": est.torque_lag_s.copy()})
+                     "road": e.road_load_n_m() - load, "lag": est.torque_lag_s.copy(),
+                     "gain": est.torque_gain.copy()})
         demand = np.full(n, 200.0 * math.copysign(1.0, math.sin(2 * math.pi * t / 0.04)))
         est.command(t, demand)
         ts, o, m, q = [], [], [], []
@@ -133,3 +136,19 @@ def test_fits_how_late_the_motor_runs(lag_scale):
     """The inverter's delivered-torque reports against the demands sent give the real lag within 10 %."""
     err = _trajectory(P, ticks=120, lag_scale=lag_scale, gain=0.95)
     np.testing.assert_allclose(err["lag"][-1], lag_scale * P.drive_motor.torque_time_constant_s, rtol=0.1)
+
+
+@pytest.mark.parametrize(("gain", "lag_scale"), [(0.8, 1.0), (1.0, 1.0), (1.2, 1.0), (0.8, 3.0), (1.2, 2.0)])
+def test_fits_the_motors_torque_gain(gain, lag_scale):
+    """The inverter reports the torque of the nominal torque constant; the resolver's angles against it give the
+    real gain within 2 % in 20 ms (a 200 N·m square wave), and the motor's speed estimate stays as good as with
+    the nominal gain."""
+    err = _trajectory(P, ticks=60, lag_scale=lag_scale, gain=gain, free=True)
+    np.testing.assert_allclose(err["gain"][20:], gain, rtol=0.02)
+    assert np.sqrt(np.mean(err["omega_m"][30:] ** 2)) < 0.6
+
+
+def test_no_gain_fit_in_gear():
+    """Where the TCU has not said the motor is free (the vehicle on it), the gain stays at its prior 1."""
+    err = _trajectory(P, ticks=40, gain=0.8)
+    np.testing.assert_array_equal(err["gain"], 1.0)
