@@ -130,11 +130,18 @@ class AlignmentController:
         lag_settle_time_constants: the plan ends this many τ_T before the arrival, ≥ 0.
         plan_torque_fraction: plans use this fraction of T_max, in (0, 1]; the rest is left for the feedback to
             correct a motor weaker or later than its model without the plan running late.
+        gain_reserve: once the motor's real torque gain κ̂ is set (:meth:`set_torque_gain`), plans use at most
+            this fraction of what that motor delivers, κ̂·T_max, in (0, 1].
+
+    The motor's real torque gain κ̂ (delivered / reported torque; 1 until :meth:`set_torque_gain`) scales the plant:
+    Δω' = −g·κ̂·T_m + Δf, with T_m the inverter's delivered-torque estimate (which has the nominal torque constant).
+    Every use of g above is g·κ̂, so a weaker or stronger motor than nominal is planned for and commanded as it is.
     """
 
     def __init__(self, accel_gain: float, torque_limit_n_m: float, dt: float, nsim: int, *, pitch_rad: float,
                  theta_aligned_rad: float, torque_time_constant_s: float, hold_bandwidth_rad_per_s: float = 80.0,
-                 lag_settle_time_constants: float = 4.0, plan_torque_fraction: float = 1.0) -> None:
+                 lag_settle_time_constants: float = 4.0, plan_torque_fraction: float = 1.0,
+                 gain_reserve: float = 1.0) -> None:
         self.accel_gain = float(_positive("accel_gain", accel_gain))
         self.torque_limit_n_m = float(_positive("torque_limit_n_m", torque_limit_n_m))
         self.torque_time_constant_s = float(_nonneg("torque_time_constant_s", torque_time_constant_s))
@@ -148,10 +155,12 @@ class AlignmentController:
                                                         0.2 / self.dt))
         self.lag_settle_time_constants = float(_nonneg("lag_settle_time_constants", lag_settle_time_constants))
         self.plan_torque_fraction = float(_positive("plan_torque_fraction", plan_torque_fraction, 1.0))
+        self.gain_reserve = float(_positive("gain_reserve", gain_reserve, 1.0))
         self.settle_time_s = self.lag_settle_time_constants * self.torque_time_constant_s
         n = self.nsim
         # The lag the controller works with, per simulation: τ_T until an estimate of the real one is set.
         self._tau = np.full(n, self.torque_time_constant_s)
+        self._gain = np.ones(n)
         self._profile_accel = np.zeros(n)
         self._planned = np.zeros(n, dtype=bool)
         self._t_arrival = np.full(n, np.nan)
@@ -172,9 +181,22 @@ class AlignmentController:
 
     # ---------------------------------------------------------------------------------------------------------
     @property
-    def accel_limit_rad_per_s2(self) -> float:
-        """U = g·T_max [rad/s²]."""
-        return self.accel_gain * self.torque_limit_n_m
+    def accel_limit_rad_per_s2(self) -> np.ndarray:
+        """U = g·κ̂·T_max [rad/s²] (nsim,): what the real motor can do."""
+        return self.accel_gain * self._gain * self.torque_limit_n_m
+
+    def set_torque_gain(self, gain: ArrayLike, sims: ArrayLike | None = None) -> None:
+        """Work with the motor's real torque gain κ̂ (() or (nsim,), > 0) for ``sims`` from now on: an estimate
+        of how much more or less torque the motor delivers than its inverter reports."""
+        k = self._sim_array("gain", gain)
+        if np.any(~(k > 0)):
+            raise ParameterError(f"gain = {float(np.min(k))!r} is out of range; valid range (0, inf)")
+        self._gain = np.where(self._mask(sims), k, self._gain)
+
+    @property
+    def torque_gain(self) -> np.ndarray:
+        """The torque gain κ̂ the controller works with (nsim,)."""
+        return self._gain.copy()
 
     def _sim_array(self, name: str, value: ArrayLike) -> np.ndarray:
         a = _floats(name, value)
@@ -217,13 +239,14 @@ class AlignmentController:
     def _effective_limit(self, disturbance: np.ndarray) -> np.ndarray:
         # u = −g·T_d + Δf with |T_d| ≤ T_max: |u| ≤ U − |Δf| is reachable in both directions. A disturbance the motor
         # cannot overcome leaves a token bound (every plan then reports infeasible and the demand saturates).
-        u = self.plan_torque_fraction * self.accel_limit_rad_per_s2
+        nominal = self.accel_gain * self.torque_limit_n_m
+        u = np.minimum(self.plan_torque_fraction, self.gain_reserve * self._gain) * nominal
         return np.maximum(u - np.abs(disturbance), 1e-9 * u)
 
     def _lag_free(self, omega: np.ndarray, theta: np.ndarray, torque: np.ndarray,
                   disturbance: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         tau = self._tau
-        return theta + tau * omega, omega - self.accel_gain * tau * torque + tau * disturbance
+        return theta + tau * omega, omega - self.accel_gain * self._gain * tau * torque + tau * disturbance
 
     # ---------------------------------------------------------------------------------------------------------
     def plan(self, t_now: ArrayLike, t_arrival: ArrayLike, *, initial_torque_n_m: ArrayLike | None = None,
@@ -312,7 +335,7 @@ class AlignmentController:
             i = int(np.flatnonzero(back)[0])
             raise ParameterError(f"t_now = {float(t_now[i])!r} (sim {i}) is out of range; valid range "
                                  f"[{float(self._t_meas[i])!r}, inf): time must not decrease")
-        n, h, g = self.nsim, self.dt, self.accel_gain
+        n, h, g = self.nsim, self.dt, self.accel_gain * self._gain
         p = np.full(n, self.pitch_rad)
         th = np.full(n, self.theta_aligned_rad)
 

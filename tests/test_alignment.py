@@ -293,25 +293,27 @@ def test_plan_fixed_time_chooses_the_least_peak_gap():
 
 
 def _closed_loop(seed: int, nsim: int = 48, *, estimate: float = DISTURBANCE, wrap: bool = False,
-                 slack_s: float = 0.05, early_fraction: float = 0.0,
-                 after_s: float = 0.06) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+                 slack_s: float = 0.05, early_fraction: float = 0.0, after_s: float = 0.06,
+                 plant_gain: float = 1.0, known_gain: float = 1.0) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Double integrator with the torque lag and a constant disturbance, RK4 at 10 substeps per tick.
 
     Arrival: the controller's earliest arrival plus 0..slack_s (none for the first 4 simulations),
-    shortened by early_fraction.
+    shortened by early_fraction. The plant's torque is ``plant_gain`` times the delivered one, the controller is
+    told ``known_gain``.
     """
     rng = np.random.default_rng(seed)
     v = rng.uniform(-120.0, 120.0, nsim)
     x = rng.uniform(0.0, 2 * math.pi, nsim)
     ctl = AlignmentController(GAIN, T_MAX, DT, nsim, pitch_rad=PITCH, theta_aligned_rad=PITCH / 2,
                               torque_time_constant_s=LAG)
+    ctl.set_torque_gain(known_gain)
     slack = rng.uniform(0.0, slack_s, nsim)
     slack[:4] = 0.0
     t_arr = (ctl.earliest_arrival(0.0, v, x, estimate) + slack) * (1.0 - early_fraction)
     ctl.plan(0.0, t_arr)
 
     def rate(s, demand):
-        return np.array([-GAIN * s[2] + DISTURBANCE, s[0], (demand - s[2]) / LAG])
+        return np.array([-GAIN * plant_gain * s[2] + DISTURBANCE, s[0], (demand - s[2]) / LAG])
 
     s = np.array([v, x, np.zeros(nsim)])
     h = DT / 10
@@ -375,6 +377,33 @@ def test_late_arrival_is_reported_and_still_converges():
     assert np.all(np.abs(log["omega"][-1]) < 0.5)
     assert np.all(np.degrees(np.abs(log["error"][-1])) < 0.2)
     assert np.all(log["mode"][-1] == AlignmentMode.HOLD)
+
+
+@pytest.mark.parametrize("gain", [0.8, 1.25])
+def test_closed_loop_with_the_motors_real_torque_gain(gain):
+    """Told the motor's real gain, the controller plans for what that motor can do and meets the arrival on a
+    plant 20 % weaker or 25 % stronger than nominal as on the nominal one; its one-step prediction stays exact."""
+    t_arr, log = _closed_loop(14, nsim=16, plant_gain=gain, known_gain=gain)
+    after = _at_and_after_arrival(t_arr, log)
+    assert np.all(np.abs(log["omega"][after]) < 0.5)
+    assert np.all(np.degrees(np.abs(log["error"][after])) < 0.2)
+    # (the first four are planned at exactly their earliest arrival, where rounding may flip feasibility)
+    assert not np.any(log["mode"][:, 4:] == AlignmentMode.LATE)
+    assert np.all(np.abs(log["demand"]) <= T_MAX)
+    np.testing.assert_allclose(log["pred_omega"][:-1], log["omega"][1:], atol=1e-6)
+
+
+def test_a_weaker_motor_than_believed_runs_late():
+    """Planned at the earliest arrival of a nominal motor, a motor 20 % weaker cannot meet it: the controller says
+    so (LATE), as the shift's plan must then have left that reserve."""
+    _, log = _closed_loop(14, nsim=16, slack_s=0.0, plant_gain=0.8)
+    assert np.any(log["mode"][:, :4] == AlignmentMode.LATE)
+
+
+def test_torque_gain_must_be_positive():
+    ctl = AlignmentController(GAIN, T_MAX, DT, 2, pitch_rad=PITCH, theta_aligned_rad=0.0, torque_time_constant_s=LAG)
+    with pytest.raises(ParameterError, match="gain"):
+        ctl.set_torque_gain(np.array([1.0, 0.0]))
 
 
 def test_gap_lock_does_not_flip_near_a_tie():
