@@ -13,45 +13,87 @@ from __future__ import annotations
 import numpy as np
 
 from nsamt_mj import geometry
-from nsamt_mj.controllers.alignment import AlignmentController
+from nsamt_mj.controllers.alignment import AlignmentController, AlignmentMode
 from nsamt_mj.controllers.phases import PhaseMachine, ShiftPhase
 from nsamt_mj.controllers.shift_plan import EngagementPlanner
 from nsamt_mj.controllers.shift_times import ShiftTimes
 from nsamt_mj.controllers.strategy import ShiftGeometry, ShiftTick
 from nsamt_mj.controllers.takeup import BacklashTakeup
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker
+from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, plan_move
 from nsamt_mj.errors import InfeasibleRequestError
 from nsamt_mj.params import Params
 
-ALIGNMENT_PLAN_TORQUE_FRACTION = 0.85
-"""The alignment plans with this fraction of the motor's torque limit: a motor up to ~15 % weaker than nominal
-(measured: −5 % with a 2× lag at 160 rad/s clashed in 8 of 8 with full-torque plans) still meets the plan."""
+ALIGNMENT_PLAN_TORQUE_FRACTION = 0.75
+"""The alignment plans with this fraction of the motor's nominal torque limit. The sleeve's plan is made before the
+motor has turned free, so before its real torque gain can be measured, and once the sleeve has cleared the old ring
+it cannot be slowed any more: the plan must hold for the weakest motor the TCU is calibrated for, 20 % below
+nominal (0.75 leaves that motor a 6 % reserve for the feedback while the gain fit settles)."""
+ALIGNMENT_SETTLE_TIME_CONSTANTS = 2.5
+"""The alignment's plan ends this many motor lags before the arrival (the hold regulator lets the delivered torque
+settle meanwhile): e^-2.5 = 8 % of the last arc's τ·A is left in Δω when the tips meet, ≤ 1 rad/s with a 2× lag,
+which the hold removes during the engagement; 4 lags (the controller's default) cost 16 ms of a 2×-lag motor."""
+ALIGNMENT_GAIN_RESERVE = 0.95
+"""Once the motor's torque gain κ̂ is measured, plans use at most this fraction of κ̂·T_max."""
 TAKEUP_TORQUE_LIMIT_N_M = 60.0
 """The backlash take-up's torque bound [N·m]: a quarter of the motor's, so the ring speeds up gently."""
-TAKEUP_OVERREACH_RAD = 1.5e-3
-"""The take-up aims this far past the geometric flank [rad]: the flanks touch up to 0.8 mrad beyond the half
-window (measured), and aiming past them keeps the ring creeping at the contact speed until they do."""
+TAKEUP_MAX_SPEED_RAD_PER_S = 4.0
+"""The take-up's top closing speed [rad/s]: the half backlash (56 mrad) in ≈ 25 ms (at 1.5 rad/s it took 40 ms and
+more, a tenth of the shift) ..."""
+TAKEUP_DECEL_RAD_PER_S2 = 300.0
+"""... braking at this [rad/s²] from 27 mrad before the flank (13 ms): harder braking under the estimate's noise hits
+the flank harder (500 rad/s²: 353 N of axial friction force at 160 rad/s, measured)."""
 TAKEUP_TOLERANCE_RAD = 3e-4
-"""Take-up counts as landed within this angle of the driving flank [rad] (0.017°) ..."""
-TAKEUP_NEAR_RAD = 3.5e-3
-"""... or after creeping for TAKEUP_CREEP_S within this angle of it [rad] (the estimate's noise hides contact)"""
-TAKEUP_CREEP_S = 0.012
-"""[s]: the contact speed closes TAKEUP_NEAR_RAD in 10 ms."""
+"""Take-up counts as landed within this angle of the driving flank [rad] (0.017°) at a relative speed below
+TAKEUP_SPEED_TOLERANCE_RAD_PER_S ..."""
 TAKEUP_SPEED_TOLERANCE_RAD_PER_S = 0.3
-"""... at a relative speed below this [rad/s] (not bouncing off it)."""
+"""[rad/s] (not bouncing off it) ..."""
+TAKEUP_NEAR_RAD = 3.5e-3
+"""... or within this angle of it [rad] once the ring has stopped against it: the estimated Δθ moved less than
+TAKEUP_STILL_RAD over TAKEUP_STILL_TICKS ticks. The estimated Δω is too noisy to show contact (±0.3 rad/s with the
+default sensors at 160 rad/s, three times the contact speed); its integral, the angle, is not."""
+TAKEUP_HANDOVER_RAD = 1.0e-3
+"""... or once its braking is done (the reference at the contact speed) within this angle of the flank [rad]: the
+torque recovery's first newton-metres close the rest (≤ 1 mrad: ≤ 0.6 rad/s at the flank) instead of the creep and
+the wait for the landing to show."""
+TAKEUP_STILL_TICKS = 6
+"""[ticks]: creeping at the contact speed (0.1 rad/s) the ring moves 0.6 mrad in 6 ms ..."""
+TAKEUP_STILL_RAD = 0.3e-3
+"""... and half of that [rad] counts as stopped."""
 TIPS_STALL_M = 0.05e-3
 """In the engagement, a sleeve this far behind its plan [m] ..."""
 TIPS_STALL_SPEED_FRACTION = 0.3
 """... and moving at less than this fraction of the planned speed ..."""
 TIPS_STALL_TICKS = 2
 """... for this many ticks has met the ring's tips: the hold lets go so the chamfers can finish the alignment."""
-TAKEUP_TIMEOUT_S = 0.13
-"""The torque recovery starts at the latest this long after the take-up began [s]: the closing-speed take-up
-crosses the whole backlash (0.11 rad) in 90-120 ms (lag 2-8 ms, tests/test_takeup.py)."""
+TAKEUP_TIMEOUT_S = 0.08
+"""The torque recovery starts at the latest this long after the take-up began [s] (the closing-speed take-up
+crosses the whole backlash, 0.11 rad, in 35-60 ms; tests/test_takeup.py), and at the latest TAKEUP_BEFORE_BLOCKED_S
+before the engagement would count as blocked (``shift.engage_timeout_s`` after the tips met)."""
+TAKEUP_BEFORE_BLOCKED_S = 0.01
+"""[s]"""
 TAKEUP_MIN_LEAD_S = 0.002
 """The take-up arrives at least this long after its earliest possible arrival [s]."""
 _PLAN_ROUNDS = 3
 """Rounds of predicting the clearing time of a stretched plan (two settle it)."""
+UNCERTAINTY_SIGMAS = 3.0
+"""The estimator's Δθ and Δω are trusted to this many of their standard deviations: the arrival margin grows by the
+time the motor needs to correct that much error (at the planning torque), and ..."""
+ANGLE_WINDOW_SHARE = 0.5
+"""... the band of UNCERTAINTY_SIGMAS standard deviations of Δθ must lie within this share of the half engagement
+window (the rest is left for the alignment's own error at the tips). Where it does not, a shift is refused before
+the sleeve leaves the gear, and a sleeve already in neutral waits before the tips instead of pushing into a tooth."""
+WAIT_BEFORE_TIPS_M = 0.1e-3
+"""A waiting sleeve stops this far before the point where the tips meet [m] ..."""
+WAIT_TIMEOUT_S = 0.1
+"""... and the shift fails (refused, the sleeve in neutral) if the estimate has not come back within this [s]."""
+REPLAN_SLACK_S = 0.5e-3
+"""While the sleeve leaves the old gear, its plan is made again when the drive motor's earliest alignment, predicted
+afresh every tick, needs more than this beyond the planned arrival [s]: Δω is not constant while the sleeve is in
+the old gear (the half-shafts' wind-up released by the torque reduction swings it by several rad/s), so the first
+plan's prediction can be off by several ms of synchronisation ..."""
+REPLAN_EXTRA_S = 2.0e-3
+"""... and then given this much more time than needed [s], so a drifting prediction does not re-plan every tick."""
 
 
 class ActiveStrategy:
@@ -67,12 +109,19 @@ class ActiveStrategy:
         self.alignment = AlignmentController(g.accel_gain, dm.torque_limit_n_m, dt, nsim, pitch_rad=g.pitch_rad,
                                              theta_aligned_rad=geometry.ALIGNED_RELATIVE_ANGLE_RAD,
                                              torque_time_constant_s=dm.torque_time_constant_s,
-                                             plan_torque_fraction=ALIGNMENT_PLAN_TORQUE_FRACTION)
+                                             plan_torque_fraction=ALIGNMENT_PLAN_TORQUE_FRACTION,
+                                             gain_reserve=ALIGNMENT_GAIN_RESERVE,
+                                             lag_settle_time_constants=ALIGNMENT_SETTLE_TIME_CONSTANTS)
         # Backlash take-up: a closing-speed loop onto the driving flank.
         half = geometry.engagement_half_window_rad(params.teeth)
-        self.takeup = BacklashTakeup(g.accel_gain, TAKEUP_TORQUE_LIMIT_N_M, -half - TAKEUP_OVERREACH_RAD)
+        # Its braking curve ends at the geometric flank (the half window), where the ring has slowed to the contact
+        # speed; the flanks touch up to 0.8 mrad beyond it (measured), which the ring creeps at that speed.
+        self.takeup = BacklashTakeup(g.accel_gain, TAKEUP_TORQUE_LIMIT_N_M, -half,
+                                     max_speed_rad_per_s=TAKEUP_MAX_SPEED_RAD_PER_S,
+                                     decel_rad_per_s2=TAKEUP_DECEL_RAD_PER_S2)
         self._let_go = np.zeros(nsim, bool)
-        self._near_since = np.full(nsim, np.nan)
+        self._theta_hist = np.full((TAKEUP_STILL_TICKS + 1, nsim), np.nan)
+        self._tips_s = np.full(nsim, np.nan)
         self._xi_prev = np.zeros(nsim)
         self._stalled_ticks = np.zeros(nsim, int)
         self.arrival_s = np.full(nsim, np.nan)
@@ -81,6 +130,14 @@ class ActiveStrategy:
         self._taking_up = np.zeros(nsim, bool)
         self._takeup_done = np.zeros(nsim, bool)
         self._takeup_start = np.full(nsim, np.nan)
+        self._clear_s = np.full(nsim, np.nan)
+        self._theta_std = np.zeros(nsim)
+        self._omega_std = np.zeros(nsim)
+        self._waiting_since = np.full(nsim, np.nan)
+        self._cannot_wait = np.zeros(nsim, bool)
+        self._segments = SegmentPlanner(tracker.limits)
+        self._half_window = geometry.engagement_half_window_rad(params.teeth)
+        self._plan_accel = ALIGNMENT_PLAN_TORQUE_FRACTION * g.accel_gain * dm.torque_limit_n_m
 
     def _plan_arrival(self, ids: np.ndarray, arrival: np.ndarray) -> None:
         self.arrival_s[ids] = arrival
@@ -106,7 +163,7 @@ class ActiveStrategy:
             w_c = d_omega[ids] + d_f[ids] * tau
             th_c = d_theta[ids] + d_omega[ids] * tau + 0.5 * d_f[ids] * tau**2
             sync = self._earliest_alignment(tc, w_c, th_c, d_f[ids], ids)
-            need = sync + sp.alignment_margin_s
+            need = sync + self._margin_s(ids)
             if np.all(need <= arrival + 1e-9):
                 break
             arrival = np.maximum(arrival, need)
@@ -119,11 +176,21 @@ class ActiveStrategy:
             self.machine.fail(bad, t, f"refused: the drive motor needs {1e3 * sync_time[j]:.0f} ms > "
                                       f"{1e3 * sp.max_sync_time_s:.0f} ms to synchronise Δω = "
                                       f"{float(d_omega[ids[j]]):.1f} rad/s; the sleeve stays in gear")
+        uncertain = self._angle_too_uncertain()[ids] & ~refuse
+        for j in np.flatnonzero(uncertain):
+            bad = np.zeros(self.nsim, bool)
+            bad[ids[j]] = True
+            self.machine.fail(bad, t, f"refused: the angle estimate's {UNCERTAINTY_SIGMAS:g}σ = "
+                                      f"{1e3 * UNCERTAINTY_SIGMAS * self._theta_std[ids[j]]:.1f} mrad exceeds "
+                                      f"{1e3 * ANGLE_WINDOW_SHARE * self._half_window:.1f} mrad of the engagement "
+                                      f"window; the sleeve stays in gear")
+        refuse |= uncertain
         ok = ~refuse
         keep = np.zeros(self.nsim, bool)
         keep[ids[ok]] = True
         self.tracker.follow_rows(plan.trajectory, ids, keep)
         self._plan_arrival(ids, np.where(ok, plan.arrival_time_s, np.nan))
+        self._clear_s[ids] = plan.clear_time_s
         stretch = (plan.arrival_time_s - fastest) > 1e-6
         msgs = [f"plan stretched by {1e3 * (a - f):.1f} ms (crossing neutral at {1e3 * v:.1f} mm/s) so the drive "
                 f"motor can synchronise Δω = {w:.1f} rad/s and align"
@@ -134,6 +201,75 @@ class ActiveStrategy:
         note[ids[stretch & ok]] = True
         self.machine.note(note, t, msgs)
         self.machine.enter(keep, ShiftPhase.DISENGAGE, t)
+
+    def _need_s(self, tick: ShiftTick, ids: np.ndarray, clear_s: np.ndarray) -> np.ndarray:
+        """When the sleeve's tips may arrive at the earliest (the motor's earliest alignment plus the margin) if the
+        old ring is cleared at ``clear_s`` (n,), for the simulations ``ids``, the motor coasting until then."""
+        t = tick.t[ids]
+        tc = np.maximum(clear_s, t)
+        tau = tc - t
+        d_f = tick.d_f[ids]
+        w_c = tick.d_omega[ids] + d_f * tau
+        th_c = tick.d_theta[ids] + tick.d_omega[ids] * tau + 0.5 * d_f * tau**2
+        return self._earliest_alignment(tc, w_c, th_c, d_f, ids) + self._margin_s(ids)
+
+    def _margin_s(self, ids: np.ndarray) -> np.ndarray:
+        """The arrival margin [s] (n,): ``shift.alignment_margin_s`` plus the time to correct the estimate's
+        UNCERTAINTY_SIGMAS of Δω (at the planning acceleration A: k·σ_ω/A) and of Δθ (a bang-bang move: 2√(k·σ_θ/A))."""
+        k, a = UNCERTAINTY_SIGMAS, self._plan_accel
+        return (self.params.shift.alignment_margin_s + k * self._omega_std[ids] / a
+                + 2.0 * np.sqrt(k * self._theta_std[ids] / a))
+
+    def _angle_too_uncertain(self) -> np.ndarray:
+        """(nsim,) bool: the Δθ band of UNCERTAINTY_SIGMAS standard deviations exceeds ANGLE_WINDOW_SHARE of the
+        half window."""
+        return UNCERTAINTY_SIGMAS * self._theta_std > ANGLE_WINDOW_SHARE * self._half_window
+
+    def set_estimate_uncertainty(self, delta_theta_std_rad: np.ndarray, delta_omega_std_rad_per_s: np.ndarray
+                                 ) -> None:
+        """The estimator's standard deviations of Δθ [rad] and Δω [rad/s] towards the target ring (nsim,)."""
+        self._theta_std = np.asarray(delta_theta_std_rad, float).copy()
+        self._omega_std = np.asarray(delta_omega_std_rad_per_s, float).copy()
+
+    def _recheck_disengage(self, tick: ShiftTick) -> None:
+        """Make the plan of a sleeve still in the old gear again where the motor's need has outgrown it
+        (:data:`REPLAN_SLACK_S`): the sleeve then crosses neutral slower. Where it can no longer be slowed the
+        alignment runs late (and says so) as before."""
+        dis = (self.machine.phase == ShiftPhase.DISENGAGE) & np.isfinite(self.arrival_s)
+        if not dis.any():
+            return
+        ids = np.flatnonzero(dis)
+        need = self._need_s(tick, ids, self._clear_s[ids])
+        late = need > self.arrival_s[ids] + REPLAN_SLACK_S
+        if not late.any():
+            return
+        s = self.geo.direction.sign
+        t = tick.t
+        for i, want in zip(ids[late], need[late], strict=True):
+            ref = s * self.tracker.trajectory.sample(t)[i:i + 1, :3]
+            if ref[0, 0] >= self.geo.clear_m:
+                continue
+            one = np.array([i])
+            try:
+                arrival = np.array([want + REPLAN_EXTRA_S])
+                for _ in range(_PLAN_ROUNDS - 1):
+                    plan = self.planner.plan(ref, t[one], arrival, np.full(1, s))
+                    again = self._need_s(tick, one, plan.clear_time_s) + REPLAN_EXTRA_S
+                    if again[0] <= arrival[0]:
+                        break
+                    arrival = again
+                plan = self.planner.plan(ref, t[one], arrival, np.full(1, s))
+            except InfeasibleRequestError:
+                continue
+            old = self.arrival_s[i]
+            self.tracker.follow_rows(plan.trajectory, one)
+            self._plan_arrival(one, plan.arrival_time_s)
+            self._clear_s[i] = plan.clear_time_s[0]
+            mask = np.zeros(self.nsim, bool)
+            mask[i] = True
+            self.machine.note(mask, t, [f"plan stretched by {1e3 * (plan.arrival_time_s[0] - old):.1f} ms before "
+                                        f"the old ring was cleared: the drive motor's need grew to "
+                                        f"{1e3 * (want - t[i]):.1f} ms from now"])
 
     def _earliest_alignment(self, t: np.ndarray, omega: np.ndarray, theta: np.ndarray, d_f: np.ndarray,
                             ids: np.ndarray) -> np.ndarray:
@@ -155,13 +291,14 @@ class ActiveStrategy:
         t, xi, d_omega, d_theta, d_f = tick.t, tick.xi, tick.d_omega, tick.d_theta, tick.d_f
         lim = self.params.drive_motor.torque_limit_n_m
         delivered = np.clip(tick.delivered_torque_n_m, -lim, lim)
+        self._recheck_disengage(tick)
         ph = self.machine.phase
         on = (ph == ShiftPhase.SYNCHRONIZE) | ((ph == ShiftPhase.ENGAGE) & ~self._taking_up)
         if on.any():
             cmd = self.alignment.command(t, d_omega, d_theta, d_f, delivered_torque_n_m=delivered)
             demand = np.where(on, cmd, demand)
             st = self.alignment.status
-            late = on & ~st.feasible & (ph == ShiftPhase.SYNCHRONIZE)
+            late = on & ~st.feasible & (ph == ShiftPhase.SYNCHRONIZE) & np.isnan(self._waiting_since)
             if late.any():
                 self._stretch_online(late, t, st.earliest_arrival_s)
                 demand = np.where(late, self.alignment.command(t, d_omega, d_theta, d_f,
@@ -191,16 +328,68 @@ class ActiveStrategy:
             wrapped = geometry.wrap_relative_angle(d_theta, self.params.teeth)
             dt = self.params.simulation.control_period_s
             lead = self.alignment.torque_lag_s + dt
-            demand = np.where(taking, self.takeup.command(d_omega, wrapped, d_f, dt=dt, lead_s=lead), demand)
+            demand = np.where(taking, self.takeup.command(d_omega, wrapped, d_f, dt=dt, lead_s=lead,
+                                                          torque_gain=self.alignment.torque_gain), demand)
             gap = self.takeup.gap_rad(wrapped)
-            near = taking & (gap < TAKEUP_NEAR_RAD) & (np.abs(d_omega) < TAKEUP_SPEED_TOLERANCE_RAD_PER_S)
-            self._near_since = np.where(near, np.fmin(self._near_since, t), np.nan)
-            landed = near & ((gap < TAKEUP_TOLERANCE_RAD) | (t - self._near_since >= TAKEUP_CREEP_S))
-            self._takeup_done |= taking & (landed | (t - self._takeup_start > TAKEUP_TIMEOUT_S))
-        tips = (ph == ShiftPhase.SYNCHRONIZE) & (xi >= self.geo.tips_m)
+            self._theta_hist = np.roll(self._theta_hist, -1, axis=0)
+            self._theta_hist[-1] = np.where(taking, wrapped, np.nan)
+            moved = np.abs(self._theta_hist[-1] - self._theta_hist[0])  # NaN (not still) until the ticks are in
+            on_flank = (gap < TAKEUP_TOLERANCE_RAD) & (np.abs(d_omega) < TAKEUP_SPEED_TOLERANCE_RAD_PER_S)
+            stopped = (gap < TAKEUP_NEAR_RAD) & (moved < TAKEUP_STILL_RAD)
+            braked = -self.takeup.reference_speed_rad_per_s <= 1.5 * self.takeup.v_c
+            handover = (gap < TAKEUP_HANDOVER_RAD) & braked
+            late = (t - self._takeup_start > TAKEUP_TIMEOUT_S) | (
+                t - self._tips_s > self.params.shift.engage_timeout_s - TAKEUP_BEFORE_BLOCKED_S)
+            self._takeup_done |= taking & (on_flank | stopped | handover | late)
+        self._wait_for_the_estimate(tick)
+        tips = (self.machine.phase == ShiftPhase.SYNCHRONIZE) & (xi >= self.geo.tips_m)
         self.times.mark("tips_meet_s", tips, t)
+        self._tips_s = np.where(tips & np.isnan(self._tips_s), t, self._tips_s)
         self.machine.enter(tips, ShiftPhase.ENGAGE, t)
         return demand
+
+    def _wait_for_the_estimate(self, tick: ShiftTick) -> None:
+        """A sleeve in neutral whose angle estimate has become too uncertain (:data:`ANGLE_WINDOW_SHARE`) stops
+        before the tips while the alignment holds the gap, and goes on once the estimate is back (or fails after
+        WAIT_TIMEOUT_S): it never pushes into a tooth it cannot locate. Where it can no longer stop before the tips
+        it goes on (an event says so)."""
+        t = tick.t
+        sync = self.machine.phase == ShiftPhase.SYNCHRONIZE
+        uncertain = self._angle_too_uncertain()
+        waiting = sync & np.isfinite(self._waiting_since)
+        s = self.geo.direction.sign
+        start = sync & uncertain & ~waiting & ~self._cannot_wait
+        for i in np.flatnonzero(start):
+            ref = self.tracker.trajectory.sample(t)[i]
+            stop = s * (self.geo.tips_m - WAIT_BEFORE_TIPS_M)
+            dur, jerk, total = self._segments.segments((ref[0], ref[1], ref[2]), (stop, 0.0, 0.0))
+            traj = SleeveTrajectory(t[i:i + 1], ref[None, :3], dur[None], jerk[None])
+            xs = np.array([s * traj.sample(np.full(1, tk))[0, 0] for tk in t[i] + np.linspace(0.0, total, 32)])
+            mask = np.zeros(self.nsim, bool)
+            mask[i] = True
+            if xs.max() >= self.geo.tips_m - 0.5 * WAIT_BEFORE_TIPS_M:
+                self._cannot_wait[i] = True
+                self.machine.note(mask, t, ["the angle estimate became too uncertain too close to the tips to stop: "
+                                            "the sleeve goes on"])
+                continue
+            self.tracker.follow_rows(traj, np.array([i]))
+            self._waiting_since[i] = t[i]
+            self.machine.note(mask, t, [f"the sleeve waits before the tips: the angle estimate's "
+                                        f"{UNCERTAINTY_SIGMAS:g}σ = {1e3 * UNCERTAINTY_SIGMAS * self._theta_std[i]:.1f}"
+                                        f" mrad exceeds {1e3 * ANGLE_WINDOW_SHARE * self._half_window:.1f} mrad"])
+        st = self.alignment.status
+        holding = np.zeros(self.nsim, bool) if st is None else st.mode == AlignmentMode.HOLD
+        resume = waiting & ~uncertain & holding
+        if resume.any():
+            ids = np.flatnonzero(resume)
+            xi_ref = s * self.tracker.trajectory.sample(t)[ids, 0]
+            self.tracker.follow_rows(plan_move(s * xi_ref, np.full(len(ids), s * self.geo.end_m),
+                                               limits=self.tracker.limits, start_time_s=t[ids]), ids)
+            self._waiting_since[ids] = np.nan
+        timeout = waiting & ~resume & (t - self._waiting_since > WAIT_TIMEOUT_S)
+        if timeout.any():
+            self.machine.fail(timeout, t, f"refused: the angle estimate stayed too uncertain for "
+                                          f"{1e3 * WAIT_TIMEOUT_S:.0f} ms; the sleeve waits in neutral")
 
     def _stretch_online(self, late: np.ndarray, t: np.ndarray, earliest: np.ndarray) -> None:
         """Re-plan the sleeve of the ``late`` simulations to arrive when the drive motor can be ready.
@@ -254,6 +443,10 @@ class ActiveStrategy:
         """Plan with the drive motor's torque lag τ [s] (nsim,) as the TCU has measured it (how late the real
         motor runs), not the nominal one."""
         self.alignment.set_torque_time_constant(tau_s)
+
+    def set_motor_gain(self, gain: np.ndarray) -> None:
+        """Plan and command with the drive motor's real torque gain κ̂ (nsim,) as the TCU has measured it."""
+        self.alignment.set_torque_gain(gain)
 
     def ready_to_recover(self) -> np.ndarray:
         return self._takeup_done

@@ -76,6 +76,26 @@ class ShiftSequencer:
         self._engaged = np.zeros(nsim, bool)
         self._recovered_s = np.full(nsim, np.nan)
         self._started = False
+        self.motor_lag_s = np.full(nsim, params.drive_motor.torque_time_constant_s)
+        """the drive motor's torque lag the recovery ramp leads by [s] (nsim,): the calibrated nominal one until
+        :meth:`set_motor_model` gives the TCU's measurement."""
+
+    def set_motor_model(self, lag_s: np.ndarray, torque_gain: np.ndarray) -> None:
+        """The drive motor as the TCU has measured it: its torque lag [s] and real torque gain [-] (nsim,), for the
+        recovery ramp and the strategy (where it uses them)."""
+        self.motor_lag_s = np.asarray(lag_s, float).copy()
+        for hook, value in (("set_motor_lag", lag_s), ("set_motor_gain", torque_gain)):
+            fn = getattr(self.strategy_impl, hook, None)
+            if fn is not None:
+                fn(value)
+
+    def set_estimate_uncertainty(self, delta_theta_std_rad: np.ndarray, delta_omega_std_rad_per_s: np.ndarray
+                                 ) -> None:
+        """The state estimator's standard deviations of Δθ [rad] and Δω [rad/s] to the target ring (nsim,), for a
+        strategy whose margins depend on them."""
+        fn = getattr(self.strategy_impl, "set_estimate_uncertainty", None)
+        if fn is not None:
+            fn(delta_theta_std_rad, delta_omega_std_rad_per_s)
 
     @property
     def phase(self) -> np.ndarray:
@@ -164,7 +184,11 @@ class ShiftSequencer:
         # TORQUE_RECOVERY → DONE a settling time after the delivered torque is there
         rec = machine.phase == ShiftPhase.TORQUE_RECOVERY
         up = np.clip((t - self._ramp_start) / sp.torque_ramp_time_s, 0.0, 1.0)
-        demand[rec] = self._ramp_from[rec] + (self.drive_torque_new - self._ramp_from[rec]) * up[rec]
+        # The ramp's demand leads by the motor's lag (a first-order lag follows a ramp plus lag × its rate exactly
+        # after a transient of that lag): the delivered torque is there when the ramp ends, not 3 lags later.
+        rate = (self.drive_torque_new - self._ramp_from) / sp.torque_ramp_time_s
+        lead = np.where(up < 1.0, self.motor_lag_s * rate, 0.0)
+        demand[rec] = self._ramp_from[rec] + (self.drive_torque_new - self._ramp_from[rec]) * up[rec] + lead[rec]
         recovered = rec & (up >= 1.0) & np.isnan(self._recovered_s) & (
             np.abs(meas.drive_torque_n_m - self.drive_torque_new)
             <= RECOVERED_TOLERANCE * max(self.drive_torque_new, 1.0))

@@ -57,6 +57,13 @@ class BacklashTakeup:
                                                     contact_speed_rad_per_s)
         self._ref: np.ndarray | None = None
 
+    @property
+    def reference_speed_rad_per_s(self) -> np.ndarray:
+        """The closing speed the loop tracks now, Δω_ref [rad/s] (nsim,) (≤ 0 closing)."""
+        if self._ref is None:
+            raise ParameterError("BacklashTakeup.reference_speed_rad_per_s before start")
+        return self._ref.copy()
+
     def gap_rad(self, d_theta_wrapped: np.ndarray) -> np.ndarray:
         """Remaining gap to the driving flank [rad] (nsim,)."""
         return d_theta_wrapped - self.flank
@@ -68,12 +75,13 @@ class BacklashTakeup:
         self._ref = np.where(mask, d_omega, self._ref)
 
     def command(self, d_omega: np.ndarray, d_theta_wrapped: np.ndarray, d_f: np.ndarray, *, dt: float,
-                lead_s: np.ndarray | float = 0.0) -> np.ndarray:
+                lead_s: np.ndarray | float = 0.0, torque_gain: np.ndarray | float = 1.0) -> np.ndarray:
         """Torque demand [N·m] (nsim,), within ±torque_limit_n_m.
 
         ``lead_s`` [s]: how long a demand takes to act (the motor's lag and a tick); the braking curve is followed
         by the gap predicted that far ahead, so the braking starts in time, and the speed loop's gain is kept
-        below LEAD_GAIN_PRODUCT/lead so that a late motor does not make it ring.
+        below LEAD_GAIN_PRODUCT/lead so that a late motor does not make it ring. ``torque_gain``: the motor's real
+        torque gain κ̂ (delivered / demanded), Δω' = −g·κ̂·T + Δf.
         """
         if self._ref is None:
             raise ParameterError("BacklashTakeup.command before start")
@@ -85,5 +93,5 @@ class BacklashTakeup:
         # (twice the curve's deceleration, so the reference keeps up with the curve while braking)
         ref_rate = np.clip((target - self._ref) / dt, -self.decel, 2.0 * self.decel)
         self._ref = self._ref + ref_rate * dt
-        torque = (d_f - ref_rate + k * (d_omega - self._ref)) / self.g
+        torque = (d_f - ref_rate + k * (d_omega - self._ref)) / (self.g * np.asarray(torque_gain, float))
         return np.clip(torque, -self.limit, self.limit)

@@ -4,9 +4,11 @@
 the loop's sensor models deliver (``nsamt_mj.sensor_models``, on the plant's side of the loop) and at each tick
 
 1. steps the state estimator (:class:`~nsamt_mj.controllers.estimator.DrivelineEstimator`) on them and predicts
-   both sides of the dog clutch to the tick's instant;
-2. gives the :class:`~nsamt_mj.controllers.sequencer.ShiftSequencer` those estimates as its measurements and
-   Eq. 20's Δf from the output shaft's estimated deceleration;
+   both sides of the dog clutch to the tick's instant (telling it when the drive motor turns free, where it fits
+   the motor's real torque gain);
+2. gives the :class:`~nsamt_mj.controllers.sequencer.ShiftSequencer` those estimates as its measurements,
+   Eq. 20's Δf from the output shaft's estimated deceleration, the motor's fitted lag and gain and the estimate's
+   uncertainty;
 3. tells the estimator the torque demand it sent.
 
 It is built from :func:`nsamt_mj.params.controller_view`: the plant's environment (road load and its variation,
@@ -61,6 +63,9 @@ class Tcu:
 
     def step(self, readings: Readings) -> Commands:
         t = float(readings.time_s)
+        # The drive motor turns free (only the idlers on it) while the sleeve is in neutral: there its acceleration
+        # shows the motor's real torque gain (the estimator fits it).
+        self.estimator.set_motor_free(self.sequencer.phase == ShiftPhase.SYNCHRONIZE)
         self.estimator.step(readings)
         est = self.estimator.at(t)
         shift_angle = readings.shift_shaft_angle_rad
@@ -86,9 +91,8 @@ class Tcu:
         self.sequencer.road_load_n_m = np.where(neutral, measured, self.params.driveline.road_load_n_m)
         self.road_load_estimate_n_m = est.road_load_n_m(self._coupled_ratio())
         self.delta_theta_std_rad = rel.delta_theta_std_rad
-        lag = getattr(self.sequencer.strategy_impl, "set_motor_lag", None)
-        if lag is not None:
-            lag(self.estimator.torque_lag_s)
+        self.sequencer.set_motor_model(self.estimator.torque_lag_s, self.estimator.torque_gain)
+        self.sequencer.set_estimate_uncertainty(rel.delta_theta_std_rad, rel.delta_omega_std_rad_per_s)
         cmd = self.sequencer.step(seen)
         self.estimator.command(t, cmd.drive_torque_demand_n_m)
         return cmd

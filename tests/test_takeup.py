@@ -120,3 +120,51 @@ def test_a_retiming_the_planner_cannot_meet_fails_only_its_simulation():
     assert seq.phase[1] == ShiftPhase.FAILED and "cannot be re-timed" in seq.failure[1]
     assert seq.phase[0] != ShiftPhase.FAILED and seq.phase[2] != ShiftPhase.FAILED
     assert strategy.arrival_s[0] > 0.25 and strategy.arrival_s[2] > 0.26
+
+
+def _disengaging(nsim: int, *, d_omega: float = -65.0, theta_std_rad: float = 3e-4):
+    """An active sequencer whose sleeves have just been planned out of the old gear (1→2 at the defaults)."""
+    from nsamt_mj.controllers.strategy import ShiftTick
+
+    p = Params()
+    seq = ShiftSequencer(p, nsim, "active")
+    x0 = -3.5e-3
+    seq.tracker.reset(np.full(nsim, x0 / p.shift_actuator.finger_length_m), 0.0)
+    strategy = seq.strategy_impl
+    strategy.set_estimate_uncertainty(np.full(nsim, theta_std_rad), np.full(nsim, 0.25))
+
+    def tick(t: float, w: float) -> ShiftTick:
+        return ShiftTick(t=np.full(nsim, t), xi=np.full(nsim, x0), d_omega=np.full(nsim, w),
+                         d_theta=np.linspace(0.0, 0.25, nsim), d_f=np.full(nsim, -2.4),
+                         delivered_torque_n_m=np.zeros(nsim))
+
+    strategy.start_disengage(np.ones(nsim, bool), tick(0.02, d_omega))
+    return seq, strategy, tick
+
+
+def test_the_plan_is_stretched_while_the_sleeve_is_in_the_old_gear_when_the_motor_needs_more():
+    """Δω swings while the sleeve is still in the old gear: a plan made for −65 rad/s is made again, before the old
+    ring is cleared, for the −75 rad/s seen 5 ms later, and then leaves the motor its earliest alignment plus the
+    margin."""
+    seq, strategy, tick = _disengaging(3)
+    first = strategy.arrival_s.copy()
+    later = tick(0.025, -75.0)
+    strategy._recheck_disengage(later)
+    assert np.all(strategy.arrival_s > first + 1e-3)
+    need = strategy._need_s(later, np.arange(3), strategy._clear_s)
+    assert np.all(strategy.arrival_s >= need - 1e-9)
+    assert np.all(seq.phase == ShiftPhase.DISENGAGE)
+
+
+def test_the_arrival_margin_grows_with_the_estimates_uncertainty():
+    _, sure, _ = _disengaging(1, theta_std_rad=1e-4)
+    _, unsure, _ = _disengaging(1, theta_std_rad=5e-3)
+    ids = np.arange(1)
+    assert unsure._margin_s(ids)[0] > sure._margin_s(ids)[0] + 1e-3
+
+
+def test_a_shift_whose_angle_estimate_is_too_uncertain_is_refused_in_gear():
+    """3σ of Δθ beyond half of the half window: refused before the sleeve leaves the gear, with the reason."""
+    seq, _, _ = _disengaging(1, theta_std_rad=0.02)
+    assert seq.phase[0] == ShiftPhase.FAILED
+    assert "angle estimate" in seq.failure[0] and "stays in gear" in seq.failure[0]
