@@ -7,6 +7,11 @@ the sensor models and the state estimator with the environment apart (``nsamt_mj
 per level and strategy, and for each imperfection the largest level at which the active strategy has no clash.
 
     python experiments/robustness_sensing.py --angles 32 --speeds 100
+    python experiments/robustness_sensing.py --must-show          # the issue's acceptance run (long: ~1 h of CPU)
+
+``--must-show`` runs the realistic combination at 200 angles × 60/100/160 rad/s for both strategies and checks it
+(0 active clashes, the active peak axial force ≤ 5 % of the conventional median, take-up ≤ 0.5 kN·m, shift time
+≤ 350 ms), and each imperfection alone at the issue's levels (``--single-angles`` per speed).
 """
 
 from __future__ import annotations
@@ -33,25 +38,51 @@ IDEAL = {"mode": "realistic", "resolver_bits_per_electrical_rev": 16, "resolver_
          "can_delay_ticks": 0, "local_delay_ticks": 0}
 """Near-ideal sensors through the same models: each sweep changes one thing from here."""
 
+def _skew(s: float) -> dict:
+    return {"sensors": {**IDEAL, "tone_wheel_latency_s": s * 1e-3}}
+
+
+def _latency(k: int) -> dict:
+    return {"sensors": {**IDEAL, "can_delay_ticks": k, "local_delay_ticks": k}}
+
+
+def _lag(x: float) -> dict:
+    return {"sensors": IDEAL, "drive_motor": {"true_torque_lag_scale": x}}
+
+
+def _gain(g: float) -> dict:
+    return {"sensors": IDEAL, "drive_motor": {"true_torque_gain": g}}
+
+
+def _resolver(b: int) -> dict:
+    return {"sensors": {**IDEAL, "resolver_bits_per_electrical_rev": b, "resolver_pole_pairs": 1,
+                        "resolver_noise_electrical_rad": 4e-4}}
+
+
+COMBINATION = {"drive_motor": {"true_torque_lag_scale": 2.0, "true_torque_gain": 0.95},
+               "environment": {"road_load_step_n_m": 100.0}}
+"""The issue's realistic combination: default sensors (1 CAN tick), the motor's true lag 2× and torque −5 % off
+nominal, an unannounced +100 N·m road-load step during the synchronisation."""
+
 SWEEPS: dict[str, list[tuple[str, dict]]] = {
-    "output/motor sample skew [ms]": [
-        (f"{s:g}", {"sensors": {**IDEAL, "tone_wheel_latency_s": s * 1e-3}}) for s in (0.0, 2.0, 4.0)],
-    "latency on all sensors [ticks]": [
-        (f"{k}", {"sensors": {**IDEAL, "can_delay_ticks": k, "local_delay_ticks": k}}) for k in (1, 3, 5)],
-    "drive-motor torque lag [× nominal]": [
-        (f"{x:g}", {"sensors": IDEAL, "drive_motor": {"true_torque_lag_scale": x}}) for x in (2.0, 3.0, 4.0)],
-    "drive-motor torque below demand [%]": [
-        (f"{e:g}", {"sensors": IDEAL, "drive_motor": {"true_torque_gain": 1 - e / 100}}) for e in (20.0, 30.0)],
-    "drive-motor torque above demand [%]": [
-        (f"{e:g}", {"sensors": IDEAL, "drive_motor": {"true_torque_gain": 1 + e / 100}}) for e in (20.0, 30.0)],
-    "resolver [bit per mech. rev.]": [
-        (f"{b}", {"sensors": {**IDEAL, "resolver_bits_per_electrical_rev": b, "resolver_pole_pairs": 1,
-                              "resolver_noise_electrical_rad": 4e-4}}) for b in (10, 8)],
-    "realistic combination": [
-        ("default sensors, lag 2×, torque −5 %, +100 N·m step", {
-            "drive_motor": {"true_torque_lag_scale": 2.0, "true_torque_gain": 0.95},
-            "environment": {"road_load_step_n_m": 100.0}})],
+    "output/motor sample skew [ms]": [(f"{s:g}", _skew(s)) for s in (0.0, 2.0, 4.0)],
+    "latency on all sensors [ticks]": [(f"{k}", _latency(k)) for k in (1, 3, 5)],
+    "drive-motor torque lag [× nominal]": [(f"{x:g}", _lag(x)) for x in (2.0, 3.0, 4.0)],
+    "drive-motor torque below demand [%]": [(f"{e:g}", _gain(1 - e / 100)) for e in (20.0, 30.0)],
+    "drive-motor torque above demand [%]": [(f"{e:g}", _gain(1 + e / 100)) for e in (20.0, 30.0)],
+    "resolver [bit per mech. rev.]": [(f"{b}", _resolver(b)) for b in (10, 8)],
+    "realistic combination": [("default sensors, lag 2×, torque −5 %, +100 N·m step", COMBINATION)],
 }
+
+MUST_SHOW: dict[str, list[tuple[str, dict]]] = {
+    "output/motor sample skew [ms]": [("2", _skew(2.0))],
+    "latency on all sensors [ticks]": [("3", _latency(3))],
+    "drive-motor torque lag [× nominal]": [("3", _lag(3.0))],
+    "drive-motor torque below demand [%]": [("20", _gain(0.8))],
+    "drive-motor torque above demand [%]": [("20", _gain(1.2))],
+    "resolver [bit per mech. rev.]": [("10", _resolver(10))],
+}
+"""Each imperfection alone at the level the issue asks 0 active clashes up to."""
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -60,64 +91,76 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--speeds", type=float, nargs="+", default=[100.0], help="output speeds [rad/s]")
     ap.add_argument("--only", nargs="*", default=None, help="sweeps to run (prefix of their names)")
     ap.add_argument("--out", type=Path, default=Path("out/robustness"))
+    ap.add_argument("--must-show", action="store_true",
+                    help="the issue's acceptance run: the combination at --combination-angles × 60/100/160 rad/s, "
+                         "each imperfection alone at its level with --single-angles per speed")
+    ap.add_argument("--combination-angles", type=int, default=200)
+    ap.add_argument("--single-angles", type=int, default=16)
     args = ap.parse_args(argv)
     base = Params()
     pitch = geometry.pitch_rad(base.teeth)
-    angles = np.arange(args.angles) * pitch / args.angles
-    all_angles = np.tile(angles, len(args.speeds))
-    speeds = np.repeat(args.speeds, args.angles)
     rows = []
     t_start = time.time()
-    for sweep, levels in SWEEPS.items():
+    if args.must_show:
+        plan = [(s, lv, args.single_angles, [60.0, 100.0, 160.0]) for s, lv in MUST_SHOW.items()]
+        plan.insert(0, ("realistic combination", SWEEPS["realistic combination"], args.combination_angles,
+                        [60.0, 100.0, 160.0]))
+    else:
+        plan = [(s, lv, args.angles, args.speeds) for s, lv in SWEEPS.items()]
+    for sweep, levels, n_angles, speed_list in plan:
         if args.only is not None and not any(sweep.startswith(o) for o in args.only):
             continue
+        angles = np.arange(n_angles) * pitch / n_angles
+        all_angles = np.tile(angles, len(speed_list))
+        speeds = np.repeat(speed_list, n_angles)
         for label, over in levels:
             p = base.replace(**over)
             for strategy in ("active", "conventional"):
                 r = run_sensed_shift(p, strategy, all_angles, output_speed_rad_per_s=speeds)
-                clash = r.clash_events > 0
-                row = {"sweep": sweep, "level": label, "strategy": strategy, "n": len(all_angles),
-                       "clashes": int(clash.sum()), "failed": int(r.failed.sum()),
-                       "peak_axial_force_median_n": float(np.median(r.peak_axial_force_n)),
-                       "peak_axial_force_max_n": float(np.max(r.peak_axial_force_n)),
-                       "takeup_torque_max_n_m": float(np.max(r.peak_circumferential_torque_n_m)),
-                       "shift_time_max_ms": float(np.nanmax(r.shift_time_s) * 1e3) if np.any(
-                           np.isfinite(r.shift_time_s)) else None,
-                       "failures": sorted({f for f in r.failure_reason if f})[:3]}
-                rows.append(row)
-                print(f"{sweep:38s} {label:10.10s} {strategy:12s} clashes {row['clashes']:3d}/{row['n']} "
-                      f"failed {row['failed']:3d} F med/max {row['peak_axial_force_median_n']:6.0f}/"
-                      f"{row['peak_axial_force_max_n']:6.0f} N take-up {row['takeup_torque_max_n_m']:6.0f} N·m "
-                      f"T max {row['shift_time_max_ms']} ms  ({time.time() - t_start:.0f} s)", flush=True)
+                for row in _rows(sweep, label, strategy, r, speeds, speed_list):
+                    rows.append(row)
+                    print(f"{sweep:38s} {label:10.10s} {strategy:12s} {row['speeds']:>12s} clashes "
+                          f"{row['clashes']:3d}/{row['n']} failed {row['failed']:3d} F med/max "
+                          f"{row['peak_axial_force_median_n']:6.0f}/{row['peak_axial_force_max_n']:6.0f} N take-up "
+                          f"{row['takeup_torque_max_n_m']:6.0f} N·m T max {row['shift_time_max_ms']} ms  "
+                          f"({time.time() - t_start:.0f} s)", flush=True)
+    rows_all = [r for r in rows if r["speeds"] == "all"]
     thresholds = {}
-    for sweep in dict.fromkeys(r["sweep"] for r in rows):
+    for sweep in dict.fromkeys(r["sweep"] for r in rows_all):
         ok = None
-        for r in rows:
+        for r in rows_all:
             if r["sweep"] == sweep and r["strategy"] == "active":
                 if r["clashes"] or r["failed"]:
                     break
                 ok = r["level"]
         thresholds[sweep] = ok
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "robustness_sensing.json").write_text(json.dumps(
-        {"angles": args.angles, "speeds_rad_per_s": args.speeds, "rows": rows,
-         "largest_level_without_active_clash": thresholds}, indent=1))
-    lines = ["| imperfection | level | strategy | clashes | failed | peak axial force med/max [N] | take-up max "
-             "[N·m] | shift time max [ms] |", "|---|---|---|---|---|---|---|---|"]
+    checks = _must_show_checks(rows_all) if args.must_show else {}
+    name = "robustness_must_show" if args.must_show else "robustness_sensing"
+    (args.out / f"{name}.json").write_text(json.dumps(
+        {"angles": args.combination_angles if args.must_show else args.angles,
+         "single_angles": args.single_angles if args.must_show else None,
+         "speeds_rad_per_s": [60.0, 100.0, 160.0] if args.must_show else args.speeds, "rows": rows,
+         "largest_level_without_active_clash": thresholds, "must_show": checks}, indent=1, ensure_ascii=False))
+    lines = ["| imperfection | level | strategy | speeds [rad/s] | clashes | failed | peak axial force med/max [N] | "
+             "take-up max [N·m] | shift time median/max [ms] |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r['sweep']} | {r['level']} | {r['strategy']} | {r['clashes']}/{r['n']} | {r['failed']} "
-                     f"| {r['peak_axial_force_median_n']:.0f} / {r['peak_axial_force_max_n']:.0f} | "
-                     f"{r['takeup_torque_max_n_m']:.0f} | {r['shift_time_max_ms']} |")
+        lines.append(f"| {r['sweep']} | {r['level']} | {r['strategy']} | {r['speeds']} | {r['clashes']}/{r['n']} | "
+                     f"{r['failed']} | {r['peak_axial_force_median_n']:.0f} / {r['peak_axial_force_max_n']:.0f} | "
+                     f"{r['takeup_torque_max_n_m']:.0f} | {r['shift_time_median_ms']} / {r['shift_time_max_ms']} |")
     lines += ["", "| imperfection | largest level with 0 active clashes |", "|---|---|"]
     lines += [f"| {k} | {v} |" for k, v in thresholds.items()]
-    (args.out / "robustness_sensing.md").write_text("\n".join(lines) + "\n")
-    sweeps = [s for s in thresholds if len(SWEEPS[s]) > 1]
+    if checks:
+        lines += ["", "| Must show (combination) | value | limit | met |", "|---|---|---|---|"]
+        lines += [f"| {k} | {v['value']} | {v['limit']} | {v['met']} |" for k, v in checks.items()]
+    (args.out / f"{name}.md").write_text("\n".join(lines) + "\n")
+    sweeps = [s for s in thresholds if len([r for r in rows_all if r["sweep"] == s]) > 2]
     if sweeps:
         fig, axes = plt.subplots(2, len(sweeps), figsize=(3.2 * len(sweeps), 5.5), squeeze=False,
                                  constrained_layout=True)
         for j, sweep in enumerate(sweeps):
             for strategy, style in (("active", "o-"), ("conventional", "s--")):
-                rs = [r for r in rows if r["sweep"] == sweep and r["strategy"] == strategy]
+                rs = [r for r in rows_all if r["sweep"] == sweep and r["strategy"] == strategy]
                 x = [r["level"] for r in rs]
                 axes[0, j].plot(x, [100 * r["clashes"] / r["n"] for r in rs], style, label=strategy)
                 axes[1, j].plot(x, [r["peak_axial_force_max_n"] for r in rs], style, label=strategy)
@@ -126,8 +169,49 @@ def main(argv: list[str] | None = None) -> None:
         axes[0, 0].set_ylabel("shifts with a clash [%]")
         axes[1, 0].set_ylabel("peak axial force, max [N]")
         axes[0, 0].legend(fontsize=7)
-        fig.savefig(args.out / "robustness_sensing.png", dpi=120)
+        fig.savefig(args.out / f"{name}.png", dpi=120)
     print(json.dumps(thresholds, indent=1, ensure_ascii=False))
+
+
+def _rows(sweep: str, label: str, strategy: str, r, speeds: np.ndarray, speed_list: list[float]) -> list[dict]:
+    """The batch's row over all its speeds ("all"), and one per speed where it has several."""
+    out = []
+    groups = [("all", np.ones(len(speeds), bool))]
+    if len(speed_list) > 1:
+        groups += [(f"{w:g}", speeds == w) for w in speed_list]
+    for key, m in groups:
+        t = r.shift_time_s[m]
+        done = np.isfinite(t)
+        out.append({"sweep": sweep, "level": label, "strategy": strategy, "speeds": key, "n": int(m.sum()),
+                    "clashes": int((r.clash_events[m] > 0).sum()), "failed": int(r.failed[m].sum()),
+                    "peak_axial_force_median_n": float(np.median(r.peak_axial_force_n[m])),
+                    "peak_axial_force_max_n": float(np.max(r.peak_axial_force_n[m])),
+                    "takeup_torque_max_n_m": float(np.max(r.peak_circumferential_torque_n_m[m])),
+                    "shift_time_median_ms": round(float(np.median(t[done]) * 1e3), 1) if done.any() else None,
+                    "shift_time_max_ms": round(float(np.max(t[done]) * 1e3), 1) if done.any() else None,
+                    "failures": sorted({f for f, x in zip(r.failure_reason, m, strict=True) if x and f})[:3]})
+    return out
+
+
+def _must_show(rows: list[dict], strategy: str) -> dict:
+    return next(r for r in rows if r["sweep"] == "realistic combination" and r["strategy"] == strategy)
+
+
+def _must_show_checks(rows: list[dict]) -> dict:
+    """The issue's Must-show points for the combination, from the rows over all speeds."""
+    act, conv = _must_show(rows, "active"), _must_show(rows, "conventional")
+    limit_n = 0.05 * conv["peak_axial_force_median_n"]
+    return {
+        "active clashes": {"value": f"{act['clashes']}/{act['n']}", "limit": "0", "met": act["clashes"] == 0},
+        "active failed": {"value": act["failed"], "limit": "0", "met": act["failed"] == 0},
+        "active peak axial force max [N]": {"value": round(act["peak_axial_force_max_n"], 1),
+                                            "limit": f"5 % of conventional median = {limit_n:.1f}",
+                                            "met": act["peak_axial_force_max_n"] <= limit_n},
+        "active take-up max [N·m]": {"value": round(act["takeup_torque_max_n_m"], 1), "limit": "500",
+                                     "met": act["takeup_torque_max_n_m"] <= 500.0},
+        "active shift time max [ms]": {"value": act["shift_time_max_ms"], "limit": "350",
+                                       "met": act["shift_time_max_ms"] is not None and act["shift_time_max_ms"] <= 350},
+    }
 
 
 if __name__ == "__main__":
