@@ -170,7 +170,27 @@ def main(argv: list[str] | None = None) -> None:
         axes[1, 0].set_ylabel("peak axial force, max [N]")
         axes[0, 0].legend(fontsize=7)
         fig.savefig(args.out / f"{name}.png", dpi=120)
+    elif thresholds:
+        _bars(rows_all, list(thresholds), args.out / f"{name}.png")
     print(json.dumps(thresholds, indent=1, ensure_ascii=False))
+
+
+def _bars(rows: list[dict], sweeps: list[str], path: Path) -> None:
+    """One level per imperfection (the Must-show run): clash rate and peak axial force per strategy as bars."""
+    fig, axes = plt.subplots(2, 1, figsize=(1.6 * len(sweeps) + 2.0, 6.0), constrained_layout=True)
+    x = np.arange(len(sweeps))
+    for k, (strategy, color) in enumerate((("active", "tab:blue"), ("conventional", "tab:orange"))):
+        rs = [next(r for r in rows if r["sweep"] == s and r["strategy"] == strategy) for s in sweeps]
+        axes[0].bar(x + (k - 0.5) * 0.4, [100 * r["clashes"] / r["n"] for r in rs], 0.4, color=color,
+                    label=strategy)
+        axes[1].bar(x + (k - 0.5) * 0.4, [r["peak_axial_force_max_n"] for r in rs], 0.4, color=color)
+    labels = [f"{s}\n{next(r['level'] for r in rows if r['sweep'] == s)[:24]}" for s in sweeps]
+    for ax in axes:
+        ax.set_xticks(x, labels, fontsize=6)
+    axes[0].set_ylabel("shifts with a clash [%]")
+    axes[1].set_ylabel("peak axial force, max [N]")
+    axes[0].legend(fontsize=7)
+    fig.savefig(path, dpi=120)
 
 
 def _rows(sweep: str, label: str, strategy: str, r, speeds: np.ndarray, speed_list: list[float]) -> list[dict]:
