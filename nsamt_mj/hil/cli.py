@@ -143,7 +143,8 @@ def summary_table(r: dict) -> str:
         if side not in r:
             continue
         t = r[side]["timing"]
-        rows += [[f"{side}: tick period p50/p99/max [ms]", _q(t["period_ms"])],
+        rows += [[f"{side}: scheduling", str(r[side].get("cpu", {}).get("scheduling", "—"))],
+                 [f"{side}: tick period p50/p99/max [ms]", _q(t["period_ms"])],
                  [f"{side}: jitter |period − nominal| p50/p99/max [µs]", _q(t["jitter_us"], "{:.1f}")],
                  [f"{side}: work per tick p50/p99/max [ms]", _q(t["work_ms"])],
                  [f"{side}: deadline misses / ticks (hit %)",
@@ -173,6 +174,8 @@ def summary_table(r: dict) -> str:
         text += (f"; during the ticks the {ld['cpus']} CPUs were {ld['machine_busy_percent']:.0f} % busy: "
                  f"{ld['this_run_percent']:.0f} % this run (busy-waits included), "
                  f"{ld['other_work_percent']:.0f} % other work")
+        if ld.get("steal_percent") is not None:
+            text += f"; the host did not run them {ld['steal_percent']:.1f} % of the time (steal)"
     text += ")\n"
     text += table(rows, ["", "value"])
     if "metrics" in r:
