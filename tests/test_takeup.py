@@ -168,3 +168,24 @@ def test_a_shift_whose_angle_estimate_is_too_uncertain_is_refused_in_gear():
     seq, _, _ = _disengaging(1, theta_std_rad=0.02)
     assert seq.phase[0] == ShiftPhase.FAILED
     assert "angle estimate" in seq.failure[0] and "stays in gear" in seq.failure[0]
+
+
+def test_a_sleeve_in_neutral_waits_before_the_tips_when_the_angle_estimate_degrades():
+    """The estimate's 3σ Δθ band grows past the window while the motor synchronises: the sleeve stops short of the
+    tips instead of pushing into a tooth it cannot locate, and the shift fails (the sleeve in neutral) when the
+    estimate does not come back."""
+    from nsamt_mj.controllers.active import WAIT_BEFORE_TIPS_M, WAIT_TIMEOUT_S
+
+    seq, strategy, tick = _disengaging(2)
+    t_sync = 0.16  # the sleeve moves towards neutral, still far enough from the tips to stop
+    seq.machine.enter(np.ones(2, bool), ShiftPhase.SYNCHRONIZE, np.full(2, t_sync))
+    strategy.set_estimate_uncertainty(np.array([3e-4, 0.02]), np.full(2, 0.25))
+    strategy._wait_for_the_estimate(tick(t_sync, -10.0))
+    assert np.isnan(strategy._waiting_since[0]) and strategy._waiting_since[1] == t_sync
+    s = strategy.geo.direction.sign
+    late = t_sync + 0.5  # after the stop (the trajectory holds its end)
+    xi = s * seq.tracker.trajectory.sample(np.full(2, late))[1, 0]
+    assert xi == pytest.approx(strategy.geo.tips_m - WAIT_BEFORE_TIPS_M, abs=1e-7)  # stopped short of the tips
+    strategy._wait_for_the_estimate(tick(t_sync + WAIT_TIMEOUT_S + 0.002, 0.0))
+    assert seq.phase[1] == ShiftPhase.FAILED and "stayed too uncertain" in seq.failure[1]
+    assert seq.phase[0] == ShiftPhase.SYNCHRONIZE
