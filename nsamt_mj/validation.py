@@ -518,7 +518,7 @@ def check_flank_pieces(params: Params) -> list[Check]:
     """A sleeve sliding to depth along flanks it presses in by 5 and 20 µm: no contact of a ring tooth's flank piece
     has a normal steeper than the lead-in's incline (a square-edged piece meets the sleeve's chamfer, 0.87 axial)."""
     ref = contact_checks.lead_in_normal_z(params)
-    return [_relative_check(f"flank slide pressed in {pen * 1e6:g} µm: steepest flank-piece contact normal |n_z|",
+    return [_relative_check(f"flank slide, {pen * 1e6:g} µm into the flanks: steepest flank-piece normal |n_z|",
                             ref, got, 0.01, "the lead-in's incline; every edge depth from the chamfer base to full "
                                             "engagement in 2 µm steps")
             for pen, got in contact_checks.flank_piece_normals(params).items()]
