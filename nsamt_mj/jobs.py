@@ -162,5 +162,5 @@ def track_table(result: dict) -> str:
     rows = [[label, *(_fmt(result[n][k], 1, d) for n in names)] for k, label, d in keys]
     text = table(rows, ["metric", "ESO + backstepping", "PID"])
     corr = result["eso_disturbance_correlation"]
-    text += f"\nESO disturbance estimate vs injected disturbance: correlation {corr:.3f}"
+    text += f"\nESO disturbance estimate (≤ 50 Hz) vs injected disturbance: correlation {corr:.3f}"
     return text

@@ -361,8 +361,11 @@ class ControlParams(_Group):
     backstepping_lambda: tuple[float, float, float] = _p(
         (80.0, 90.0, 12.0), "λ1, λ2, λ3 of the backstepping law (the paper's Sec. 4 values)", 0.0, _INF, lo_open=True)
     eso_bandwidth_rad_per_s: float = _positive(
-        700.0, "ω_o: all four ESO poles at -ω_o (bandwidth parametrisation); 4·atan(ω/ω_o) = 16° of lag on the "
-               "8 Hz default disturbance, ω_o·dt = 0.7 < 1 at 1 kHz")
+        400.0, "ω_o: all four ESO poles at -ω_o (bandwidth parametrisation). 400: the smallest tracking error on the "
+               "default shift-shaft sensor (18 bit, noise; nsamt-mj track: RMS 0.0023 mm; 700: 0.028 mm, the "
+               "observer's ω_o⁴ gain on the quantisation makes the law chatter at the voltage limits; 300: 0.0032 "
+               "mm); with an exact sensor 700 gives 0.0012 mm. 4·atan(ω/ω_o) = 28° of lag on the 8 Hz default "
+               "disturbance, ω_o·dt = 0.4 at 1 kHz")
     pid_kp_v_per_rad: float = _nonneg(
         31.0, "PID proportional gain on the shift-shaft angle [V/rad]. All four PID defaults are "
               "nsamt_mj.controllers.pid.tune_pid on the nominal model of the default actuator and sleeve "

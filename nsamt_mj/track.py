@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
+import scipy.signal
 
 from nsamt_mj import disturbance, geometry
 from nsamt_mj.controllers.sequencer import parse_enum
@@ -17,18 +18,24 @@ from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
 from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
 from nsamt_mj.driveline import tracking_error_m
 from nsamt_mj.environment import Environment
-from nsamt_mj.interfaces import Commands, Measurements, Observer
+from nsamt_mj.interfaces import Commands, Measurements, Observer, Readings
 from nsamt_mj.model import compile_model
-from nsamt_mj.params import Params
+from nsamt_mj.params import Params, controller_view
+from nsamt_mj.sensor_models import SensorModels
 from nsamt_mj.sim import ClosedLoop, Trace, TraceRecorder
 from nsamt_mj.state import make_state
 
+DISTURBANCE_BAND_HZ = 50.0
+"""Band of the ESO's disturbance estimate that is compared with the injected disturbance (8 Hz by default) [Hz]."""
 SETTLING_BAND_M = 0.05e-3
 """|error| band for the settling time [m]: 50 µm, the RMS error the tracking must beat."""
 
 
 class TrackingController:
-    """Closed-loop controller of the tracking experiment: a trajectory for the shift actuator, zero drive torque."""
+    """Closed-loop controller of the tracking experiment: a trajectory for the shift actuator, zero drive torque.
+
+    It reads the shift-shaft angle and the time of its step's input: the sensor models' :class:`Readings` in
+    :func:`run_tracking`, or the exact :class:`Measurements` of a loop without sensor models."""
 
     def __init__(self, params: Params, nsim: int, law: TrackingLaw | str, trajectory: SleeveTrajectory,
                  theta0_rad: np.ndarray) -> None:
@@ -39,8 +46,9 @@ class TrackingController:
         self.nsim = nsim
         self.done = np.zeros(nsim, bool)
 
-    def step(self, meas: Measurements) -> Commands:
-        u = self.tracker.step(meas.time_s, meas.shift_shaft_angle_rad)
+    def step(self, meas: Measurements | Readings) -> Commands:
+        t = np.broadcast_to(np.asarray(meas.time_s, float), (self.nsim,))
+        u = self.tracker.step(t, meas.shift_shaft_angle_rad)
         sig = self.tracker.signals()
         sig["tracking_active"] = np.ones(self.nsim)
         return Commands(shift_voltage_v=u, drive_torque_demand_n_m=np.zeros(self.nsim), signals=sig)
@@ -104,14 +112,17 @@ def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.3,
     law = parse_enum(TrackingLaw, "law", law)
     model = tracking_model(params)
     layout = geometry.axial_layout(params.teeth)
-    # The sleeve interference of Sec. 4 is the environment's (no drive torque, no road load in this run).
-    loop = ClosedLoop(model, params, 1, environment=Environment(params, 1, road_load_n_m=0.0))
+    # The sleeve interference of Sec. 4 is the environment's (no drive torque, no road load in this run); the
+    # controller reads the shift-shaft angle sensor of params.sensors (realistic by default) and knows only the
+    # controller's view of the parameters.
+    loop = ClosedLoop(model, params, 1, environment=Environment(params, 1, road_load_n_m=0.0),
+                      sensors=SensorModels(params, 1))
     initial = make_state(model, params, sleeve_position_m=0.0, output_speed_rad_per_s=0.0,
                          motor_speed_rad_per_s=0.0)
     t_start = 0.01  # a few ticks of holding first: the observer starts from rest, as the plant does
     traj = plan_move(np.zeros(1), np.full(1, layout.engaged_m), limits=ShiftActuatorTracker(params, 1).limits,
                      start_time_s=np.full(1, t_start))
-    ctrl = TrackingController(params, 1, law, traj, np.zeros(1))
+    ctrl = TrackingController(controller_view(params), 1, law, traj, np.zeros(1))
     recorder = TraceRecorder(loop, 0)
     t_end = float(traj.end_time_s[0])
     extra = list(observers(loop)) if observers else []
@@ -122,7 +133,10 @@ def run_tracking(params: Params, law: TrackingLaw | str, *, hold_s: float = 0.3,
     err_true = tr["sleeve_position_m"] - ref
     # The ESO's disturbance estimate against the injected one, both as d [rad/s³], at the control ticks (the
     # estimate is held between ticks) while the disturbance acts.
-    d_hat = tr["signal/eso_disturbance_rad_per_s3"]
+    # The estimate is compared in the disturbance's band: the sensor's quantisation and noise put broadband noise on
+    # it that the plant filters anyway (zero-phase, so the band limit adds no lag of its own).
+    b, a = scipy.signal.butter(2, DISTURBANCE_BAND_HZ, fs=1.0 / params.simulation.timestep_s)
+    d_hat = scipy.signal.filtfilt(b, a, tr["signal/eso_disturbance_rad_per_s3"])
     d_true = disturbance.lumped_disturbance_rad_per_s3(tick_times_s(tr["time_s"], params), params)
     on = tr["time_s"] >= max(params.disturbance.onset_s, t_start)
     corr = float(np.corrcoef(d_hat[on], d_true[on])[0, 1]) if np.std(d_true[on]) > 0 else float("nan")

@@ -117,7 +117,7 @@ def test_track_json(capsys, tmp_path):
         assert result[law]["max_error_mm"] >= result[law]["rms_error_mm"]
     assert result["backstepping"]["rms_error_mm"] <= 0.05
     assert result["pid"]["rms_error_mm"] >= 5 * result["backstepping"]["rms_error_mm"]
-    assert result["eso_disturbance_correlation"] >= 0.9
+    assert result["eso_disturbance_correlation"] >= 0.75
     assert json.loads((tmp_path / "tracking_metrics.json").read_text())["backstepping"] == result["backstepping"]
 
 

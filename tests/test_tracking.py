@@ -65,7 +65,18 @@ def test_errors_are_what_the_trace_says(backstepping):
 
 
 def test_eso_estimates_the_injected_disturbance(backstepping):
-    assert backstepping.eso_disturbance_correlation >= 0.9
+    # Through the default (18-bit, noisy) shift-shaft sensor, in the disturbance's band.
+    assert backstepping.eso_disturbance_correlation >= 0.75
+
+
+def test_with_an_exact_sensor_a_faster_eso_tracks_the_disturbance_closer():
+    """The ESO's bandwidth trades disturbance estimation against sensor noise: with the exact angle the paper's
+    faster observer follows the disturbance more closely and tracks tighter."""
+    exact = P.replace(sensors={"mode": "ideal"}, control={"eso_bandwidth_rad_per_s": 700.0})
+    fast = run_tracking(exact, "backstepping")
+    default = run_tracking(P.replace(sensors={"mode": "ideal"}), "backstepping")
+    assert fast.eso_disturbance_correlation >= 0.9
+    assert fast.rms_error_mm < default.rms_error_mm
 
 
 def test_backstepping_meets_the_requirement_with_parameter_uncertainty():

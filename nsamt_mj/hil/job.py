@@ -89,7 +89,7 @@ def make_controller(job: HilJob, params: Params) -> Controller:
     """The offline run's controller for ``job``, a batch of one: :func:`~nsamt_mj.track.run_tracking`'s
     :class:`~nsamt_mj.track.TrackingController`, or :func:`~nsamt_mj.shift.run_shift`'s TCU."""
     if job.job == "track":
-        return TrackingController(params, 1, job.law, track_trajectory(params), np.zeros(1))
+        return TrackingController(controller_view(params), 1, job.law, track_trajectory(params), np.zeros(1))
     seq = ShiftSequencer(controller_view(params), 1, job.strategy, job.direction, job.law)
     # The TCU's prior, as run_shift gives it: the speeds its sensors showed before the shift (the shift speed the
     # initial state is built with).
@@ -123,12 +123,12 @@ class Plant:
 def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
     """The plant of ``job`` as the offline run builds it (``nthread`` does not change the result)."""
     model = tracking_model(params) if job.job == "track" else compile_model(params)
-    # The road load and the sleeve interference are the plant's environment, as offline; a shift's TCU reads the
+    # The road load and the sleeve interference are the plant's environment, as offline; the controller reads the
     # sensor models.
     if job.job == "track":
         # The tracking model has collision detection off already: the contact gate would only test every tick.
         loop = ClosedLoop(model, params, 1, nthread=nthread, environment=Environment(params, 1, road_load_n_m=0.0),
-                          contact_gate=False)
+                          sensors=SensorModels(params, 1), contact_gate=False)
     else:
         loop = ClosedLoop(plant_model(model, params), params, 1, nthread=nthread, environment=Environment(params, 1),
                           sensors=SensorModels(params, 1))
