@@ -5,8 +5,8 @@ order:
 
 - the controller process (:mod:`~nsamt_mj.hil.controller`) steps the offline run's own controller object
   (:class:`~nsamt_mj.track.TrackingController`, or a shift's TCU :class:`~nsamt_mj.controllers.tcu.Tcu`, built by
-  :func:`~nsamt_mj.hil.job.make_controller`) once per tick on what the plant sent for its tick: the exact sensors
-  for tracking, the sensor models' readings for a shift, as offline;
+  :func:`~nsamt_mj.hil.job.make_controller`) once per tick on what the plant sent for its tick: the sensor models'
+  readings, as offline (the exact sensors for a loop without sensor models);
 - the plant process (:mod:`~nsamt_mj.hil.plant`) runs the offline closed loop (:class:`~nsamt_mj.sim.ClosedLoop`,
   a batch of one) with the same environment, sensor models and initial state, paced in wall-clock time, and logs
   the columns of the comparison (:mod:`~nsamt_mj.hil.trace_log`).

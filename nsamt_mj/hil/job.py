@@ -4,10 +4,9 @@ runs of :mod:`nsamt_mj.track` and :mod:`nsamt_mj.shift` build them, and the offl
 The controller objects are the offline ones (:class:`~nsamt_mj.track.TrackingController`; for a shift the
 :class:`~nsamt_mj.controllers.tcu.Tcu`, estimator and sequencer, built from the controller's view of the parameters)
 made with the same arguments; the plant is the same :class:`~nsamt_mj.sim.ClosedLoop` (a batch of one) with the same
-environment (:class:`~nsamt_mj.environment.Environment`) and, for a shift, the same sensor models
+environment (:class:`~nsamt_mj.environment.Environment`) and the same sensor models
 (:class:`~nsamt_mj.sensor_models.SensorModels`), from the same initial state. So the controller process receives
-what the offline controller receives (exact sensors for tracking, the TCU's readings for a shift), and the comparison
-isolates timing.
+what the offline controller receives (the sensor models' readings), and the comparison isolates timing.
 """
 
 from __future__ import annotations

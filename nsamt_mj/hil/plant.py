@@ -1,8 +1,8 @@
 """The plant process: MuJoCo (the offline closed loop's :class:`~nsamt_mj.sim.ClosedLoop`, a batch of one) paced in
 wall-clock time, talking to the controller process over the bench link.
 
-At each tick k, due at ``epoch + k·T/rtf``, the plant sends what its controller would read at t_k (the exact sensors
-for tracking, the sensor models' readings for a shift: the loop's own), applies the newest command it has (on time:
+At each tick k, due at ``epoch + k·T/rtf``, the plant sends what its controller would read at t_k (the loop's sensor
+models' readings; the exact sensors in a loop without them), applies the newest command it has (on time:
 the answer to the measurement of tick k−1, computed by the controller during tick k−1; late: the one before, held
 as a DAC holds its output) and advances T of simulated time. So the control path has the one-tick delay of a bench
 whose controller samples, computes and writes its outputs within its own tick. The road load and the sleeve's

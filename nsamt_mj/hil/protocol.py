@@ -9,9 +9,9 @@ followed by a payload whose layout depends only on the kind:
 - HELLO (controller → plant, repeated until answered): job fingerprint u64.
 - START (plant → controller): job fingerprint u64, first tick in ns from now i64, tick period ns i64, ticks u32.
 - MEAS (plant → controller, one per plant tick, ``seq`` = tick): the float64 sensor values of :data:`MEAS_FIELDS`
-  (the model's exact sensors, for the tracking job).
+  (the model's exact sensors, for a loop without sensor models).
 - READINGS (plant → controller, one per plant tick, ``seq`` = tick): what the sensor models deliver to a TCU
-  (:class:`~nsamt_mj.interfaces.Readings`, for the shift job): the float64 values of :data:`READING_FIELDS`, the
+  (:class:`~nsamt_mj.interfaces.Readings`): the float64 values of :data:`READING_FIELDS`, the
   number of tone-wheel edge slots u8, and :data:`MAX_EDGES` slots of each of :data:`EDGE_FIELDS` (NaN beyond).
 - CMD (controller → plant, one per controller step, ``seq`` = the measurement answered): the two commands of
   :data:`CONTROL_FIELDS`, a u32 mask of the signals present and the float64 values of :data:`SIGNALS`.
