@@ -333,6 +333,12 @@ class SensorModels:
 def _compact(times: np.ndarray, values: np.ndarray, *, min_width: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """Edge arrays (nsim, W) with the valid entries moved left in time order, trimmed to the widest row."""
     valid = ~np.isnan(times)
+    if not valid.any():
+        # Most ticks carry no edge: the stable sort of all-invalid rows is the identity, so take the first columns.
+        n, w = times.shape
+        t, v = np.full((n, min_width), np.nan), np.full((n, min_width), np.nan)
+        v[:, :min(w, min_width)] = values[:, :min_width]
+        return t, v
     width = max(int(valid.sum(axis=1).max(initial=0)), min_width)
     key = np.where(valid, times, np.inf)
     order = np.argsort(key, axis=1, kind="stable")[:, :width]
