@@ -4,12 +4,14 @@
 
 Both strategies shift 1→2 from each initial relative angle (default 8 angles over one pitch's clash-free and
 clashing range) at the model's timestep dt and at dt/2, the control period unchanged, with the fixed settle time
-and 3 colliding sleeve teeth as a study does. For every headline metric (shift and engagement time, peak axial
-force during the engagement and under load, peak circumferential torque, clunk torque, peak jerk, vehicle
-acceleration min/max, torque interruption) it reports the relative change |m(dt) − m(dt/2)|/|m(dt/2)|: median,
-p90 and max over the shifts of each strategy and over both (the issue's criterion: ≤ 5 % at the median).
+and 3 colliding sleeve teeth as a study does, the controllers reading the exact state (``sensors.mode = "ideal"``:
+the sensor models sample on the physics step, so with them dt would also change what the TCU measures). For every
+headline metric (shift and engagement time, peak axial force during the engagement and under load, peak
+circumferential torque, clunk torque, peak jerk, vehicle acceleration min/max, torque interruption) it reports the
+relative change |m(dt) − m(dt/2)|/|m(dt/2)|: median, p90 and max over the shifts of each strategy and over both
+(the issue's criterion: ≤ 5 % at the median).
 :func:`nsamt_mj.validation.shift_timestep_convergence` does the work; ``nsamt-mj validate --only shift_timestep``
-runs two of these angles.
+runs four of them (−3°, 2°, 5°, 9°).
 
 Prints a table (``--json``: the result as JSON) and writes ``timestep_convergence.json`` into ``--out`` (default
 ``<repo>/out/convergence/``).

@@ -568,12 +568,15 @@ def shift_timestep_convergence(params: Params, angles_deg=SHIFT_CONVERGENCE_ANGL
     finite (e.g. no axial contact before the flanks) or the shift failed at either step. The shifts run the fixed
     settle time, as the shift table's and a study's do (the settle criterion would cut the acceleration's and jerk's
     peaks, which come with the half-shafts' wind-up), and collide ``colliding_sleeve_teeth`` sleeve teeth, as a
-    study's do (the rings' summed forces are the same; tests/test_collision_subset.py), so the check costs seconds.
+    study's do (the rings' summed forces are the same; tests/test_collision_subset.py), so the check costs seconds,
+    with ideal sensors (``sensors.mode``), so that it measures the physics step and not the sensors' sampling of it.
     """
     from nsamt_mj.shift import run_shift  # the application, above this module's checks of the model
 
     dt = params.simulation.timestep_s
-    base = params.replace(simulation={"colliding_sleeve_teeth": colliding_sleeve_teeth})
+    # The controllers read the exact state: the sensor models find their edges and samples on the physics step, so
+    # with them halving dt also changes what the TCU measures (their timing has its own tests).
+    base = params.replace(simulation={"colliding_sleeve_teeth": colliding_sleeve_teeth}, sensors={"mode": "ideal"})
     half = base.replace(simulation={"timestep_s": dt / 2})
     angles = np.radians(np.asarray(angles_deg, float))
     out: dict[str, dict[str, np.ndarray]] = {}
