@@ -135,7 +135,8 @@ def main(argv: list[str] | None = None) -> None:
                 ok = r["level"]
         thresholds[sweep] = ok
     args.out.mkdir(parents=True, exist_ok=True)
-    checks = _must_show_checks(rows_all) if args.must_show else {}
+    combination = any(r["sweep"] == "realistic combination" for r in rows_all)
+    checks = _must_show_checks(rows_all) if args.must_show and combination else {}
     name = "robustness_must_show" if args.must_show else "robustness_sensing"
     (args.out / f"{name}.json").write_text(json.dumps(
         {"angles": args.combination_angles if args.must_show else args.angles,
