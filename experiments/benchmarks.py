@@ -283,7 +283,8 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
         steps = float(sum(len(ids) for ids, _, _ in rec.ticks) * substeps)
         out[f"study_{strategy}_gated_steps"] = float(sum(int(off.sum()) for _, _, off in rec.ticks) * substeps) / steps
         batch = mjbatch.Batch(model, len(angles))
-        flags = batch.expand("opt.disableflags")
+        gated = any(off.any() for _, _, off in rec.ticks)  # per-simulation options step a batch on one thread
+        flags = batch.expand("opt.disableflags") if gated else None
         detect_on = int(model.opt.disableflags)
         detect_off = detect_on | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
         initial = shift_initial_state(p, ShiftDirection(spec.direction), angles, model, output_speed_rad_per_s=speeds)
@@ -301,7 +302,8 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
             t0, c0 = time.perf_counter(), time.process_time()
             for ids, ctrl, off in rec.ticks:
                 batch.ctrl[ids] = ctrl
-                flags[ids] = np.where(off, detect_off, detect_on)
+                if flags is not None:
+                    flags[ids] = np.where(off, detect_off, detect_on)
                 buf = buffers.get(len(ids))
                 buffers[len(ids)] = batch.rollout(substeps, record=record, ids=ids, out=buf)
             replay, replay_cpu = time.perf_counter() - t0, time.process_time() - c0

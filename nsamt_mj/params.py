@@ -335,9 +335,10 @@ class SimulationParams(_Group):
            "0: all teeth for single shifts and recordings, 3 in studies (4-5x fewer contacts per step); "
            "≥ tooth_count: all", 0, 1000)
     contact_gate: bool = _p(
-        True, "run the control ticks in which no sleeve tooth can touch a ring tooth (axially apart, or inside the "
-              "gaps' clash-free window, with a guard) without MuJoCo's collision detection: the same steps bit for "
-              "bit, at about half the cost of a free step")
+        False, "run the control ticks in which no sleeve tooth can touch a ring tooth (axially apart, or inside the "
+               "gaps' clash-free window, with a guard) without MuJoCo's collision detection: the same steps bit for "
+               "bit, at about half the cost of a free step; but a batch with this per-simulation option steps on one "
+               "thread, so it is on only where a batch runs on one thread anyway (a study's worker processes)")
 
     @property
     def substeps(self) -> int:

@@ -176,13 +176,14 @@ class ClosedLoop:
         self._drive_gain = float(model.actuator_gainprm[a, 0]) if plain else None
         self._force_column = self.index.sensor[SHIFT_MOTOR_FORCE].start
         self._shift_force = np.zeros(nsim)
-        # MuJoCo's collision detection, per simulation: off in gated ticks (and in the sensors' forward).
-        self._flags = self.batch.expand("opt.disableflags")
+        # MuJoCo's collision detection, per simulation: off in gated ticks. A batch with a per-simulation option
+        # steps on one thread, so the option is made per-simulation only with the gate on.
         self._detect_on = int(model.opt.disableflags)
         self._detect_off = self._detect_on | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
         gate = params.simulation.contact_gate if contact_gate is None else contact_gate
         self.contact_gate = ContactGate(model, params, self.index) if gate and ContactGate.applies_to(model) \
             else None
+        self._flags = self.batch.expand("opt.disableflags") if self.contact_gate is not None else None
         self.detection_off = np.zeros(nsim, bool)
         """(nsim,) the simulations that stepped without collision detection in the last tick (the gate's)."""
         self.record_poses = False
@@ -222,7 +223,8 @@ class ClosedLoop:
         b.qvel[:] = initial.qvel
         b.act[:] = initial.act
         b.ctrl[:] = 0.0
-        self._flags[:] = self._detect_on
+        if self._flags is not None:
+            self._flags[:] = self._detect_on
         self.detection_off[:] = False
         b.forward()
         self._shift_force = self._sensordata[:, self._force_column].copy()
@@ -256,7 +258,8 @@ class ClosedLoop:
             out = self._out if len(ids) == self.nsim else self._subset_buffers(len(ids))
             gated = np.zeros(len(ids), bool) if self.contact_gate is None else \
                 self.contact_gate.free(b.qpos[ids], b.qvel[ids], reach_s=period)
-            self._flags[ids] = np.where(gated, self._detect_off, self._detect_on)
+            if self._flags is not None:
+                self._flags[ids] = np.where(gated, self._detect_off, self._detect_on)
             self.detection_off[:] = False
             self.detection_off[ids] = gated
             self.gated_steps += int(gated.sum()) * self.substeps
@@ -294,7 +297,8 @@ class ClosedLoop:
                 # The sensors at the state after the tick (rollout's derived fields are one step behind it):
                 # mj_forward changes no state, and the sensors read depend on no contact (no collision detection).
                 fwd = ids[~failed[ids]]
-                self._flags[fwd] = self._detect_off
+                if self._flags is not None:
+                    self._flags[fwd] = self._detect_off
                 try:
                     b.forward(fwd)
                 except mjbatch.SimulationError as exc:

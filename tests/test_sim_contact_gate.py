@@ -12,7 +12,7 @@ from nsamt_mj.shift import run_shift
 from nsamt_mj.sim import ClosedLoop, ContactGate, TraceRecorder
 from nsamt_mj.state import make_state
 
-P = Params().replace(simulation={"colliding_sleeve_teeth": 3})
+P = Params().replace(simulation={"colliding_sleeve_teeth": 3, "contact_gate": True})
 MODEL = compile_model(P)
 LAYOUT = geometry.axial_layout(P.teeth)
 HALF = geometry.engagement_half_window_rad(P.teeth)
