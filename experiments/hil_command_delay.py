@@ -24,6 +24,7 @@ import numpy as np
 
 from nsamt_mj import params as params_mod
 from nsamt_mj.cli import guard
+from nsamt_mj.hil.cli import format_value
 from nsamt_mj.hil.job import HilJob, make_controller, make_plant, sequencer_summary, shift_summary
 from nsamt_mj.interfaces import Commands, Controller
 from nsamt_mj.shift import run_shift
@@ -80,7 +81,7 @@ def run(args: argparse.Namespace) -> int:
             results.append({"strategy": strategy, "initial_angle_deg": angle,
                             "by_delay_ticks": {str(d): m for d, m in by_delay.items()}})
             for d, m in by_delay.items():
-                rows.append([strategy, f"{angle:g}", str(d)] + [_fmt(m[k]) for k in KEYS])
+                rows.append([strategy, f"{angle:g}", str(d)] + [format_value(m[k]) for k in KEYS])
             print(f"{strategy} {angle:g}° done", file=sys.stderr, flush=True)
     out = {"shift": args.shift, "control_period_s": p.simulation.control_period_s, "runs": results}
     args.out.mkdir(parents=True, exist_ok=True)
@@ -93,14 +94,6 @@ def run(args: argparse.Namespace) -> int:
                            "peak axial [N]", "shift time [s]", "recovered"]))
         print(f"results: {args.out / 'hil_command_delay.json'}")
     return 0
-
-
-def _fmt(v) -> str:
-    if v is None:
-        return "—"
-    if isinstance(v, float):
-        return f"{v:.4g}"
-    return str(v)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -181,12 +181,13 @@ def summary_table(r: dict) -> str:
     if "metrics" in r:
         m = r["metrics"]
         keys = [k for k in m["offline"] if not isinstance(m["offline"][k], list | dict)]
-        mrows = [[k, _fmt(m["offline"].get(k)), _fmt(m["real_time"].get(k))] for k in keys]
+        mrows = [[k, format_value(m["offline"].get(k)), format_value(m["real_time"].get(k))] for k in keys]
         text += "\n" + table(mrows, ["metric", "offline", "real time"])
     return text
 
 
-def _fmt(v) -> str:
+def format_value(v) -> str:
+    """A table cell: floats to 4 significant digits, None as a dash."""
     if v is None:
         return "—"
     if isinstance(v, float):
