@@ -51,6 +51,14 @@ class Tcu:
         self.road_load_estimate_n_m = np.zeros(self.nsim)
         self.output_inertia_kg_m2 = driveline.output_inertia_kg_m2(params)
 
+    @classmethod
+    def after_driving(cls, sequencer: ShiftSequencer, output_speed_rad_per_s: np.ndarray) -> Tcu:
+        """The TCU of a shift that starts from driving in the old gear at ``output_speed_rad_per_s`` (nsim,): its
+        estimator's prior is the speeds its sensors showed then (the motor at i_old times the output)."""
+        w_out = np.asarray(output_speed_rad_per_s, float)
+        i_old, _ = gear_ratios(sequencer.params.driveline, sequencer.direction)
+        return cls(sequencer, initial_output_speed_rad_per_s=w_out, initial_motor_speed_rad_per_s=i_old * w_out)
+
     @property
     def done(self) -> np.ndarray:
         return self.sequencer.done

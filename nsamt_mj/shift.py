@@ -298,10 +298,7 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
                       sensors=sensors)
     initial = shift_initial_state(params, direction, angles, model, output_speed_rad_per_s=output_speed_rad_per_s)
     seq = ShiftSequencer(controller_view(params), nsim, strategy, direction, law)
-    w_out = initial.qvel[:, loop.index.qvel["output_shaft"]].copy()
-    i_old, _ = gear_ratios(params.driveline, direction)
-    # The TCU has been driving before the shift: its prior is the speeds its sensors showed.
-    tcu = Tcu(seq, initial_output_speed_rad_per_s=w_out, initial_motor_speed_rad_per_s=i_old * w_out)
+    tcu = Tcu.after_driving(seq, initial.qvel[:, loop.index.qvel["output_shaft"]].copy())
     contact = ContactMetricsRecorder(loop, params, direction.target_ring,
                                      clash_threshold_n=params.shift.clash_force_threshold_n,
                                      engaged_m=seq.xi_engaged)

@@ -21,10 +21,11 @@ import numpy as np
 from nsamt_mj import geometry
 from nsamt_mj.controllers.phases import ShiftPhase
 from nsamt_mj.controllers.sequencer import ShiftSequencer, Strategy, parse_enum
+from nsamt_mj.controllers.strategy import ShiftGeometry
 from nsamt_mj.controllers.tcu import Tcu
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
 from nsamt_mj.controllers.trajectory import SleeveTrajectory, plan_move
-from nsamt_mj.driveline import ShiftDirection, gear_ratios, tracking_error_m
+from nsamt_mj.driveline import ShiftDirection, tracking_error_m
 from nsamt_mj.environment import Environment, plant_model
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.hil.trace_log import StepLog
@@ -90,11 +91,8 @@ def make_controller(job: HilJob, params: Params) -> Controller:
     if job.job == "track":
         return TrackingController(controller_view(params), 1, job.law, track_trajectory(params), np.zeros(1))
     seq = ShiftSequencer(controller_view(params), 1, job.strategy, job.direction, job.law)
-    # The TCU's prior, as run_shift gives it: the speeds its sensors showed before the shift (the shift speed the
-    # initial state is built with).
-    w_out = np.full(1, params.driveline.output_speed_rad_per_s)
-    i_old, _ = gear_ratios(params.driveline, parse_enum(ShiftDirection, "direction", job.direction))
-    return Tcu(seq, initial_output_speed_rad_per_s=w_out, initial_motor_speed_rad_per_s=i_old * w_out)
+    # The TCU's prior, as run_shift gives it: driving at the shift speed the initial state is built with.
+    return Tcu.after_driving(seq, np.full(1, params.driveline.output_speed_rad_per_s))
 
 
 @dataclass
@@ -140,7 +138,7 @@ def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
         direction = parse_enum(ShiftDirection, "direction", job.direction)
         initial = shift_initial_state(params, direction, np.array([job.initial_angle_rad]), model)
         duration = MAX_SHIFT_DURATION_S
-        engaged_m = ShiftSequencer(controller_view(params), 1, job.strategy, job.direction, job.law).xi_engaged
+        engaged_m = ShiftGeometry.of(params, direction).engaged_m
         contact = ContactMetricsRecorder(loop, params, direction.target_ring,
                                          clash_threshold_n=params.shift.clash_force_threshold_n, engaged_m=engaged_m)
     if job.duration_s is not None:
