@@ -330,3 +330,25 @@ def test_stdout_pipes_the_recordings(tmp_path):
     (store,) = rr.chunk.RrdReader(path).recordings()
     assert store.application_id == "nsamt_mj"
     assert [p.name for p in tmp_path.glob("*.rrd")] == ["piped.rrd"], "no file besides the piped stream"
+
+
+def test_shift_sensors_flag_sets_what_the_tcu_reads(capsys, tmp_path):
+    """``--sensors ideal`` runs the TCU on the exact state (and says so in the params.toml the run wrote); a value
+    outside the choices is refused before anything runs."""
+    code, out, _ = _run(capsys, "shift", "--json", "--headless", "--no-figures", "--strategy", "active",
+                        "--sensors", "ideal", "--out", str(tmp_path))
+    assert code == 0
+    written = tomllib.loads((tmp_path / "params.toml").read_text())
+    assert written["sensors"]["mode"] == "ideal"
+    ideal = json.loads(out)["active"]
+    code, out, _ = _run(capsys, "shift", "--json", "--headless", "--no-figures", "--strategy", "active",
+                        "--out", str(tmp_path / "realistic"))
+    assert code == 0
+    realistic = json.loads(out)["active"]
+    assert ideal["clash_events"] == 0 and realistic["clash_events"] == 0
+    # The same plant, another TCU input: the shift differs.
+    assert ideal["tips_delta_omega_rad_per_s"] != realistic["tips_delta_omega_rad_per_s"]
+    with pytest.raises(SystemExit) as exc:
+        main(["shift", "--sensors", "perfect"])
+    assert exc.value.code == 2
+    assert "--sensors" in capsys.readouterr().err
