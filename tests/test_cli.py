@@ -213,15 +213,18 @@ CASES = [
 
 
 @pytest.mark.parametrize(("argv", "status", "stream", "text"), [c[1:] for c in CASES], ids=[c[0] for c in CASES])
-def test_shell_errors(capsys, tmp_path, argv, status, stream, text):
+def test_shell_errors(capsys, tmp_path, monkeypatch, argv, status, stream, text):
     _files(tmp_path)
     args = argv.format(t=tmp_path).split()
-    t0 = time.perf_counter()
+    if status == 2:  # a refused command line is refused before anything is simulated
+        def no_simulation(*args, **kwargs):
+            raise AssertionError("simulated before refusing the command line")
+
+        monkeypatch.setattr("nsamt_mj.sim.ClosedLoop.run", no_simulation)
     try:
         code = main(args)
     except SystemExit as exc:  # argparse: usage errors exit from parse_args
         code = exc.code
-    elapsed = time.perf_counter() - t0
     out, err = capsys.readouterr()
     assert code == status, (out, err)
     assert text.format(t=tmp_path) in (err if stream == "err" else out), (out, err)
@@ -229,7 +232,6 @@ def test_shell_errors(capsys, tmp_path, argv, status, stream, text):
     if status == 2:
         assert err.count("\n") == 1 and err.startswith("nsamt-mj"), err  # one line
         assert out == ""
-    assert elapsed < 10.0, "errors come before the simulation, a missing server after a short timeout"
     if status == 2:
         assert not (tmp_path / "o").exists() or not any((tmp_path / "o").iterdir()), "refused before writing"
 
