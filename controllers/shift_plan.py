@@ -16,8 +16,10 @@ sleeve down in neutral rather than letting it arrive early.
 
 From rest (every plan the sequencer makes when the shift starts) the profiles have a closed form, evaluated for all
 simulations at once (:func:`_rest_profiles`): a jerk-limited pulse up to a peak speed, a cruise at it, a pulse down
-to v. Moving starts (re-plans of a sleeve on its way) go through ruckig one by one. Both give the same plans to
-:data:`BATCH_TOLERANCE_S` (tests/test_shift_plan.py).
+to v. Moving starts (re-plans of a sleeve on its way) go through ruckig one by one, each crossing speed's
+profile made once per start (:class:`_RunUps`), and a request later than the slowest crossing is refused
+without searching for the earliest (which is never later). Both give the same plans to
+:data:`BATCH_TOLERANCE_S` (tests/test_shift_plan_batch.py).
 """
 
 from __future__ import annotations
@@ -96,41 +98,58 @@ class EngagementPlanner:
         clear = _time_of_crossing(start, d1, j1, self.clear_m)
         return durations, jerks, t1 + cruise, clear
 
-    def _feasible(self, start: np.ndarray, v: float) -> bool:
-        """Does the run-up to neutral at speed v move forward only (no overshoot past neutral and back)?"""
-        d1, j1, _ = self._planner.segments(tuple(start), (0.0, v, 0.0))
-        return _min_velocity(start, d1, j1) >= -1e-9
+    def _moving(self, start: np.ndarray) -> _RunUps:
+        """The run-ups to neutral from the moving ξ-state ``start`` (3,), each speed's ruckig profile made once."""
+        return _RunUps(self._planner, start, self.point_b_m)
 
-    def _speeds(self, start: np.ndarray) -> tuple[float, float, float, float]:
-        """(v_lo, t_lo, v_best, t_best): the slowest admissible crossing speed and its arrival, and the speed of
-        the earliest arrival and that arrival [s after the start].
+    def _grid(self, run_ups: _RunUps) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The crossing-speed grid, which of its speeds are admissible (the run-up moves forward only) and their
+        arrivals t_B − t0 (inf where not admissible).
 
-        Admissible: the run-up to neutral moves forward only (no backing into the old gear, no overshoot past
-        neutral). From a moving start the arrival is not monotone in v over the whole range (a fast crossing may
-        need a longer run-up), so the earliest is searched on a grid and refined; between v_lo and v_best it
-        falls monotonically, which the root finding of :meth:`plan` uses.
+        Raises:
+          InfeasibleRequestError: no grid speed is admissible.
         """
         grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
-        ok = np.array([self._feasible(start, v) for v in grid])
+        ok = np.array([run_ups.feasible(v) for v in grid])
         if not ok.any():
-            raise InfeasibleRequestError(f"no crossing speed reaches neutral from the sleeve state {tuple(start)} "
-                                         f"moving forward only")
-        times = np.array([self._one(start, v)[2] if good else np.inf for v, good in zip(grid, ok, strict=True)])
+            raise InfeasibleRequestError(f"no crossing speed reaches neutral from the sleeve state "
+                                         f"{tuple(run_ups.start)} moving forward only")
+        times = np.array([run_ups.arrival(v) if good else np.inf for v, good in zip(grid, ok, strict=True)])
+        return grid, ok, times
+
+    def _slowest(self, grid: np.ndarray, ok: np.ndarray, times: np.ndarray) -> tuple[float, float]:
+        """(v_lo, t_lo): the slowest admissible grid speed and its arrival [s after the start]."""
+        first = int(np.argmax(ok))
+        return float(grid[first]), float(times[first])
+
+    def _earliest(self, run_ups: _RunUps, grid: np.ndarray, times: np.ndarray) -> tuple[float, float]:
+        """(v_best, t_best): the speed of the earliest arrival and that arrival [s after the start].
+
+        From a moving start the arrival is not monotone in v over the whole range (a fast crossing may need a
+        longer run-up), so the earliest is searched on the grid and refined between its neighbours; between v_lo
+        and v_best it falls monotonically, which the root finding of :meth:`plan` uses.
+        """
         best = int(np.argmin(times))
         lo_v, hi_v = grid[max(best - 1, 0)], grid[min(best + 1, len(grid) - 1)]
         v_best, t_best = float(grid[best]), float(times[best])
         penalty = t_best + 1.0  # infeasible speeds: never the minimum
 
         def arrival(v: float) -> float:
-            return self._one(start, v)[2] if self._feasible(start, v) else penalty
+            return run_ups.arrival(v) if run_ups.feasible(v) else penalty
 
         # Refine the minimum between the grid neighbours (bounded Brent); keep the grid point if it is better.
         found = scipy.optimize.minimize_scalar(arrival, bounds=(lo_v, hi_v), method="bounded",
                                                options={"xatol": _SPEED_XTOL_REL * hi_v})
         if found.fun < t_best:
             v_best, t_best = float(found.x), float(found.fun)
-        v_lo = float(grid[int(np.argmax(ok))])
-        return v_lo, float(times[int(np.argmax(ok))]), v_best, t_best
+        return v_best, t_best
+
+    def _speeds(self, start: np.ndarray) -> tuple[float, float, float, float]:
+        """(v_lo, t_lo, v_best, t_best) from the moving ξ-state ``start``: the slowest admissible crossing speed
+        and its arrival, and the speed of the earliest arrival and that arrival [s after the start]."""
+        run_ups = self._moving(start)
+        grid, ok, times = self._grid(run_ups)
+        return (*self._slowest(grid, ok, times), *self._earliest(run_ups, grid, times))
 
     def _speeds_all(self, start_xi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`_speeds` of every row (nsim, 3): the rows at rest in closed form at once, the others one by one."""
@@ -196,9 +215,9 @@ class EngagementPlanner:
         clear = _crossing_times(start, durations[:, :_CRUISE], jerks[:, :_CRUISE], self.clear_m)
         return durations, jerks, t1 + cruise, clear
 
-    def _moving_speed(self, start: np.ndarray, v_lo: float, v_hi: float, want: float, row: int) -> float:
-        """The crossing speed in [v_lo, v_hi] at which a plan from the moving ξ-state ``start`` reaches B ``want``
-        after its start [s].
+    def _moving_speed(self, run_ups: _RunUps, v_lo: float, v_hi: float, want: float, row: int) -> float:
+        """The crossing speed in [v_lo, v_hi] at which a plan from the moving start of ``run_ups`` reaches B
+        ``want`` after its start [s].
 
         From a moving start the arrival is not monotone in the crossing speed, and some speeds in between are not
         admissible (the run-up would back up): the root is bracketed on a grid of admissible speeds first (the
@@ -208,7 +227,7 @@ class EngagementPlanner:
           InfeasibleRequestError: no admissible speed gives that arrival.
         """
         def late_by(v: float) -> float:
-            return self._one(start, v)[2] - want if self._feasible(start, v) else math.nan
+            return run_ups.arrival(v) - want if run_ups.feasible(v) else math.nan
 
         if late_by(v_lo) <= 0:
             return v_lo
@@ -220,8 +239,8 @@ class EngagementPlanner:
                                       rtol=4 * np.finfo(float).eps) if late[k + 1] < 0 else grid[k + 1]
             if abs(late_by(v)) <= _MOVING_TOLERANCE_S:
                 return float(v)
-        raise InfeasibleRequestError(f"arrival_s[{row}]: no crossing speed from the sleeve state {tuple(start)} "
-                                     f"reaches B {want:.6g} s after it moving forward only")
+        raise InfeasibleRequestError(f"arrival_s[{row}]: no crossing speed from the sleeve state "
+                                     f"{tuple(run_ups.start)} reaches B {want:.6g} s after it moving forward only")
 
     def earliest_arrival_s(self, start_xi: np.ndarray, t0: np.ndarray) -> np.ndarray:
         """Earliest t_B (nsim,) from ξ-states ``start_xi`` (nsim, 3) at times ``t0`` (nsim,)."""
@@ -243,26 +262,36 @@ class EngagementPlanner:
                                  f"neutral)")
         speeds, clears, stretched = np.zeros(n), np.zeros(n), np.zeros(n, bool)
         late = []
-        v_los, t_los, v_his, t_his = self._speeds_all(start_xi)
+        want = arrival_s - t0
+        rest = _at_rest(start_xi)
+        v_los, t_los, v_his, t_his = np.full((4, n), np.nan)  # the earliest (v_his, t_his) only where needed
+        if rest.any():
+            v_los[rest], t_los[rest], v_his[rest], t_his[rest] = self._speeds_rest(-start_xi[rest, 0])
+        moving = {}
+        for i in np.flatnonzero(~rest):
+            run_ups = self._moving(start_xi[i])
+            grid, ok, times = self._grid(run_ups)
+            v_los[i], t_los[i] = self._slowest(grid, ok, times)
+            moving[i] = run_ups
+            # An arrival later than the slowest cannot be met whatever the earliest (t_best ≤ t_lo): no search.
+            if not want[i] > t_los[i] + 1e-9:
+                v_his[i], t_his[i] = self._earliest(run_ups, grid, times)
         for i in range(n):
             v_lo, t_lo, t_hi = v_los[i], t_los[i], t_his[i]
-            want = arrival_s[i] - t0[i]
-            if want < t_hi - 1e-9:
+            if want[i] < t_hi - 1e-9:
                 late.append(f"arrival_s[{i}] = {arrival_s[i]:.6g} s < earliest {t0[i] + t_hi:.6g} s")
-            elif want > t_lo + 1e-9:
+            elif want[i] > t_lo + 1e-9:
                 late.append(f"arrival_s[{i}] = {arrival_s[i]:.6g} s > latest {t0[i] + t_lo:.6g} s (crossing neutral "
                             f"at {1e3 * v_lo:.2g} mm/s; any later the sleeve would have to stop in neutral)")
         if late:
             raise InfeasibleRequestError("engagement arrivals are infeasible: " + "; ".join(late[:5])
                                          + (f" (and {len(late) - 5} more)" if len(late) > 5 else ""))
-        want = arrival_s - t0
-        rest = _at_rest(start_xi)
         durations, jerks = np.zeros((n, 2 * _CRUISE + 1)), np.zeros((n, 2 * _CRUISE + 1))
         for i in np.flatnonzero(~rest):
             v = v_his[i]
             dur, jerk, t_b, clear = self._one(start_xi[i], v)
             if want[i] > t_b + 1e-9:
-                v = self._moving_speed(start_xi[i], v_los[i], v, want[i], i)
+                v = self._moving_speed(moving[i], v_los[i], v, want[i], i)
                 dur, jerk, t_b, clear = self._one(start_xi[i], v)
                 dur[_CRUISE] += want[i] - t_b  # the cruise closes what is left of the root's tolerance: exact arrival
                 stretched[i] = True
@@ -291,6 +320,32 @@ class EngagementPlanner:
 
 _CRUISE = 11
 """Index of the cruise segment: after the 11 phases of ruckig's run-up profile."""
+
+
+class _RunUps:
+    """The run-ups from one moving ξ-state to neutral at crossing speeds v, each speed's ruckig profile made once
+    (its admissibility and its arrival both need it, and the searches ask for a speed more than once)."""
+
+    def __init__(self, planner: SegmentPlanner, start: np.ndarray, point_b_m: float) -> None:
+        self.start = start
+        self._planner, self._point_b_m = planner, point_b_m
+        self._made: dict[float, tuple[float, bool]] = {}
+
+    def _profile(self, v: float) -> tuple[float, bool]:
+        """(run-up duration [s], moves forward only) at crossing speed v."""
+        made = self._made.get(v)
+        if made is None:
+            d1, j1, t1 = self._planner.segments(tuple(self.start), (0.0, v, 0.0))
+            made = self._made[v] = (t1, _min_velocity(self.start, d1, j1) >= -1e-9)
+        return made
+
+    def feasible(self, v: float) -> bool:
+        """Does the run-up to neutral at speed v move forward only (no overshoot past neutral and back)?"""
+        return self._profile(v)[1]
+
+    def arrival(self, v: float) -> float:
+        """t_B − t0 [s]: the run-up, then the cruise from neutral to B at v."""
+        return self._profile(v)[0] + self._point_b_m / v
 
 
 def _at_rest(start_xi: np.ndarray) -> np.ndarray:

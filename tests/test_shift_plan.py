@@ -148,7 +148,8 @@ def test_earliest_arrival_is_the_earliest_over_the_admissible_speeds():
     # earliest arrival is the minimum over every admissible speed, not the arrival at the fastest one.
     start = np.array(STARTS["decelerating"], float)
     speeds = np.geomspace(1e-4, PLANNER.max_crossing_speed_m_per_s, 400)
-    t_b = np.array([PLANNER._one(start, v)[2] for v in speeds if PLANNER._feasible(start, v)])
+    run_ups = PLANNER._moving(start)
+    t_b = np.array([run_ups.arrival(v) for v in speeds if run_ups.feasible(v)])
     earliest = PLANNER.earliest_arrival_s(start[None], np.zeros(1))[0]
     assert earliest <= t_b.min() + 1e-9  # no admissible speed arrives earlier (the refinement may find better)
     plan = PLANNER.plan(start[None], np.zeros(1), np.array([earliest]), np.ones(1))  # and it is reachable

@@ -74,3 +74,61 @@ def test_refusals_are_the_scalar_planners(monkeypatch):
         planner.plan(start, t0, arrival, np.ones(3))
     assert str(batch.value) == str(ref.value)
     assert "arrival_s[1]" in str(ref.value) and "arrival_s[2]" in str(ref.value)
+
+
+def _outcome(planner: EngagementPlanner, start: np.ndarray, t0: np.ndarray, arrival: np.ndarray):
+    """Everything a plan request gives: the plan's arrays, or the refusal's message."""
+    try:
+        plan = planner.plan(start, t0, arrival, np.ones(len(t0)))
+    except InfeasibleRequestError as exc:
+        return str(exc)
+    traj = plan.trajectory
+    return [plan.arrival_time_s, plan.crossing_speed_m_per_s, plan.clear_time_s, plan.stretched, traj.durations_s,
+            traj.jerks_m_per_s3]
+
+
+def test_moving_starts_equal_the_plans_with_every_profile_made_afresh(monkeypatch):
+    # A moving start's run-up profile per crossing speed is made once and reused by the admissibility test, the
+    # arrival and the searches; a request later than the slowest crossing is refused without searching for the
+    # earliest. Against ruckig called anew for every question (the reference), the same plans and refusals bit for
+    # bit: sleeve states along real re-plans (running, accelerating, braking, beyond the clear point, the one that
+    # cannot reach neutral forward), arrivals from before the earliest to after the latest.
+    planner = _planner()
+    starts = [(-2.0e-3, 0.02, 0.0), (-1.5e-3, 0.01, 0.3), (-3.0e-3, 0.03, -0.5), (-0.2e-3, 0.005, 0.0),
+              (-7.9e-4, 0.0274, -0.298)]
+    later = np.array([-1e-3, 0.0, 1e-4, 2e-3, 0.02, 10.0])
+
+    def outcomes():
+        got = []
+        for x in starts:
+            start = np.tile(np.array(x), (len(later), 1))
+            t0 = np.full(len(later), 0.01)
+            try:
+                earliest = planner.earliest_arrival_s(start[:1], t0[:1])
+            except InfeasibleRequestError as exc:
+                got.append(str(exc))
+                earliest = np.full(1, 0.02)
+            got.append(earliest)
+            for k in range(len(later)):  # one by one (as re-plans are made) and all at once
+                got.append(_outcome(planner, start[k:k + 1], t0[k:k + 1], earliest + later[k:k + 1]))
+            got.append(_outcome(planner, start, t0, earliest + later))
+        return got
+
+    fast = outcomes()
+
+    def afresh(self, v):
+        d1, j1, t1 = self._planner.segments(tuple(self.start), (0.0, v, 0.0))
+        return t1, shift_plan._min_velocity(self.start, d1, j1) >= -1e-9
+
+    monkeypatch.setattr(shift_plan._RunUps, "_profile", afresh)
+    ref = outcomes()
+    assert any(isinstance(o, str) and "latest" in o for o in ref) and any(isinstance(o, list) for o in ref)
+    assert any(isinstance(o, str) and "no crossing speed reaches neutral" in o for o in ref)
+    for a, b in zip(fast, ref, strict=True):
+        if isinstance(b, list):
+            for x, y in zip(a, b, strict=True):
+                np.testing.assert_array_equal(x, y)
+        elif isinstance(b, str):
+            assert a == b
+        else:
+            np.testing.assert_array_equal(a, b)
