@@ -6,7 +6,9 @@ The controller objects are the offline ones (:class:`~nsamt_mj.track.TrackingCon
 made with the same arguments; the plant is the same :class:`~nsamt_mj.sim.ClosedLoop` (a batch of one) with the same
 environment (:class:`~nsamt_mj.environment.Environment`) and the same sensor models
 (:class:`~nsamt_mj.sensor_models.SensorModels`), from the same initial state. So the controller process receives
-what the offline controller receives (the sensor models' readings), and the comparison isolates timing.
+what the offline controller receives (the sensor models' readings), and the comparison isolates timing. The tracking
+job's plant steps the tracking model without what only tooth contact uses
+(:mod:`~nsamt_mj.hil.tracking_plant`): the same steps bit for bit, at a lower cost per step.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
+import mujoco
 import numpy as np
 
 from nsamt_mj import geometry
@@ -29,6 +32,7 @@ from nsamt_mj.driveline import ShiftDirection, tracking_error_m
 from nsamt_mj.environment import Environment, plant_model
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.hil.trace_log import StepLog
+from nsamt_mj.hil.tracking_plant import tracking_plant_model
 from nsamt_mj.interfaces import Controller, Observer, TickRecord
 from nsamt_mj.metrics import ContactMetrics, ContactMetricsRecorder
 from nsamt_mj.model import compile_model
@@ -37,7 +41,7 @@ from nsamt_mj.sensor_models import SensorModels
 from nsamt_mj.shift import MAX_SHIFT_DURATION_S, run_shift, shift_initial_state, shift_metrics
 from nsamt_mj.sim import ClosedLoop, Trace
 from nsamt_mj.state import InitialState, make_state
-from nsamt_mj.track import TrackingController, run_tracking, settling_time_s, tracking_model
+from nsamt_mj.track import TrackingController, run_tracking, settling_time_s
 
 JOBS = ("track", "shift")
 TRACK_START_S = 0.01
@@ -117,9 +121,15 @@ class Plant:
         return float(self.initial.act[0, self.loop.index.act["drive_motor"]])
 
 
-def make_plant(job: HilJob, params: Params, *, nthread: int = 1) -> Plant:
-    """The plant of ``job`` as the offline run builds it (``nthread`` does not change the result)."""
-    model = tracking_model(params) if job.job == "track" else compile_model(params)
+def make_plant(job: HilJob, params: Params, *, nthread: int = 1, model: mujoco.MjModel | None = None) -> Plant:
+    """The plant of ``job`` as the offline run builds it (``nthread`` does not change the result).
+
+    The tracking job's model is :func:`~nsamt_mj.hil.tracking_plant.tracking_plant_model` (the tracking model
+    without the tooth geoms and contact sensors, the same steps bit for bit, faster); ``model`` replaces it (the
+    model of :func:`~nsamt_mj.track.tracking_model`, for comparison).
+    """
+    if model is None:
+        model = tracking_plant_model(params) if job.job == "track" else compile_model(params)
     # The road load and the sleeve interference are the plant's environment, as offline; the controller reads the
     # sensor models.
     if job.job == "track":
