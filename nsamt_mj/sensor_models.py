@@ -76,6 +76,34 @@ class NoiseStream:
         return np.sqrt(-2.0 * np.log(u1)) * np.cos(2.0 * math.pi * u2)
 
 
+TICK_NOISE_BLOCK = 256
+"""Ticks of noise a single simulation's sensor models draw at once [ticks]: one draw costs about as much for 256
+counters as for one (the hashes' per-call overhead), and the real-time plant reads the sensors every 1 ms tick."""
+
+
+class _TickNoise:
+    """The noise of one channel at the tick counters 0, 1, 2, … read in order: ``at(k)`` is
+    ``NoiseStream(seed, ids, channel).draw(k)`` bit for bit (tested).
+
+    A batch draws each tick's samples when it is read (as before); a single simulation (``block`` > 1) draws
+    ``block`` ticks ahead in one call, the same elementwise operations on a longer array.
+    """
+
+    def __init__(self, seed: int, sim_ids: np.ndarray, channel: int, *, block: int) -> None:
+        self.block = block
+        self._stream = NoiseStream(seed, sim_ids if block == 1 else sim_ids[:, None], channel)
+        self._k0 = 0
+        self._values: np.ndarray | None = None
+
+    def at(self, k: int) -> np.ndarray:
+        if self.block == 1:
+            return self._stream.draw(k)
+        if self._values is None or not self._k0 <= k < self._k0 + self.block:
+            self._k0 = k
+            self._values = self._stream.draw(np.arange(k, k + self.block)[None, :])
+        return self._values[:, k - self._k0]
+
+
 def quantise(value: np.ndarray, step: float) -> np.ndarray:
     """``value`` rounded to the nearest multiple of ``step`` (> 0), as a tracking converter settles on its LSB."""
     return np.round(np.asarray(value) / step) * step
@@ -212,7 +240,8 @@ class SensorModels:
         n = p.tone_wheel_tooth_count
         self._tooth_error = p.tone_wheel_pitch_error_rad * standard_normal(
             p.seed, self.sim_ids[:, None], _CHANNELS["tone_pitch"], np.arange(n)[None, :])
-        self._noise = {name: NoiseStream(p.seed, self.sim_ids, _CHANNELS[name])
+        block = TICK_NOISE_BLOCK if nsim == 1 else 1
+        self._noise = {name: _TickNoise(p.seed, self.sim_ids, _CHANNELS[name], block=block)
                        for name in ("resolver", "torque", "shift_angle")}
         self._edges_t = np.full((nsim, 0), np.nan)
         self._edges_a = np.full((nsim, 0), np.nan)
@@ -309,9 +338,9 @@ class SensorModels:
         t_res = t - p.resolver_latency_s
         theta_m = self._motor.at(t_res)
         noise = p.resolver_noise_electrical_rad / p.resolver_pole_pairs
-        theta_m = quantise(theta_m + noise * self._noise["resolver"].draw(k), resolver_step_rad(p))
+        theta_m = quantise(theta_m + noise * self._noise["resolver"].at(k), resolver_step_rad(p))
         torque = self._torque.at(t_res)
-        torque = torque / self.torque_gain + p.torque_estimate_noise_n_m * self._noise["torque"].draw(k)
+        torque = torque / self.torque_gain + p.torque_estimate_noise_n_m * self._noise["torque"].at(k)
         inverter = (theta_m, np.full(n, t_res), torque, np.full(n, t_res))
         # TCU inputs: the edges that have reached it, the shift-shaft angle now.
         ready = self._edges_t <= t - p.tone_wheel_latency_s + 1e-12
@@ -321,7 +350,7 @@ class SensorModels:
         self._edges_a = np.where(ready, np.nan, self._edges_a)
         self._edges_t, self._edges_a = _compact(self._edges_t, self._edges_a)
         edge_t, edge_a = _compact(edge_t, edge_a, min_width=1)
-        shift = quantise(truth.shift_shaft_angle_rad + p.shift_angle_noise_rad * self._noise["shift_angle"].draw(k),
+        shift = quantise(truth.shift_shaft_angle_rad + p.shift_angle_noise_rad * self._noise["shift_angle"].at(k),
                          shift_angle_step_rad(p))
         local = (edge_a, edge_t, shift, full.copy())
         theta_m, t_m, torque, t_tq = _delay(self._can, inverter, p.can_delay_ticks)

@@ -1,0 +1,64 @@
+"""A single simulation's sensor models (the real-time plant's, the single shift's) read exactly what the same
+simulation reads in a batch, over many ticks: the fast paths of a batch of one change no bit."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from nsamt_mj.params import Params
+from nsamt_mj.sensor_models import TICK_NOISE_BLOCK, NoiseStream, SensorModels, StepAngles, Truth, _TickNoise
+
+P = Params()
+DT, S, T = P.simulation.timestep_s, P.simulation.substeps, P.simulation.control_period_s
+
+
+def test_tick_noise_drawn_in_blocks_is_the_streams_draw_bit_for_bit():
+    ids = np.array([4], np.uint64)
+    stream = NoiseStream(11, ids, 3)
+    block = _TickNoise(11, ids, 3, block=TICK_NOISE_BLOCK)
+    ticks = [*range(2 * TICK_NOISE_BLOCK + 7), 0, 1, 5 * TICK_NOISE_BLOCK]  # in order, then a restart and a jump
+    for k in ticks:
+        np.testing.assert_array_equal(block.at(k), stream.draw(k))
+
+
+def _readings(nsim: int, sim_ids: np.ndarray, ticks: int) -> list:
+    """Speeds that pass tone-wheel edges, a varying torque and shift angle, through the default (realistic) models."""
+    w = 40.0 + 30.0 * sim_ids.astype(float)
+    sm = SensorModels(P, nsim, sim_ids=sim_ids)
+
+    def out_angle(t):
+        return 0.013 + w[:, None] * t + 0.01 * np.sin(30.0 * t)
+
+    def truth(t: float) -> Truth:
+        return Truth(t, out_angle(np.array([t]))[:, 0], w.copy(), 2.5 * w * t, 2.5 * w, 0.02 * t + 0 * w,
+                     30.0 + 5.0 * np.sin(7.0 * t) + 0 * w, np.full(nsim, 1.5))
+
+    sm.reset(truth(0.0))
+    out = []
+    for k in range(ticks):
+        out.append(sm.read(truth(k * T)))
+        ts = k * T + DT * np.arange(S)
+        sm.observe(StepAngles(ts, out_angle(ts), 2.5 * w[:, None] * ts, 30.0 + 5.0 * np.sin(7.0 * ts) + 0 * w[:, None]))
+    return out
+
+
+def test_a_single_simulation_reads_what_its_row_of_a_batch_reads():
+    ids = np.array([0, 3, 7])
+    ticks = 2 * TICK_NOISE_BLOCK + 40
+    batch = _readings(3, ids, ticks)
+    for row, sim_id in enumerate(ids):
+        alone = _readings(1, np.array([sim_id]), ticks)
+        for k, (a, b) in enumerate(zip(alone, batch, strict=True)):
+            for f in dataclasses.fields(a):
+                mine, theirs = getattr(a, f.name), getattr(b, f.name)
+                if f.name == "time_s":
+                    assert mine == theirs
+                    continue
+                theirs = np.asarray(theirs)[row]
+                mine = np.asarray(mine)[0]
+                if mine.ndim:  # tone-wheel edges: the batch pads its rows to the widest
+                    theirs = theirs[:mine.shape[0]] if mine.shape[0] <= theirs.shape[0] else theirs
+                    assert np.all(np.isnan(np.asarray(getattr(b, f.name))[row, mine.shape[0]:])), (k, f.name)
+                np.testing.assert_array_equal(mine, theirs, err_msg=f"tick {k}, {f.name}, sim {sim_id}")
