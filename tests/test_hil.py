@@ -17,7 +17,7 @@ import pytest
 
 from nsamt_mj import params as params_mod
 from nsamt_mj.hil import protocol
-from nsamt_mj.hil.clock import TickClock, realtime_priority
+from nsamt_mj.hil.clock import TickClock, realtime_priority, stalls
 from nsamt_mj.hil.compare import best_shift_s, compare
 from nsamt_mj.hil.controller import run_controller
 from nsamt_mj.hil.job import HilJob, make_controller, make_plant
@@ -103,6 +103,22 @@ def test_clock_counts_a_late_tick_as_a_deadline_miss():
     assert st["ticks"] == 6
     assert st["deadline_misses"] >= 1
     assert st["period_ms"]["max"] > 4.0
+
+
+def test_a_stall_and_the_misses_it_causes_are_told_apart_from_the_others():
+    # Synthetic ticks [ns] of a 1 ms clock, 0.4 ms of work each: a 6 ms stall in the work of tick 10, caught up at
+    # 0.6 ms per tick; one overrun of its own at tick 40; a sleep that ends 3 ms late at tick 60.
+    period, n = 1_000_000, 80
+    due = np.arange(n, dtype=np.int64) * period
+    wake, done = np.zeros(n, np.int64), np.zeros(n, np.int64)
+    end = 0
+    for k in range(n):
+        wake[k] = max(due[k], end) + (3 * period if k == 60 else 0)
+        end = done[k] = wake[k] + 400_000 + (6 * period if k == 10 else 0) + (800_000 if k == 40 else 0)
+    missed = done > due + period
+    st = stalls(due, wake, done, missed)
+    assert st["stalls"] == 2 and st["stall_ms"] == [6.0, 3.0]
+    assert missed[40] and 0 < st["misses_after_stalls"] == missed.sum() - 1
 
 
 def test_real_time_scheduling_is_opt_in_and_undone():

@@ -9,7 +9,7 @@ import sys
 import textwrap
 from pathlib import Path
 
-from nsamt_mj.hil.clock import DEFAULT_SPIN_S
+from nsamt_mj.hil.clock import DEFAULT_SPIN_S, STALL_S
 from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
 from nsamt_mj.hil.settings import DEFAULT_RT_PRIORITY, ROLES, Faults, LinkSettings
 from nsamt_mj.tables import table
@@ -149,7 +149,9 @@ def summary_table(r: dict) -> str:
                  [f"{side}: work per tick p50/p99/max [ms]", _q(t["work_ms"])],
                  [f"{side}: deadline misses / ticks (hit %)",
                   f"{t['deadline_misses']} / {t['ticks']} ({t['deadline_hit_percent']:.2f} %)"
-                  if t["ticks"] else "—"]]
+                  if t["ticks"] else "—"],
+                 [f"{side}: stalls ≥ {STALL_S * 1e3:g} ms [ms] / the misses until on time again",
+                  f"{t['stalls']} {t['stall_ms']} / {t['misses_after_stalls']}" if t["ticks"] else "—"]]
         rows += [[f"{side}: {name.replace('_', ' ')}", str(v)] for name, v in r[side]["counters"].items()]
     if "plant" in r:
         rows.append(["round trip, measurement sent → its command received, p50/p99/max [ms]",

@@ -22,6 +22,10 @@ DEFAULT_SPIN_S = 100e-6
 """Busy-wait before each deadline [s]: longer than a sleep's usual lateness with the timer slack at 1 ns
 (:func:`real_time_process`; p90 ≈ 30 µs, against ≈ 85 µs at Linux's default slack of 50 µs, on this project's
 2-core machine under load)."""
+STALL_S = 2e-3
+"""A tick stalled when the process lost at least this much wall time in it [s]: woke this much later than it could
+have (after its deadline and the previous tick's end), or worked this much longer than the run's median tick. Two
+periods of the 1 kHz run: its own work varies by a fraction of a period, a stall of the machine by several."""
 TIMER_SLACK_NS = 1
 """The process's timer slack while it ticks [ns]: Linux lets a normal task's sleep end up to its slack (default
 50 µs) late, to batch wake-ups; a tick wants the wake-up it asked for."""
@@ -81,7 +85,8 @@ class TickClock:
         done = np.asarray(self._done[:n], np.int64)
         period = np.diff(wake) * 1e-6
         nominal = self.period_ns * 1e-6
-        misses = int(np.sum(done > due + self.period_ns))
+        missed = done > due + self.period_ns
+        misses = int(np.sum(missed))
         return {
             "ticks": n,
             "nominal_period_ms": nominal,
@@ -91,7 +96,27 @@ class TickClock:
             "work_ms": quantiles((done - wake) * 1e-6),
             "deadline_misses": misses,
             "deadline_hit_percent": 100.0 * (n - misses) / n if n else None,
-        }
+        } | stalls(due, wake, done, missed)
+
+
+def stalls(due: np.ndarray, wake: np.ndarray, done: np.ndarray, missed: np.ndarray) -> dict:
+    """The ticks in which the process stalled (:data:`STALL_S`) and the deadline misses that followed each until a
+    tick was on time again (a stalled clock catches up tick by tick), from the ticks' deadlines, wake-ups and ends
+    [ns] and their misses (n,) each. The misses are counted either way; this says which ones a stall explains."""
+    n = len(done)
+    if n == 0:
+        return {"stalls": 0, "stall_ms": [], "misses_after_stalls": 0}
+    previous_end = np.concatenate([due[:1], done[:-1]])
+    late_wake = wake - np.maximum(due, previous_end)
+    work = done - wake
+    lost = late_wake + np.maximum(work - np.median(work), 0)
+    stalled = np.flatnonzero(lost >= STALL_S * 1e9)
+    after = np.zeros(n, bool)
+    for k in stalled:
+        on_time = np.flatnonzero(~missed[k:])
+        after[k:k + (on_time[0] if on_time.size else n - k)] = True
+    return {"stalls": int(stalled.size), "stall_ms": [round(float(lost[k]) * 1e-6, 2) for k in stalled],
+            "misses_after_stalls": int(np.sum(missed & after))}
 
 
 def quantiles(x: np.ndarray) -> dict[str, float | None]:
