@@ -343,13 +343,17 @@ class SensorModels:
         torque = torque / self.torque_gain + p.torque_estimate_noise_n_m * self._noise["torque"].at(k)
         inverter = (theta_m, np.full(n, t_res), torque, np.full(n, t_res))
         # TCU inputs: the edges that have reached it, the shift-shaft angle now.
-        ready = self._edges_t <= t - p.tone_wheel_latency_s + 1e-12
-        edge_t = np.where(ready, self._edges_t, np.nan)
-        edge_a = np.where(ready, self._edges_a, np.nan)
-        self._edges_t = np.where(ready, np.nan, self._edges_t)
-        self._edges_a = np.where(ready, np.nan, self._edges_a)
-        self._edges_t, self._edges_a = _compact(self._edges_t, self._edges_a)
-        edge_t, edge_a = _compact(edge_t, edge_a, min_width=1)
+        if self._edges_t.shape[1] == 0:
+            # No edge waiting (every tick of a shaft that does not turn): what the sort below gives then.
+            edge_t, edge_a = np.full((n, 1), np.nan), np.full((n, 1), np.nan)
+        else:
+            ready = self._edges_t <= t - p.tone_wheel_latency_s + 1e-12
+            edge_t = np.where(ready, self._edges_t, np.nan)
+            edge_a = np.where(ready, self._edges_a, np.nan)
+            self._edges_t = np.where(ready, np.nan, self._edges_t)
+            self._edges_a = np.where(ready, np.nan, self._edges_a)
+            self._edges_t, self._edges_a = _compact(self._edges_t, self._edges_a)
+            edge_t, edge_a = _compact(edge_t, edge_a, min_width=1)
         shift = quantise(truth.shift_shaft_angle_rad + p.shift_angle_noise_rad * self._noise["shift_angle"].at(k),
                          shift_angle_step_rad(p))
         local = (edge_a, edge_t, shift, full.copy())
