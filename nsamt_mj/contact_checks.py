@@ -10,7 +10,8 @@ rollouts and read the contact sensors.
 - impact in both directions, undamped: axial (sleeve on the tip lands) and circumferential (ring side on the
   engaged flanks): peak v·√(K·m_eff);
 - a quasi-static chamfer slide, the ring retreating at a set speed: contact in every step, force std/mean small;
-- a sleeve sliding to depth along loaded flanks: no flank-piece contact steeper than the lead-in;
+- a sleeve sliding to depth along loaded flanks: no flank-piece contact steeper than the lead-in; sliding at a
+  shift's speed under a small torque, contact in every step and the flank compression vs F/K_fl;
 - engaged flanks under drive-torque steps landing from gaps across the backlash: ripple after 5 ms;
 - hub friction: stick at 0.6·f_s, stopping distance v²/(2·a), never pushing with the motion;
 - the half-shaft's torsional natural frequency √(k/J)·√(1 − ζ²);
@@ -138,6 +139,47 @@ def flank_static(params: Params, drive_torque_n_m: float = 100.0, duration_s: fl
     compression = float(np.mean((-half - rel) * r))
     force = float(np.mean(np.abs(torque) / r)) / p.teeth.tooth_count
     return compression, force / p.contact.flank_stiffness_n_per_m
+
+
+def flank_slide(params: Params, drive_torque_n_m: float = 5.0, sleeve_speed_m_per_s: float = 0.15,
+                duration_s: float = 0.006) -> tuple[int, float, float, float]:
+    """The sleeve sliding to depth along ring 1's flanks at ``sleeve_speed_m_per_s`` while they carry a steady drive
+    torque, pushed with the flanks' Coulomb friction μ·T_fl/r so that it keeps its speed (a conventional shift's
+    last millimetre while the torque returns).
+
+    From below the flank piece's lead-in (where both pieces carry the flank, :func:`~nsamt_mj.tooth_contact.
+    flank_piece_spring`) to 0.1 mm short of full depth, from 1 ms on (the flank mode settled):
+    (steps in which the flanks carry less than 5 % of their mean torque, flank compression [m], reference
+    F/K_fl [m], mean sleeve speed [m/s]). A sliding contact's normal force that does not come from its spring
+    (MuJoCo's elliptic cone on its surface, tooth_contact.flank_solreffriction) shows as a compression below F/K_fl;
+    where it exceeds the load, as steps without contact.
+    """
+    p = contact_only(params)
+    model = compile_model(p)
+    idx = Index.of(model)
+    t, layout = p.teeth, geometry.axial_layout(params.teeth)
+    half = geometry.engagement_half_window_rad(t)
+    i1 = p.driveline.gear1_ratio
+    r_m = tooth_contact.mean_tooth_radius_m(t)
+    below_lead_in = layout.flanks_overlap_m + tooth_contact.ROOF_BAND_M + 0.5 * t.engagement_overlap_m
+    state = make_state(model, p, sleeve_position_m=-below_lead_in, output_speed_rad_per_s=100.0,
+                       motor_speed_rad_per_s=100.0 * i1, relative_angle_ring1_rad=-half,
+                       sleeve_speed_m_per_s=-sleeve_speed_m_per_s, drive_torque_n_m=drive_torque_n_m)
+    push = -p.contact.friction_coefficient * drive_torque_n_m * i1 / r_m
+    rec = rollout(model, state, int(duration_s / model.opt.timestep),
+                  {"drive_motor": drive_torque_n_m, "road_load": -p.driveline.road_load_n_m,
+                   "sleeve_disturbance": push})
+    sd, qpos = rec["sensordata"][0], rec["qpos"][0]
+    x = -qpos[:, idx.qpos["sleeve"]]
+    keep = (np.arange(len(x)) >= int(0.001 / model.opt.timestep)) & (x < layout.engaged_m - 1e-4)
+    _, torque = contact_wrench(sd[keep], idx, 1)
+    r = _contact_radius_m(sd[keep], idx, 1)
+    rel = qpos[keep, idx.qpos["output_shaft"]] - qpos[keep, idx.qpos["ring1"]]
+    carried = np.abs(torque) > 0.05 * np.mean(np.abs(torque))
+    compression = float(np.mean((-half - rel[carried]) * r[carried]))
+    force = float(np.mean(np.abs(torque[carried]) / r[carried])) / t.tooth_count
+    speed = float(np.mean(np.diff(x[keep])) / model.opt.timestep)
+    return int(np.sum(~carried)), compression, force / p.contact.flank_stiffness_n_per_m, speed
 
 
 def flank_impact(params: Params, tangential_speed_m_per_s: float = 0.05, timestep_s: float | None = None

@@ -123,6 +123,8 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
                               "Euler": mujoco.mjtIntegrator.mjINT_EULER, "RK4": mujoco.mjtIntegrator.mjINT_RK4,
                               "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT}[sim.integrator]
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    # A sliding contact's normal force gains μ·(its friction reference)/impratio (tooth_contact.flank_solreffriction).
+    spec.option.impratio = ct.friction_impedance_ratio
     # One contact point per tooth pair: each point is one tooth's spring (tooth_contact), so their count must be
     # the count of touching tooth pairs; it also halves the contact count.
     spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_MULTICCD
@@ -399,7 +401,7 @@ def _set_tooth_springs(spec: mujoco.MjSpec, params: Params, sleeve_teeth: list[m
         for g in roofs[k]:
             g.solref = axial.solref(ct.impedance, inv_weight[k])
         solref = flank.solref(ct.impedance, inv_weight[k])
-        friction = tooth_contact.flank_friction_damping(params).solref(ct.impedance, inv_weight[k])
+        friction = tooth_contact.flank_solreffriction(params, inv_weight[k])
         for g in flanks[k]:
             g.solref = solref
         for s_geom in sleeve_teeth:

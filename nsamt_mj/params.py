@@ -311,11 +311,21 @@ class ContactParams(_Group):
              "rattles for tens of ms, at 0.3 it settles to 1.4 % in 5 ms, at 0.5 to 0.02 %", 0.0, 2.0)
     friction_coefficient: float = _nonneg(
         0.1, "μ, lubricated hardened steel on steel. Coulomb above a slip of μ·f_n/C, viscous below: C is the "
-             "contact damping at the tip lands and chamfers, m_slv/(N·40 µs) on the flanks (tooth_contact)")
+             "contact damping times friction_impedance_ratio at the tip lands and chamfers, m_slv/(N·40 µs) on the "
+             "flanks (tooth_contact)")
     impedance: float = _p(
         1.0e-4, "solimp d0 = dwidth of the tooth contacts: ≪ 1/N so that each contact is an independent spring "
                 "(penalty limit: the undamped tip impact is 0.4 % off v·√(K·m) at 1e-4, 2.6 % at 1e-3, 10 % at "
                 "1e-2)", 0.0, 0.01, lo_open=True)
+    friction_impedance_ratio: float = _p(
+        4.0, "MuJoCo impratio: a tooth contact's friction rows are regularised this many times less than its normal "
+             "row. A sliding contact is on its friction cone's surface, where MuJoCo's elliptic cone adds "
+             "μ·(friction wanted beyond the cone)/impratio to the normal force, a force that does not depend on the "
+             "penetration: at 1, 7 of the 10 N a loaded flank carried while the sleeve slid along it at 0.14 m/s "
+             "(μ·C·v), the spring 0.1 N, and the contact was lost for single steps. The flank pairs' friction damping "
+             "is divided by it (the same friction below the cone, tooth_contact). The roofs' friction rows use their "
+             "contact damping C_ax/N, which it multiplies: 4 keeps N·impratio·C_ax/N·dt/m_slv ≤ 1 at dt = 2e-5 s "
+             "(their friction explicit and monotone)", 1.0, 100.0)
     margin_m: float = _nonneg(0.0, "collision margin [m]; 0 so contact starts at geometric touch")
 
 

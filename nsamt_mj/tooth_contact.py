@@ -141,6 +141,21 @@ def flank_friction_damping(params: Params) -> ContactSpring:
     return ContactSpring(1.0, params.sleeve.mass_kg / (params.teeth.tooth_count * FLANK_SLIP_TIME_CONSTANT_S))
 
 
+def flank_solreffriction(params: Params, inverse_weight: float) -> list[float]:
+    r"""Direct-format solreffriction of the flank pairs: :func:`flank_friction_damping` with the friction rows'
+    regulariser :math:`R_t = R/\text{impratio}` (``contact.friction_impedance_ratio``).
+
+    Below the cone a friction row's force is :math:`D_t\,|a_\text{ref}|` with :math:`D_t = \text{impratio}/R`,
+    so the reference is divided by impratio to keep C_f. On the cone's surface (sliding) MuJoCo's elliptic cone
+    gives the normal row :math:`(D\,|j_n| + μ D\,|j_t|)/(1 + μ^2/\text{impratio})`, :math:`j` the rows'
+    residuals (``engine_core_constraint.c``, the middle zone): the second term is μ·C_f·v/impratio, a force that
+    does not depend on the penetration (μ·C_f·v = 7 N per tooth at 0.14 m/s, the spring of a tooth carrying 10 N
+    at 0.6 µm then held 0.1 N of it). Its reference divided by impratio makes it impratio times smaller.
+    """
+    return flank_friction_damping(params).solref(params.contact.impedance, inverse_weight
+                                                 / params.contact.friction_impedance_ratio)
+
+
 def mean_tooth_radius_m(teeth: TeethParams) -> float:
     """Radius at which a flank force is taken to act for the flank mode's mass and the checks [m]."""
     return 0.5 * (teeth.inner_radius_m + teeth.outer_radius_m)

@@ -384,6 +384,10 @@ def round_trip_errors(params: Params, model: mujoco.MjModel | None = None) -> di
         "contact.flank_damping_ratio (flank solref)": (-flank.solref[1] / scale, flank_spring.damping_n_s_per_m),
         "contact.friction_coefficient": (roof.friction[0], ct.friction_coefficient),
         "contact.impedance": (roof.solimp[0], ct.impedance),
+        "contact.friction_impedance_ratio (impratio)": (m.opt.impratio, ct.friction_impedance_ratio),
+        "flank pairs' friction damping (solreffriction·impratio)": (
+            -m.pair_solreffriction[m.npair - 1, 1] / scale * m.opt.impratio,
+            tooth_contact.flank_friction_damping(params).damping_n_s_per_m),
         "driveline.output_shaft_inertia_kg_m2": (m.body("output_shaft").inertia[2], dl.output_shaft_inertia_kg_m2),
         "driveline.half_shaft_stiffness_n_m_per_rad": (m.tendon_stiffness[m.tendon("half_shaft").id],
                                                        dl.half_shaft_stiffness_n_m_per_rad),
@@ -524,6 +528,19 @@ def check_flank_pieces(params: Params) -> list[Check]:
             for pen, got in contact_checks.flank_piece_normals(params).items()]
 
 
+def check_flank_slide(params: Params) -> list[Check]:
+    """The sleeve sliding to depth at 0.15 and 0.3 m/s along flanks carrying a 5 N·m drive torque (≈ 13 N per tooth,
+    a conventional shift's last millimetre while the torque returns): the flanks carry the load in every step."""
+    out = []
+    for speed in (0.15, 0.3):
+        lost, compression, ref, got_speed = contact_checks.flank_slide(params, 5.0, speed)
+        out.append(Check(f"flank slide at {speed:g} m/s under 5 N·m: steps without flank contact (count)", 0.0,
+                         float(lost), 0.0, lost == 0,
+                         f"mean slide {abs(got_speed):.3f} m/s; compression {compression * 1e6:.3f} µm, "
+                         f"F/K_fl {ref * 1e6:.3f} µm"))
+    return out
+
+
 def check_torque_steps(params: Params) -> list[Check]:
     """Drive-torque steps of 30 and 200 N·m on engaged flanks landing from 1e-4, 0.1 and 0.5 of the backlash:
     ripple < 1 % from 5 ms after the landing."""
@@ -628,6 +645,7 @@ CHECKS: dict[str, Callable[[Params], Check | list[Check]]] = {
     "contact_load": check_contact_under_load,
     "chamfer_slide": check_chamfer_slide,
     "flank_pieces": check_flank_pieces,
+    "flank_slide": check_flank_slide,
     "torque_steps": check_torque_steps,
     "hub_friction": check_hub_friction,
     "half_shaft": check_half_shaft,

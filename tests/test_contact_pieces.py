@@ -59,3 +59,21 @@ def test_a_square_edged_flank_piece_meets_the_sleeve_chamfer(monkeypatch):
     monkeypatch.setattr(tooth_contact, "FLANK_LEAD_IN_DEPTH_M", 0.0)
     got = C.flank_piece_normals(P, penetrations_m=(5e-6,), step_m=1e-6)
     assert got[5e-6] == pytest.approx(np.sin(P.teeth.chamfer_angle_rad), rel=0.01)  # the chamfer face normal
+
+
+def test_a_sleeve_sliding_along_lightly_loaded_flanks_keeps_the_contact():
+    # 13 N per tooth at 0.3 m/s: on its friction cone a contact's normal force gains μ·C_f·v/impratio, which at
+    # impratio 1 (and C_f undivided) exceeds the load and loses the contact in single steps.
+    lost, compression, ref, _ = C.flank_slide(P, 5.0, 0.3)
+    assert lost == 0 and compression > 0.1 * ref
+    one = P.replace(contact={"friction_impedance_ratio": 1.0})
+    assert C.flank_slide(one, 5.0, 0.3)[0] > 0
+
+
+def test_the_flank_pairs_friction_reference_is_divided_by_impratio():
+    from nsamt_mj.model import compile_model
+    m = compile_model(P)
+    assert m.opt.impratio == P.contact.friction_impedance_ratio
+    one = compile_model(P.replace(contact={"friction_impedance_ratio": 1.0}))
+    np.testing.assert_allclose(m.pair_solreffriction, one.pair_solreffriction / P.contact.friction_impedance_ratio,
+                               rtol=1e-12)
