@@ -342,7 +342,8 @@ class SimulationParams(_Group):
     colliding_sleeve_teeth: int = _p(
         0, "sleeve teeth that collide, evenly spaced (the others are drawn only), with each contact's spring scaled "
            "so the ring's summed force and torque are unchanged; rounded up to a divisor of teeth.tooth_count. "
-           "0: all teeth for single shifts and recordings, 3 in studies (4-5x fewer contacts per step); "
+           "0: all teeth for single shifts and recordings, 1 in studies (only the axial force and the torque "
+           "about the axis act on the joints, and they sum alike over any number of teeth); "
            "≥ tooth_count: all", 0, 1000)
     contact_gate: bool = _p(
         False, "run the control ticks in which no sleeve tooth can touch a ring tooth (axially apart, or inside the "

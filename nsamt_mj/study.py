@@ -64,10 +64,14 @@ SCHEDULER_TIMEOUT_S = 3.0
 """How long the Dask executor waits for a scheduler before it gives up [s]."""
 PROGRESS_PERIOD_S = 10.0
 """Interval of the plain progress lines when the output is not a terminal [s]."""
-STUDY_COLLIDING_SLEEVE_TEETH = 3
+STUDY_COLLIDING_SLEEVE_TEETH = 1
 """Sleeve teeth that collide in a study when the parameters leave ``simulation.colliding_sleeve_teeth`` at 0
-(automatic): the rings' summed contact forces are those of all teeth (tests/test_collision_subset.py) at a quarter
-of the physics per shift."""
+(automatic). One tooth carries what all N carry (its contacts N times stiffer and more damped): every degree of
+freedom is a slide along or a hinge about the common axis, so only a contact's axial force and its torque about the
+axis do work, and those sum alike over any number of identical, evenly spaced teeth; the radial and tangential
+components a single tooth leaves unbalanced act on no joint. On the default study's first 64 + 64 samples
+(experiments/study_collision_subset.py) its metrics are as close to the full model's as 3 teeth's (no clash
+flipped; tests/test_collision_subset.py), at 0.6-0.7 of 3 teeth's physics per shift."""
 
 
 class StudyInterrupted(NsamtError):

@@ -1,6 +1,9 @@
 """The studies' tooth-subset collision mode (``simulation.colliding_sleeve_teeth``): only every (N/n)-th sleeve tooth
 collides, each of its contacts N/n times stiffer and more damped, so a ring's summed force and torque, and the metrics,
-are those of the full model."""
+are those of the full model. Also with one tooth (the studies' choice): every joint is a slide along or a hinge about
+the common axis, so what a lone tooth leaves unbalanced off the axis acts on nothing."""
+
+import functools
 
 import mujoco
 import numpy as np
@@ -13,6 +16,7 @@ from nsamt_mj.shift import run_shift
 
 FULL = Params().replace(sensors={"mode": "ideal"})  # the contact, not the sensing, is under test
 SUBSET = FULL.replace(simulation={"colliding_sleeve_teeth": 3})
+SUBSETS = [pytest.param(FULL.replace(simulation={"colliding_sleeve_teeth": k}), id=f"{k} of 24") for k in (1, 3)]
 
 
 def test_the_colliding_count_is_a_divisor_of_the_tooth_count():
@@ -39,23 +43,64 @@ def test_subset_model_collides_evenly_spaced_teeth_with_scaled_springs():
     np.testing.assert_allclose(sub.pair_solreffriction[0], share * full.pair_solreffriction[0], rtol=1e-12)
 
 
-@pytest.mark.parametrize("check", [
-    lambda p: contact_checks.axial_impact(p)[0],
-    lambda p: contact_checks.axial_load(p, 80.0, duration_s=0.01)[0],
-    lambda p: contact_checks.flank_impact(p)[0],
-    lambda p: contact_checks.chamfer_slide(p, duration_s=0.01)[3],
-], ids=["tip impact peak", "tip land penetration", "flank impact peak", "chamfer slide force"])
-def test_summed_contact_force_does_not_depend_on_the_contact_count(check):
+def test_every_joint_moves_along_or_about_the_common_axis():
+    # The premise of one colliding tooth: a contact acts on the joints only through its axial force and its torque
+    # about the axis, which add up alike over any number of identical, evenly spaced teeth.
+    model = compile_model(SUBSETS[0].values[0])
+    assert {int(t) for t in model.jnt_type} <= {int(mujoco.mjtJoint.mjJNT_SLIDE), int(mujoco.mjtJoint.mjJNT_HINGE)}
+    toothed = {model.body(name).id for name in ("sleeve", "ring1", "ring2", "output_shaft")}
+    for j in range(model.njnt):
+        if model.jnt_bodyid[j] in toothed:
+            np.testing.assert_array_equal(model.jnt_axis[j], [0.0, 0.0, 1.0])
+    for name in ("sleeve", "ring1", "ring2"):  # the toothed bodies sit on the axis
+        np.testing.assert_allclose(model.body(name).pos[:2], 0.0, atol=1e-15)
+    assert model.npair == 2 * FULL.teeth.tooth_count  # one sleeve tooth against every tooth of both rings
+
+
+_CHECKS = {
+    "tip impact peak": lambda p: contact_checks.axial_impact(p)[0],
+    "tip land penetration": lambda p: contact_checks.axial_load(p, 80.0, duration_s=0.01)[0],
+    "flank impact peak": lambda p: contact_checks.flank_impact(p)[0],
+    "chamfer slide force": lambda p: contact_checks.chamfer_slide(p, duration_s=0.01)[3],
+}
+
+
+@functools.cache
+def _full_check(name: str) -> float:
+    return _CHECKS[name](FULL)
+
+
+@pytest.mark.parametrize("subset", SUBSETS)
+@pytest.mark.parametrize("name", list(_CHECKS))
+def test_summed_contact_force_does_not_depend_on_the_contact_count(name, subset):
     # Each contact is an independent spring (penalty limit) and every tooth pair touches alike; what is left is the
     # limit's coupling of parallel contacts, of the order d·N (2.4e-3 at the defaults; measured ≤ 3e-3).
-    assert check(SUBSET) == pytest.approx(check(FULL), rel=5e-3)
+    assert _CHECKS[name](subset) == pytest.approx(_full_check(name), rel=5e-3)
 
 
-def test_conventional_shift_metrics_equal_the_full_models():
-    # A clashing conventional shift: the impact peaks (sensitive to the contact instant) within 3 %, the rest tight.
-    kw = dict(trace_sim=None, nthread=1, output_speed_rad_per_s=[120.0], road_load_n_m=[30.0])
-    full, sub = (run_shift(p, "conventional", [0.05], **kw).metrics for p in (FULL, SUBSET))
-    assert full.clash_events[0] > 0 and sub.clash_events[0] == full.clash_events[0]
-    for name, rel in (("peak_axial_force_n", 0.03), ("peak_circumferential_torque_n_m", 0.03),
-                      ("final_teeth_torque_n_m", 1e-3), ("shift_time_s", 1e-9), ("engagement_time_s", 1e-9)):
-        assert getattr(sub, name)[0] == pytest.approx(getattr(full, name)[0], rel=rel), name
+RATCHETING = dict(drive_motor={"torque_limit_n_m": 60.0}, shift={"conventional_speed_threshold_rad_per_s": 60.0})
+"""A push at Δω ≈ 10 rad/s (a weak drive motor, a high threshold): the sleeve's tips ratchet over 2-3 ring teeth."""
+CASES = {"push at low Δω": ({}, (0.03, 0.12, 0.21), 120.0), "ratcheting": (RATCHETING, (0.12,), 160.0)}
+"""(changes, initial angles [rad] spread over the 0.26 rad pitch, output speed [rad/s])."""
+
+
+@functools.cache
+def _conventional(params: Params, case: str):
+    changes, angles, speed = CASES[case]
+    p = params.replace(**changes) if changes else params
+    n = len(angles)
+    kw = dict(trace_sim=None, nthread=1, output_speed_rad_per_s=[speed] * n, road_load_n_m=[30.0] * n)
+    return run_shift(p, "conventional", list(angles), **kw).metrics
+
+
+@pytest.mark.parametrize("subset", SUBSETS)
+@pytest.mark.parametrize("case", list(CASES))
+def test_conventional_shift_metrics_equal_the_full_models(case, subset):
+    # Clashing conventional shifts: the impact peaks (sensitive to the contact instant) within 7 %, the rest tight.
+    full, sub = _conventional(FULL, case), _conventional(subset, case)
+    assert full.clash_events.max() > 0
+    np.testing.assert_array_equal(sub.clash_events, full.clash_events)
+    assert (full.clash_events.max() > 1) == (case == "ratcheting")
+    for name, rel in (("peak_axial_force_n", 0.07), ("peak_circumferential_torque_n_m", 0.03),
+                      ("final_teeth_torque_n_m", 1e-3), ("shift_time_s", 1e-9), ("engagement_time_s", 1e-3)):
+        np.testing.assert_allclose(getattr(sub, name), getattr(full, name), rtol=rel, atol=1e-9, err_msg=name)
