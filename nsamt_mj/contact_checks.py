@@ -147,8 +147,8 @@ def flank_slide(params: Params, drive_torque_n_m: float = 5.0, sleeve_speed_m_pe
     torque, pushed with the flanks' Coulomb friction μ·T_fl/r so that it keeps its speed (a conventional shift's
     last millimetre while the torque returns).
 
-    From below the flank piece's lead-in (where both pieces carry the flank, :func:`~nsamt_mj.tooth_contact.
-    flank_piece_spring`) to 0.1 mm short of full depth, from 1 ms on (the flank mode settled):
+    From below the ring teeth's lead-in (where the flank piece carries the flank with K_fl) to 0.1 mm short of full
+    depth, from 1 ms on (the flank mode settled):
     (steps in which the flanks carry less than 5 % of their mean torque, flank compression [m], reference
     F/K_fl [m], mean sleeve speed [m/s]). A sliding contact's normal force that does not come from its spring
     (MuJoCo's elliptic cone on its surface, tooth_contact.flank_solreffriction) shows as a compression below F/K_fl;

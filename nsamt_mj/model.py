@@ -397,7 +397,7 @@ def _set_tooth_springs(spec: mujoco.MjSpec, params: Params, sleeve_teeth: list[m
                            + model.body_invweight0[model.body(f"ring{k}").id, 0]) for k in (1, 2)}
     axial = tooth_contact.axial_spring(params)
     for k in (1, 2):
-        flank = tooth_contact.flank_piece_spring(params, flank_effective_mass_kg(model, params, k))
+        flank = tooth_contact.flank_spring(params, flank_effective_mass_kg(model, params, k))
         for g in roofs[k]:
             g.solref = axial.solref(ct.impedance, inv_weight[k])
         solref = flank.solref(ct.impedance, inv_weight[k])

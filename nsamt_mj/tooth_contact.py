@@ -32,26 +32,31 @@ from nsamt_mj import geometry
 from nsamt_mj.params import Params, TeethParams
 
 ROOF_BAND_M = 1.0e-4
-"""The roof piece reaches this far below the chamfer's base as a full-width band above the flank piece [m]. The flank
-piece then has no edge on the chamfer: a sleeve chamfer sliding off the ring's chamfer touches roof only, and every
-contact of the flank piece has a nearly circumferential normal. (A flank-piece contact with an axial normal would put
-the flank mode's damping on the 0.5 kg sleeve, explicitly: N·C_fl·dt/m_slv ≈ 9 per step, unstable.)"""
+"""The flank piece starts this far below the chamfer's base, under the roof piece's band [m]. The flank piece then has
+no edge on the chamfer: a sleeve chamfer sliding off the ring's chamfer touches roof only, and every contact of the
+flank piece has a nearly circumferential normal. (A flank-piece contact with an axial normal would put the flank mode's
+damping on the 0.5 kg sleeve, explicitly: N·C_fl·dt/m_slv ≈ 9 per step, unstable.)"""
 
 FLANK_LEAD_IN_DEPTH_M = 2.5e-5
-r"""How far the flank piece's top edges sit inside the tooth's flanks [m]: its lead-in runs out from this depth at
-its top to the flanks themselves at half the engagement overlap below the chamfer base (0.65 mm below the top, a
-1:26 incline at the defaults; never steeper than 1:20). The roof piece covers the full width down to the lead-in's
-bottom, so the two pieces overlap there and their union is still the tooth (:func:`ring_tooth_pieces`).
+r"""The ring tooth's lead-in: how far the flanks are set back at the chamfer's base [m], an edge break that runs out to
+the flanks themselves at half the engagement overlap below the chamfer base (from 0.1 to 0.75 mm below it, a 1:26
+incline at the defaults; never steeper than 1:20). The flank piece's top edges sit this far inside the flanks and
+its lead-in face runs out from there; the roof piece's band below the chamfer is set back by the same depth down to
+the lead-in's bottom, so the two pieces overlap there and their union is the tooth with the lead-in
+(:func:`ring_tooth_pieces`).
 
-Why: a sleeve tooth sliding to depth along a loaded flank presses into it by the flank load's deflection (4.5 µm at
-13 N per tooth on the roof band's K_ax/N). Were the flank piece's top a square edge of the flank, that edge would
-poke into the sleeve's chamfer face just as the sleeve's flank edge crossed it, by less than the deflection, so the
-contact's shortest way out, its normal, would be the chamfer's (0.87 axial): the flank mode's damping on the sleeve
-at 0.4 m/s, a one-step 22 kN axial spike. With the lead-in, a sleeve flank pressed in by less than this depth meets
-only the inclined face (≤ 0.05 of the flank piece's force axial, pushing the sleeve out), and the flank piece's
-share of the flank spring comes in over the lead-in instead of in one step. The lead-in ends where the flanks count
-as engaged (half the overlap), above where the returning drive torque lands on them; from there on the engaged
-flanks touch both pieces at the same depth, so their stiffnesses add up (:func:`flank_piece_spring`)."""
+Why the flank piece's lead-in: a sleeve tooth sliding to depth along a loaded flank presses into it by the flank
+load's deflection. Were the flank piece's top a square edge of the flank, that edge would poke into the sleeve's
+chamfer face just as the sleeve's flank edge crossed it, by less than the deflection, so the contact's shortest way
+out, its normal, would be the chamfer's (0.87 axial): the flank mode's damping on the sleeve at 0.4 m/s, a one-step
+22 kN axial spike. With the lead-in, a sleeve flank pressed in by less than this depth meets only the inclined face
+(≤ 0.05 of the flank piece's force axial, pushing the sleeve out).
+
+Why the band is set back too: a roof contact on a flank would carry the flank's load with the roof's friction, whose
+rows use the roof's contact damping; on a sliding flank MuJoCo's elliptic cone then adds μ·C_ax/N·v to its normal
+force (3 N per tooth at 0.14 m/s, :func:`flank_solreffriction`), and it doubled the contacts of engaged flanks. Set
+back, the band touches a loaded flank only beyond this compression (K_fl·25 µm = 500 N per tooth), where it adds
+K_ax/N (a tenth of K_fl) in parallel."""
 
 FLANK_LEAD_IN_MAX_SLOPE = 0.05
 """Steepest lead-in incline (inset per height): the axial share of the flank piece's force on the lead-in."""
@@ -68,21 +73,38 @@ def _hull(section: list[tuple[float, float]], teeth: TeethParams) -> trimesh.Tri
 
 
 def ring_tooth_pieces(teeth: TeethParams) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
-    """(roof, flank): the ring tooth of :func:`~nsamt_mj.geometry.ring_tooth_mesh` as two overlapping convex pieces
-    whose union is that tooth, in its frame (root at z = 0, tip at z = +L_ring) [m]: the roof from the tip down to
-    the bottom of the flank piece's lead-in (:data:`FLANK_LEAD_IN_DEPTH_M`), the flank piece from the root up to
-    :data:`ROOF_BAND_M` below the chamfer."""
+    """(roof, flank): the ring tooth of :func:`~nsamt_mj.geometry.ring_tooth_mesh` with its lead-in
+    (:data:`FLANK_LEAD_IN_DEPTH_M`) as two overlapping convex pieces, in its frame (root at z = 0, tip at
+    z = +L_ring) [m]: the roof from the tip down to the bottom of the lead-in, set back by the lead-in's depth below the
+    chamfer, the flank piece from the root up to :data:`ROOF_BAND_M` below the chamfer with the lead-in's incline."""
     w, length = teeth.ring_tooth_width_m, teeth.ring_tooth_length_m
-    z_base = length - geometry.chamfer_height_m(w, teeth)
-    z_top = z_base - min(ROOF_BAND_M, 0.5 * z_base)
-    z_lead = max(z_base - 0.5 * teeth.engagement_overlap_m, 0.5 * z_top)
+    z_lead, z_top, z_base = lead_in_levels_m(teeth)
     half, land = w / 2, teeth.tip_land_width_m / 2
-    inset = min(FLANK_LEAD_IN_DEPTH_M, FLANK_LEAD_IN_MAX_SLOPE * (z_top - z_lead))
+    inset = lead_in_depth_m(teeth)
     flank = _hull([(-half, 0.0), (half, 0.0), (half, z_lead), (half - inset, z_top), (-half + inset, z_top),
                    (-half, z_lead)], teeth)
-    roof = _hull([(-half, z_lead), (half, z_lead), (half, z_base), (-half, z_base), (-land, length), (land, length)],
-                 teeth)
+    # The band set back by the lead-in's depth up to where it meets the chamfer.
+    z_cut = z_base + inset * (length - z_base) / (half - land)
+    roof = _hull([(-half + inset, z_lead), (half - inset, z_lead), (half - inset, z_cut), (-half + inset, z_cut),
+                  (-land, length), (land, length)], teeth)
     return roof, flank
+
+
+def lead_in_levels_m(teeth: TeethParams) -> tuple[float, float, float]:
+    """(z_lead, z_top, z_base): where the lead-in reaches the flanks, the flank piece's top and the chamfer's base, in
+    the ring tooth's frame (root at 0) [m]."""
+    length = teeth.ring_tooth_length_m
+    z_base = length - geometry.chamfer_height_m(teeth.ring_tooth_width_m, teeth)
+    z_top = z_base - min(ROOF_BAND_M, 0.5 * z_base)
+    z_lead = max(z_base - 0.5 * teeth.engagement_overlap_m, 0.5 * z_top)
+    return z_lead, z_top, z_base
+
+
+def lead_in_depth_m(teeth: TeethParams) -> float:
+    """How far the flanks are set back at the flank piece's top (:data:`FLANK_LEAD_IN_DEPTH_M`, or less where the
+    lead-in would be steeper than :data:`FLANK_LEAD_IN_MAX_SLOPE`) [m]."""
+    z_lead, z_top, _ = lead_in_levels_m(teeth)
+    return min(FLANK_LEAD_IN_DEPTH_M, FLANK_LEAD_IN_MAX_SLOPE * (z_top - z_lead))
 
 
 @dataclass(frozen=True)
@@ -117,15 +139,6 @@ def flank_spring(params: Params, effective_mass_kg: float) -> ContactSpring:
     ct, n = params.contact, params.teeth.tooth_count
     k = ct.flank_stiffness_n_per_m
     return ContactSpring(k, 2.0 * ct.flank_damping_ratio * math.sqrt(n * k * effective_mass_kg) / n)
-
-
-def flank_piece_spring(params: Params, effective_mass_kg: float) -> ContactSpring:
-    """The flank piece's contact: :func:`flank_spring` less the roof band's contact in parallel with it. Neither
-    goes below zero: an undamped flank keeps the band's damping (ζ ≈ 0.03 on the default flank mode), and with few
-    teeth, when K_ax/N exceeds K_fl, the flank is as stiff as the band alone."""
-    pair, band = flank_spring(params, effective_mass_kg), axial_spring(params)
-    return ContactSpring(max(pair.stiffness_n_per_m - band.stiffness_n_per_m, 0.0),
-                         max(pair.damping_n_s_per_m - band.damping_n_s_per_m, 0.0))
 
 
 FLANK_SLIP_TIME_CONSTANT_S = 4.0e-5

@@ -357,7 +357,7 @@ def round_trip_errors(params: Params, model: mujoco.MjModel | None = None) -> di
     inv_weight = float(m.body_invweight0[m.body("sleeve").id, 0] + m.body_invweight0[m.body("ring2").id, 0])
     scale = (1.0 - ct.impedance) * inv_weight
     axial = tooth_contact.axial_spring(params)
-    flank_spring = tooth_contact.flank_piece_spring(params, flank_effective_mass_kg(m, params, 2))
+    flank_spring = tooth_contact.flank_spring(params, flank_effective_mass_kg(m, params, 2))
     n_teeth = params.teeth.tooth_count
     pairs = {
         "sleeve.mass_kg": (m.body("sleeve").mass[0], sl.mass_kg),
@@ -379,8 +379,7 @@ def round_trip_errors(params: Params, model: mujoco.MjModel | None = None) -> di
         "contact.axial_stiffness_n_per_m (roof solref, N contacts)": (-roof.solref[0] / scale * n_teeth,
                                                                       ct.axial_stiffness_n_per_m),
         "contact.damping_ratio (roof solref)": (-roof.solref[1] / scale, axial.damping_n_s_per_m),
-        "contact.flank_stiffness_n_per_m (flank and band solref)": (
-            (-flank.solref[0] - roof.solref[0]) / scale, max(ct.flank_stiffness_n_per_m, axial.stiffness_n_per_m)),
+        "contact.flank_stiffness_n_per_m (flank solref)": (-flank.solref[0] / scale, ct.flank_stiffness_n_per_m),
         "contact.flank_damping_ratio (flank solref)": (-flank.solref[1] / scale, flank_spring.damping_n_s_per_m),
         "contact.friction_coefficient": (roof.friction[0], ct.friction_coefficient),
         "contact.impedance": (roof.solimp[0], ct.impedance),
@@ -530,14 +529,20 @@ def check_flank_pieces(params: Params) -> list[Check]:
 
 def check_flank_slide(params: Params) -> list[Check]:
     """The sleeve sliding to depth at 0.15 and 0.3 m/s along flanks carrying a 5 N·m drive torque (≈ 13 N per tooth,
-    a conventional shift's last millimetre while the torque returns): the flanks carry the load in every step."""
+    a conventional shift's last millimetre while the torque returns): the flanks carry the load in every step; at
+    0.15 m/s (the conventional shifts slide at 0.14-0.19 m/s) their compression is F/K_fl within 25 %."""
     out = []
     for speed in (0.15, 0.3):
         lost, compression, ref, got_speed = contact_checks.flank_slide(params, 5.0, speed)
+        detail = (f"mean slide {abs(got_speed):.3f} m/s; compression {compression * 1e6:.3f} µm, "
+                  f"F/K_fl {ref * 1e6:.3f} µm")
         out.append(Check(f"flank slide at {speed:g} m/s under 5 N·m: steps without flank contact (count)", 0.0,
-                         float(lost), 0.0, lost == 0,
-                         f"mean slide {abs(got_speed):.3f} m/s; compression {compression * 1e6:.3f} µm, "
-                         f"F/K_fl {ref * 1e6:.3f} µm"))
+                         float(lost), 0.0, lost == 0, detail))
+        if speed == 0.15:
+            out.append(_relative_check(f"flank slide at {speed:g} m/s under 5 N·m: flank compression [µm]",
+                                       ref * 1e6, compression * 1e6, 0.25,
+                                       "F/K_fl per tooth; a sliding contact's normal force gains μ·C_f·v/impratio "
+                                       "beside its spring"))
     return out
 
 

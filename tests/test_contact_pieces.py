@@ -21,12 +21,21 @@ def _inside(mesh, points: np.ndarray, tol: float = 1e-12) -> np.ndarray:
 
 @pytest.mark.parametrize("teeth", [P.teeth, P.replace(teeth={"ring_tooth_width_m": 0.0025,
                                                              "engagement_overlap_m": 0.002}).teeth])
-def test_the_pieces_overlap_and_their_union_is_the_tooth(teeth):
+def test_the_pieces_overlap_and_their_union_is_the_tooth_with_its_lead_in(teeth):
     roof, flank = tooth_contact.ring_tooth_pieces(teeth)
     whole = G.ring_tooth_mesh(teeth)
     lo, hi = whole.bounds
     pts = np.random.default_rng(0).uniform(lo - 1e-4, hi + 1e-4, size=(20000, 3))
-    np.testing.assert_array_equal(_inside(roof, pts) | _inside(flank, pts), _inside(whole, pts))
+    union, tooth = _inside(roof, pts) | _inside(flank, pts), _inside(whole, pts)
+    assert not np.any(union & ~tooth)
+    # What the union leaves out of the tooth is the lead-in: within its depth of a flank, between the lead-in's bottom
+    # and the chamfer.
+    z_lead, _, z_base = tooth_contact.lead_in_levels_m(teeth)
+    depth = tooth_contact.lead_in_depth_m(teeth)
+    missing = pts[tooth & ~union]
+    assert len(missing) > 0
+    assert np.all(np.abs(missing[:, 1]) > teeth.ring_tooth_width_m / 2 - depth)
+    assert np.all((missing[:, 2] > z_lead) & (missing[:, 2] < z_base + depth))
     # They overlap: the roof reaches down to the bottom of the flank piece's lead-in, below its top.
     assert roof.bounds[0][2] < flank.bounds[1][2]
 
@@ -64,8 +73,9 @@ def test_a_square_edged_flank_piece_meets_the_sleeve_chamfer(monkeypatch):
 def test_a_sleeve_sliding_along_lightly_loaded_flanks_keeps_the_contact():
     # 13 N per tooth at 0.3 m/s: on its friction cone a contact's normal force gains μ·C_f·v/impratio, which at
     # impratio 1 (and C_f undivided) exceeds the load and loses the contact in single steps.
-    lost, compression, ref, _ = C.flank_slide(P, 5.0, 0.3)
-    assert lost == 0 and compression > 0.1 * ref
+    assert C.flank_slide(P, 5.0, 0.3)[0] == 0
+    lost, compression, ref, _ = C.flank_slide(P, 5.0, 0.15)
+    assert lost == 0 and compression == pytest.approx(ref, rel=0.25)
     one = P.replace(contact={"friction_impedance_ratio": 1.0})
     assert C.flank_slide(one, 5.0, 0.3)[0] > 0
 
