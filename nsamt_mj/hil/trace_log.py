@@ -46,11 +46,17 @@ class StepLog:
         self.finger_length_m = finger_length_m
         self.substeps = substeps
         self.ticks = 0
-        self._time = np.zeros((nticks, substeps))
-        self._qpos = {c: (index.qpos[j], np.zeros((nticks, substeps))) for c, j in _QPOS.items()}
-        self._qvel = {c: (index.qvel[j], np.zeros((nticks, substeps))) for c, j in _QVEL.items()}
-        self._ctrl = {c: (index.ctrl[a], np.zeros((nticks, substeps))) for c, a in _CTRL.items()}
-        self._act = {c: (index.act[a], np.zeros((nticks, substeps))) for c, a in _ACT.items()}
+
+        def column() -> np.ndarray:
+            # Written here, so that every page is touched before the run: np.zeros maps a large array lazily, and
+            # the first write to each page during the run would take a page fault (≈ 10 µs a tick in all).
+            return np.full((nticks, substeps), 0.0)
+
+        self._time = column()
+        self._qpos = {c: (index.qpos[j], column()) for c, j in _QPOS.items()}
+        self._qvel = {c: (index.qvel[j], column()) for c, j in _QVEL.items()}
+        self._ctrl = {c: (index.ctrl[a], column()) for c, a in _CTRL.items()}
+        self._act = {c: (index.act[a], column()) for c, a in _ACT.items()}
         self._signals = np.full((nticks, len(SIGNALS)), np.nan)
         self._has_signal = np.zeros(len(SIGNALS), bool)
 
