@@ -105,6 +105,19 @@ def test_clock_counts_a_late_tick_as_a_deadline_miss():
     assert st["period_ms"]["max"] > 4.0
 
 
+def test_a_tick_misses_its_deadline_when_its_work_ends_after_the_next_tick_is_due():
+    # Synthetic stamps [ns] of a 1 ms clock: work of 0.9 ms (on time), 1.1 ms (a miss), a wake-up 0.5 ms late with
+    # 0.4 ms of work (on time: done within the period), then a tick that starts late after the miss.
+    clock = TickClock(1e-3)
+    ms = 1_000_000
+    clock._due = [0, ms, 2 * ms, 3 * ms, 4 * ms]
+    clock._wake = [0, ms, 2 * ms + ms // 2, 3 * ms, 4 * ms]
+    clock._done = [9 * ms // 10, 2 * ms + ms // 10, 2 * ms + 9 * ms // 10, 4 * ms + 1, 4 * ms + ms // 2]
+    st = clock.stats()
+    assert st["ticks"] == 5 and st["deadline_misses"] == 2
+    assert st["deadline_hit_percent"] == pytest.approx(60.0)
+
+
 def test_a_stall_and_the_misses_it_causes_are_told_apart_from_the_others():
     # Synthetic ticks [ns] of a 1 ms clock, 0.4 ms of work each: a 6 ms stall in the work of tick 10, caught up at
     # 0.6 ms per tick; one overrun of its own at tick 40; a sleep that ends 3 ms late at tick 60.

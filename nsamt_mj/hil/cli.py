@@ -32,6 +32,9 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--initial-angle-deg", type=float, default=5.0,
                    help="shift only: relative angle sleeve − target ring at the start, 0 = aligned")
     p.add_argument("--law", choices=("backstepping", "pid"), default="backstepping", help="tracking law")
+    p.add_argument("--hold", type=float, default=0.3, metavar="S",
+                   help="track only: holding after the move [s] (0.3: the paper's case); a longer run spreads the "
+                        "machine's occasional stalls over more ticks")
     p.add_argument("--rtf", type=float, default=None, metavar="F",
                    help="real-time factor (simulated / wall time, ≤ 1); default: the fastest the plant can hold, "
                         "measured before the run")
@@ -92,7 +95,7 @@ def jobs_from_args(args: argparse.Namespace) -> list:
     from nsamt_mj.hil.job import HilJob
 
     if args.job == "track":
-        return [HilJob("track", law=args.law, duration_s=args.duration)]
+        return [HilJob("track", law=args.law, hold_s=args.hold, duration_s=args.duration)]
     strategies = ("active", "conventional") if args.strategy == "both" else (args.strategy,)
     return [HilJob("shift", strategy=s, direction=args.shift, initial_angle_rad=math.radians(args.initial_angle_deg),
                    law=args.law, duration_s=args.duration) for s in strategies]

@@ -77,6 +77,8 @@ class HilJob:
         parse_enum(Strategy, "strategy", self.strategy)
         parse_enum(ShiftDirection, "direction", self.direction)
         parse_enum(TrackingLaw, "law", self.law)
+        if not (self.hold_s >= 0 and math.isfinite(self.hold_s)):
+            raise ParameterError(f"hold_s = {self.hold_s!r} must be non-negative and finite")
         if self.duration_s is not None and not (self.duration_s > 0 and math.isfinite(self.duration_s)):
             raise ParameterError(f"duration_s = {self.duration_s!r} must be positive and finite")
 
