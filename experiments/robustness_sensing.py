@@ -3,11 +3,17 @@
 Each imperfection is swept over its levels, one at a time on top of ideal sensors (and the realistic combination),
 each level one batch per strategy over evenly spaced initial angles (and output speeds). The shifts run through
 the sensor models and the state estimator with the environment apart (``nsamt_mj.robustness``). Writes
-``out/robustness/robustness_sensing.{json,md,png}``: clash rate and peak axial force (before the flanks overlap)
-per level and strategy, and for each imperfection the largest level at which the active strategy has no clash.
+``out/robustness/robustness_sensing.{json,md,png}``: clash rate and peak axial force (before the flanks carry
+torque) per level and strategy, drawn against the level, one line per strategy; and the robustness table: for each
+imperfection the largest level at which every active shift engaged without a clash, the level before the sensed TCU
+(:data:`BEFORE`), and both strategies' clashes per level.
 
-    python experiments/robustness_sensing.py --angles 32 --speeds 100
+    python experiments/robustness_sensing.py --angles 8 --speeds 60 100 160 --only o l d r
     python experiments/robustness_sensing.py --must-show          # the issue's acceptance run (long: ~1 h of CPU)
+    python experiments/robustness_sensing.py --from-json a/robustness_sensing.json b/robustness_sensing.json
+
+``--strategies`` runs one half of a long run; ``--from-json`` joins the halves' rows and writes the table and the
+figure from them without running anything.
 
 ``--must-show`` runs the realistic combination at 200 angles × 60/100/160 rad/s for both strategies and checks it
 (0 active clashes, the active peak axial force ≤ 5 % of the conventional median, take-up ≤ 0.5 kN·m, shift time
@@ -65,14 +71,25 @@ COMBINATION = {"drive_motor": {"true_torque_lag_scale": 2.0, "true_torque_gain":
 nominal, an unannounced +100 N·m road-load step during the synchronisation."""
 
 SWEEPS: dict[str, list[tuple[str, dict]]] = {
-    "output/motor sample skew [ms]": [(f"{s:g}", _skew(s)) for s in (0.0, 2.0, 4.0)],
-    "latency on all sensors [ticks]": [(f"{k}", _latency(k)) for k in (1, 3, 5)],
-    "drive-motor torque lag [× nominal]": [(f"{x:g}", _lag(x)) for x in (2.0, 3.0, 4.0)],
-    "drive-motor torque below demand [%]": [(f"{e:g}", _gain(1 - e / 100)) for e in (20.0, 30.0)],
-    "drive-motor torque above demand [%]": [(f"{e:g}", _gain(1 + e / 100)) for e in (20.0, 30.0)],
-    "resolver [bit per mech. rev.]": [(f"{b}", _resolver(b)) for b in (10, 8)],
+    "output/motor sample skew [ms]": [(f"{s:g}", _skew(s)) for s in (2.0, 4.0, 8.0)],
+    "latency on all sensors [ticks]": [(f"{k}", _latency(k)) for k in (3, 5, 8)],
+    "drive-motor torque lag [× nominal]": [(f"{x:g}", _lag(x)) for x in (3.0, 4.0, 6.0)],
+    "drive-motor torque below demand [%]": [(f"{e:g}", _gain(1 - e / 100)) for e in (20.0, 30.0, 40.0)],
+    "drive-motor torque above demand [%]": [(f"{e:g}", _gain(1 + e / 100)) for e in (20.0, 40.0)],
+    "resolver [bit per mech. rev.]": [(f"{b}", _resolver(b)) for b in (10, 8, 7)],
     "realistic combination": [("default sensors, lag 2×, torque −5 %, +100 N·m step", COMBINATION)],
 }
+"""Each imperfection from the issue's level (the first) to beyond it, one at a time on near-ideal sensors."""
+
+BEFORE: dict[str, str] = {
+    "output/motor sample skew [ms]": "< 1 (1 ms: 32/32)",
+    "latency on all sensors [ticks]": "1 (2: 1/32, 3: 17/32)",
+    "drive-motor torque lag [× nominal]": "2 (2.5: 10/32, 3: 29/32)",
+    "drive-motor torque below demand [%]": "15 (20: 27/32)",
+    "drive-motor torque above demand [%]": "—",
+    "resolver [bit per mech. rev.]": "10 (8: 7/32)",
+}
+"""The largest level without an active clash before the sensed TCU (32 angles at 100 rad/s, the issue's table)."""
 
 MUST_SHOW: dict[str, list[tuple[str, dict]]] = {
     "output/motor sample skew [ms]": [("2", _skew(2.0))],
@@ -83,6 +100,7 @@ MUST_SHOW: dict[str, list[tuple[str, dict]]] = {
     "resolver [bit per mech. rev.]": [("10", _resolver(10))],
 }
 """Each imperfection alone at the level the issue asks 0 active clashes up to."""
+STRATEGIES = ("active", "conventional")
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -90,13 +108,25 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--angles", type=int, default=32, help="initial angles per level, evenly over one pitch")
     ap.add_argument("--speeds", type=float, nargs="+", default=[100.0], help="output speeds [rad/s]")
     ap.add_argument("--only", nargs="*", default=None, help="sweeps to run (prefix of their names)")
+    ap.add_argument("--strategies", nargs="+", choices=STRATEGIES, default=list(STRATEGIES),
+                    help="strategies to run (the halves of a long run can run apart and be joined by --from-json)")
     ap.add_argument("--out", type=Path, default=Path("out/robustness"))
     ap.add_argument("--must-show", action="store_true",
                     help="the issue's acceptance run: the combination at --combination-angles × 60/100/160 rad/s, "
                          "each imperfection alone at its level with --single-angles per speed")
     ap.add_argument("--combination-angles", type=int, default=200)
     ap.add_argument("--single-angles", type=int, default=16)
+    ap.add_argument("--from-json", type=Path, nargs="+", default=None,
+                    help="run nothing: write the table and figure from these earlier runs' JSON files, rows joined")
     args = ap.parse_args(argv)
+    if args.from_json is not None:
+        runs = [json.loads(f.read_text()) for f in args.from_json]
+        rows = [r for run in runs for r in run["rows"]]
+        meta = {k: v for k, v in runs[0].items() if k not in ("rows", "largest_level_without_active_clash",
+                                                                 "must_show")}
+        meta["joined_from"] = [str(f) for f in args.from_json]
+        _write(rows, meta, args.out, must_show=args.must_show)
+        return
     base = Params()
     pitch = geometry.pitch_rad(base.teeth)
     rows = []
@@ -115,7 +145,7 @@ def main(argv: list[str] | None = None) -> None:
         speeds = np.repeat(speed_list, n_angles)
         for label, over in levels:
             p = base.replace(**over)
-            for strategy in ("active", "conventional"):
+            for strategy in args.strategies:
                 r = run_sensed_shift(p, strategy, all_angles, output_speed_rad_per_s=speeds)
                 for row in _rows(sweep, label, strategy, r, speeds, speed_list):
                     rows.append(row)
@@ -124,7 +154,16 @@ def main(argv: list[str] | None = None) -> None:
                           f"{row['peak_axial_force_median_n']:6.0f}/{row['peak_axial_force_max_n']:6.0f} N take-up "
                           f"{row['takeup_torque_max_n_m']:6.0f} N·m T max {row['shift_time_max_ms']} ms  "
                           f"({time.time() - t_start:.0f} s)", flush=True)
-    rows_all = [r for r in rows if r["speeds"] == "all"]
+    meta = {"angles": args.combination_angles if args.must_show else args.angles,
+            "single_angles": args.single_angles if args.must_show else None,
+            "speeds_rad_per_s": [60.0, 100.0, 160.0] if args.must_show else args.speeds,
+            "strategies": args.strategies, "wall_time_s": round(time.time() - t_start)}
+    _write(rows, meta, args.out, must_show=args.must_show)
+
+
+def _thresholds(rows_all: list[dict]) -> dict[str, str | None]:
+    """For each imperfection, the largest level (in the order run) up to which every active shift engaged without a
+    clash; None if the first level already had a clash or a failure."""
     thresholds = {}
     for sweep in dict.fromkeys(r["sweep"] for r in rows_all):
         ok = None
@@ -134,46 +173,78 @@ def main(argv: list[str] | None = None) -> None:
                     break
                 ok = r["level"]
         thresholds[sweep] = ok
-    args.out.mkdir(parents=True, exist_ok=True)
-    combination = any(r["sweep"] == "realistic combination" for r in rows_all)
-    checks = _must_show_checks(rows_all) if args.must_show and combination else {}
-    name = "robustness_must_show" if args.must_show else "robustness_sensing"
-    (args.out / f"{name}.json").write_text(json.dumps(
-        {"angles": args.combination_angles if args.must_show else args.angles,
-         "single_angles": args.single_angles if args.must_show else None,
-         "speeds_rad_per_s": [60.0, 100.0, 160.0] if args.must_show else args.speeds, "rows": rows,
-         "largest_level_without_active_clash": thresholds, "must_show": checks}, indent=1, ensure_ascii=False))
+    return thresholds
+
+
+def _summary(rows_all: list[dict], thresholds: dict[str, str | None]) -> list[str]:
+    """The README's robustness table: per imperfection the largest level with 0 active clashes, the level before
+    the sensed TCU, and both strategies' clashes at every level run."""
+    def per_level(sweep: str, strategy: str) -> str:
+        return ", ".join(f"{r['level']}: {r['clashes']}/{r['n']}" + (f" ({r['failed']} failed)" if r["failed"] else "")
+                         for r in rows_all if r["sweep"] == sweep and r["strategy"] == strategy)
+
+    lines = ["| imperfection | level before | largest level with 0 active clashes (of those run) | active clashes | "
+             "conventional clashes |", "|---|---|---|---|---|"]
+    for sweep, ok in thresholds.items():
+        lines.append(f"| {sweep} | {BEFORE.get(sweep, '—')} | {ok if ok is not None else 'below the first level'} | "
+                     f"{per_level(sweep, 'active')} | {per_level(sweep, 'conventional')} |")
+    return lines
+
+
+def _write(rows: list[dict], meta: dict, out: Path, *, must_show: bool) -> None:
+    """The JSON, the Markdown tables and the figure of a run's rows."""
+    rows_all = [r for r in rows if r["speeds"] == "all"]
+    thresholds = _thresholds(rows_all)
+    out.mkdir(parents=True, exist_ok=True)
+    strategies = {r["strategy"] for r in rows_all if r["sweep"] == "realistic combination"}
+    checks = _must_show_checks(rows_all) if must_show and strategies == set(STRATEGIES) else {}
+    name = "robustness_must_show" if must_show else "robustness_sensing"
+    (out / f"{name}.json").write_text(json.dumps(
+        {**meta, "rows": rows, "largest_level_without_active_clash": thresholds, "must_show": checks}, indent=1,
+        ensure_ascii=False))
     lines = ["| imperfection | level | strategy | speeds [rad/s] | clashes | failed | peak axial force med/max [N] | "
              "take-up max [N·m] | shift time median/max [ms] |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['sweep']} | {r['level']} | {r['strategy']} | {r['speeds']} | {r['clashes']}/{r['n']} | "
                      f"{r['failed']} | {r['peak_axial_force_median_n']:.0f} / {r['peak_axial_force_max_n']:.0f} | "
                      f"{r['takeup_torque_max_n_m']:.0f} | {r['shift_time_median_ms']} / {r['shift_time_max_ms']} |")
-    lines += ["", "| imperfection | largest level with 0 active clashes |", "|---|---|"]
-    lines += [f"| {k} | {v} |" for k, v in thresholds.items()]
+    lines += ["", *_summary(rows_all, thresholds)]
     if checks:
         lines += ["", "| Must show (combination) | value | limit | met |", "|---|---|---|---|"]
         lines += [f"| {k} | {v['value']} | {v['limit']} | {v['met']} |" for k, v in checks.items()]
-    (args.out / f"{name}.md").write_text("\n".join(lines) + "\n")
-    sweeps = [s for s in thresholds if len([r for r in rows_all if r["sweep"] == s]) > 2]
+    (out / f"{name}.md").write_text("\n".join(lines) + "\n")
+    sweeps = [s for s in thresholds if len({r["level"] for r in rows_all if r["sweep"] == s}) > 1]
     if sweeps:
-        fig, axes = plt.subplots(2, len(sweeps), figsize=(3.2 * len(sweeps), 5.5), squeeze=False,
-                                 constrained_layout=True)
-        for j, sweep in enumerate(sweeps):
-            for strategy, style in (("active", "o-"), ("conventional", "s--")):
-                rs = [r for r in rows_all if r["sweep"] == sweep and r["strategy"] == strategy]
-                x = [r["level"] for r in rs]
-                axes[0, j].plot(x, [100 * r["clashes"] / r["n"] for r in rs], style, label=strategy)
-                axes[1, j].plot(x, [r["peak_axial_force_max_n"] for r in rs], style, label=strategy)
-            axes[0, j].set_title(sweep, fontsize=8)
-            axes[1, j].set_xlabel(sweep, fontsize=7)
-        axes[0, 0].set_ylabel("shifts with a clash [%]")
-        axes[1, 0].set_ylabel("peak axial force, max [N]")
-        axes[0, 0].legend(fontsize=7)
-        fig.savefig(args.out / f"{name}.png", dpi=120)
+        _lines(rows_all, sweeps, out / f"{name}.png")
     elif thresholds:
-        _bars(rows_all, list(thresholds), args.out / f"{name}.png")
+        _bars(rows_all, list(thresholds), out / f"{name}.png")
     print(json.dumps(thresholds, indent=1, ensure_ascii=False))
+
+
+def _lines(rows: list[dict], sweeps: list[str], path: Path) -> None:
+    """Clash rate and peak axial force (before the flanks carry torque; the largest of the level's shifts) against
+    each imperfection's level, one line per strategy; the issue's level (the first run) dashed."""
+    fig, axes = plt.subplots(2, len(sweeps), figsize=(2.7 * len(sweeps), 5.2), squeeze=False,
+                             constrained_layout=True)
+    for j, sweep in enumerate(sweeps):
+        for strategy, style in (("active", "o-"), ("conventional", "s--")):
+            rs = [r for r in rows if r["sweep"] == sweep and r["strategy"] == strategy]
+            x = [float(r["level"]) for r in rs]
+            axes[0, j].plot(x, [100 * r["clashes"] / r["n"] for r in rs], style, label=strategy)
+            axes[1, j].plot(x, [r["peak_axial_force_max_n"] for r in rs], style, label=strategy)
+        first = float(next(r["level"] for r in rows if r["sweep"] == sweep))
+        for ax in axes[:, j]:
+            ax.axvline(first, color="0.6", ls=":", lw=1)
+            ax.tick_params(labelsize=7)
+        axes[0, j].set_ylim(-5, 105)
+        axes[1, j].set_ylim(bottom=0)
+        axes[1, j].set_xlabel(sweep, fontsize=7)
+    axes[0, 0].set_ylabel("shifts with a clash [%]", fontsize=8)
+    axes[1, 0].set_ylabel("peak axial force, largest [N]", fontsize=8)
+    axes[0, 0].legend(fontsize=7)
+    fig.suptitle("each imperfection alone (dotted: the level the issue asks 0 active clashes up to)", fontsize=8)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 def _bars(rows: list[dict], sweeps: list[str], path: Path) -> None:
