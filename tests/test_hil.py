@@ -91,6 +91,16 @@ def test_readings_cross_the_link_as_they_left_and_extra_edges_are_counted():
     assert stale.time_s == 0.251 and stale.motor_time_s[0] == r.motor_time_s[0] and np.isnan(stale.output_time_s).all()
 
 
+def test_the_plants_readings_body_is_the_packed_payload_byte_for_byte():
+    no_current = dataclasses.replace(_readings(2), shift_motor_current_a=None)
+    for r in (_readings(0), _readings(1), _readings(protocol.MAX_EDGES), _readings(protocol.MAX_EDGES + 3), no_current):
+        payload, dropped = protocol.pack_readings(r)
+        body, dropped_too = protocol.readings_body(r)
+        assert dropped_too == dropped
+        assert protocol.encode(protocol.Kind.READINGS, 9, r.time_s, body, sent_ns=1) == protocol.encode(
+            protocol.Kind.READINGS, 9, r.time_s, payload, sent_ns=1)
+
+
 def test_clock_counts_a_late_tick_as_a_deadline_miss():
     clock = TickClock(2e-3)
     clock.start(time.perf_counter_ns() + 1_000_000)

@@ -33,7 +33,7 @@ from nsamt_mj.hil.protocol import (
     Link,
     Packet,
     StopReason,
-    pack_readings,
+    readings_body,
     unpack_signals,
 )
 from nsamt_mj.hil.settings import LinkSettings
@@ -144,9 +144,9 @@ class BenchPlantSide:
         if k in self.settings.faults.drop_measurements:
             self.counters["measurements_dropped_injected"] += 1
         elif isinstance(meas, Readings):
-            values, dropped = pack_readings(meas)
+            body, dropped = readings_body(meas)
             self.counters["edges_dropped"] += dropped
-            self._sent_ns[k] = self.link.send(Kind.READINGS, k, meas.time_s, values)
+            self._sent_ns[k] = self.link.send(Kind.READINGS, k, meas.time_s, body)
             self.counters["measurements_sent"] += 1
         else:
             values = tuple(float(getattr(meas, name)[0]) for name in MEAS_FIELDS)

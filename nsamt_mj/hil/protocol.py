@@ -71,6 +71,7 @@ _HELLO = struct.Struct("<Q")
 _START = struct.Struct("<QqqI")
 _MEAS = struct.Struct(f"<{len(MEAS_FIELDS)}d")
 _READINGS = struct.Struct(f"<{len(READING_FIELDS)}dB{len(EDGE_FIELDS) * MAX_EDGES}d")
+_READINGS_HEAD = struct.Struct(f"<{len(READING_FIELDS)}dB")
 _CMD = struct.Struct(f"<{len(CONTROL_FIELDS)}dI{len(SIGNALS)}d")
 _STOP = struct.Struct("<B")
 
@@ -122,10 +123,12 @@ _BODY = {Kind.HELLO: _HELLO, Kind.START: _START, Kind.MEAS: _MEAS, Kind.CMD: _CM
 _RECV_BYTES = _HEADER.size + max(b.size for b in _BODY.values())
 
 
-def encode(kind: Kind, seq: int, sim_time_s: float, payload: tuple, flags: int = 0, sent_ns: int | None = None
-           ) -> bytes:
+def encode(kind: Kind, seq: int, sim_time_s: float, payload: tuple | bytes, flags: int = 0,
+           sent_ns: int | None = None) -> bytes:
+    """A packet of ``payload`` (the body's values, or the body already packed: :func:`readings_body`)."""
     sent_ns = time.time_ns() if sent_ns is None else sent_ns
-    return _HEADER.pack(MAGIC, VERSION, kind, flags, seq, sent_ns, sim_time_s) + _BODY[kind].pack(*payload)
+    body = payload if isinstance(payload, bytes) else _BODY[kind].pack(*payload)
+    return _HEADER.pack(MAGIC, VERSION, kind, flags, seq, sent_ns, sim_time_s) + body
 
 
 def decode(data: bytes, recv_ns: int) -> Packet | None:
@@ -169,6 +172,20 @@ def pack_readings(readings: Readings) -> tuple[tuple, int]:
     for i, n in enumerate(EDGE_FIELDS):
         edges[i, :kept] = getattr(readings, n)[0, :kept]
     return (*values, kept, *edges.reshape(-1).tolist()), dropped
+
+
+def readings_body(readings: Readings) -> tuple[bytes, int]:
+    """(body, edges dropped) of a READINGS packet: ``_READINGS.pack(*pack_readings(readings)[0])`` byte for byte
+    (tested), the edge slots written as one array (the plant sends one every tick)."""
+    times = readings.output_time_s[0]
+    kept = min(times.shape[0], MAX_EDGES)
+    dropped = int(np.count_nonzero(~np.isnan(times[kept:]))) if times.shape[0] > kept else 0
+    edges = np.full((len(EDGE_FIELDS), MAX_EDGES), np.nan)
+    for i, n in enumerate(EDGE_FIELDS):
+        edges[i, :kept] = getattr(readings, n)[0, :kept]
+    head = _READINGS_HEAD.pack(*[float("nan") if (v := getattr(readings, n)) is None else float(v[0])
+                                 for n in READING_FIELDS], kept)
+    return head + edges.astype("<f8", copy=False).tobytes(), dropped
 
 
 def unpack_readings(time_s: float, payload: tuple) -> Readings:
@@ -228,7 +245,7 @@ class Link:
         self.malformed = 0
         self.send_errors = 0
 
-    def send(self, kind: Kind, seq: int, sim_time_s: float, payload: tuple, flags: int = 0) -> int:
+    def send(self, kind: Kind, seq: int, sim_time_s: float, payload: tuple | bytes, flags: int = 0) -> int:
         """Send one packet; returns its ``sent_ns`` stamp."""
         sent_ns = time.time_ns()
         try:
