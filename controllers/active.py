@@ -200,7 +200,6 @@ class ActiveStrategy:
         note = np.zeros(self.nsim, bool)
         note[ids[stretch & ok]] = True
         self.machine.note(note, t, msgs)
-        self.machine.enter(keep, ShiftPhase.DISENGAGE, t)
 
     def _need_s(self, tick: ShiftTick, ids: np.ndarray, clear_s: np.ndarray) -> np.ndarray:
         """When the sleeve's tips may arrive at the earliest (the motor's earliest alignment plus the margin) if the
@@ -235,7 +234,9 @@ class ActiveStrategy:
         """Make the plan of a sleeve still in the old gear again where the motor's need has outgrown it
         (:data:`REPLAN_SLACK_S`): the sleeve then crosses neutral slower. Where it can no longer be slowed the
         alignment runs late (and says so) as before."""
-        dis = (self.machine.phase == ShiftPhase.DISENGAGE) & np.isfinite(self.arrival_s)
+        ph = self.machine.phase
+        in_gear = (ph == ShiftPhase.TORQUE_REDUCTION) | (ph == ShiftPhase.DISENGAGE)
+        dis = in_gear & np.isfinite(self.arrival_s)
         if not dis.any():
             return
         ids = np.flatnonzero(dis)

@@ -36,7 +36,6 @@ class ConventionalStrategy:
         start_xi = np.minimum(tick.xi[ids], self.geo.clear_m - 1e-6)
         traj = plan_move(s * start_xi, np.zeros(n), limits=self.tracker.limits, start_time_s=tick.t[ids])
         self.tracker.follow_rows(traj, ids)
-        self.machine.enter(mask, ShiftPhase.DISENGAGE, tick.t)
 
     def start_synchronize(self, mask: np.ndarray, tick: ShiftTick) -> None:
         pass

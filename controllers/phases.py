@@ -3,7 +3,8 @@
 Phases (:class:`ShiftPhase`) of a 1→2 upshift (and mirrored, a 2→1 downshift):
 
 1. DRIVE — in the old gear, the motor drives the vehicle, until the shift command;
-2. TORQUE_REDUCTION — the drive torque ramps to zero so the flanks unload;
+2. TORQUE_REDUCTION — the drive torque ramps to zero so the flanks unload; the sleeve's plan starts with it (a
+   strategy refuses a shift here, before the sleeve moves, and the motor then keeps driving in the old gear);
 3. DISENGAGE — the sleeve leaves the old ring; the drive motor stays torque-free until the sleeve's tips are past
    the old ring's tips (plus a margin);
 4. SYNCHRONIZE — the drive motor removes the speed difference to the target ring (how: the strategy);

@@ -76,6 +76,8 @@ class ShiftSequencer:
         self._engaged = np.zeros(nsim, bool)
         self._recovered_s = np.full(nsim, np.nan)
         self._started = False
+        self._refused_in_gear = np.zeros(nsim, bool)
+        """refused at the command: the sleeve stays in the old gear and the motor keeps its torque."""
         self.motor_lag_s = np.full(nsim, params.drive_motor.torque_time_constant_s)
         """the drive motor's torque lag the recovery ramp leads by [s] (nsim,): the calibrated nominal one until
         :meth:`set_motor_model` gives the TCU's measurement."""
@@ -137,17 +139,21 @@ class ShiftSequencer:
         tick = self._tick(meas, road)
         xi = tick.xi
 
-        # DRIVE → TORQUE_REDUCTION at the command
+        # DRIVE → TORQUE_REDUCTION at the command. The sleeve's plan starts with the ramp: its jerk-limited start
+        # moves the sleeve 2 µm in the ramp's 10 ms (the flanks' friction under the falling torque at most delays
+        # that), and the old ring is cleared 10 ms sooner. A shift the strategy refuses keeps driving in the old gear.
         go = (machine.phase == ShiftPhase.DRIVE) & (t >= sp.command_time_s - 1e-12)
         self._ramp_start[go] = t[go]
         self._ramp_from[go] = self.drive_torque_old
         machine.enter(go, ShiftPhase.TORQUE_REDUCTION, t)
+        if go.any():
+            strategy.start_disengage(go, tick)
+            self._refused_in_gear |= go & (machine.phase == ShiftPhase.FAILED)
 
-        # TORQUE_REDUCTION → DISENGAGE when the ramp is over: plan the sleeve
+        # TORQUE_REDUCTION → DISENGAGE when the ramp is over (the flanks unloaded)
         ramp = np.clip((t - self._ramp_start) / sp.torque_ramp_time_s, 0.0, 1.0)
         off = (machine.phase == ShiftPhase.TORQUE_REDUCTION) & (ramp >= 1.0)
-        if off.any():
-            strategy.start_disengage(off, tick)
+        machine.enter(off, ShiftPhase.DISENGAGE, t)
         times.mark("neutral_s", (xi >= 0.0) & (machine.phase >= ShiftPhase.DISENGAGE), t)
 
         # DISENGAGE → SYNCHRONIZE once the old ring is cleared
@@ -197,6 +203,7 @@ class ShiftSequencer:
         finished = rec & (t - self._recovered_s >= sp.settle_time_s - 1e-12)
         machine.enter(finished, ShiftPhase.DONE, t)
         demand[machine.phase == ShiftPhase.DONE] = self.drive_torque_new
+        demand[self._refused_in_gear] = self.drive_torque_old
         demand = np.clip(demand, -p.drive_motor.torque_limit_n_m, p.drive_motor.torque_limit_n_m)
         self._last_demand = demand
 

@@ -85,7 +85,7 @@ class ShiftStrategy(Protocol):
     """The drive motor's part of a shift, for a batch; every mask is (nsim,) bool."""
 
     def start_disengage(self, mask: np.ndarray, tick: ShiftTick) -> None:
-        """Plan the sleeve of ``mask`` out of the old gear and enter DISENGAGE (or fail those it refuses)."""
+        """Plan the sleeve of ``mask`` out of the old gear, from the shift command on (or fail those it refuses)."""
 
     def start_synchronize(self, mask: np.ndarray, tick: ShiftTick) -> None:
         """The old ring is cleared in ``mask``: start synchronising."""

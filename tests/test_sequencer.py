@@ -106,6 +106,20 @@ def test_phases_in_order_with_plausible_durations(active):
     assert np.all(starts[:, ShiftPhase.TORQUE_RECOVERY] <= recovered)
 
 
+def test_the_sleeve_leaves_with_the_torque_ramp(active):
+    """The sleeve's plan starts at the command, with the torque ramp: by the ramp's end the reference has moved a
+    few µm (the jerk-limited start) while the demand fell linearly to zero as before."""
+    tr = active.trace
+    t = tr["time_s"] - DT_S  # a tick's signals are held over its substeps; the trace time is after each step
+    sp = P.shift
+    during = (t > sp.command_time_s + 1e-9) & (t < sp.command_time_s + sp.torque_ramp_time_s - 1e-9)
+    moved = np.abs(tr["signal/sleeve_reference_m"][during] + LAYOUT.engaged_m)
+    assert moved.max() > 0.0 and moved.max() < 1e-5
+    ramp = P.drive_motor.drive_torque_n_m * (1.0 - (t[during] - sp.command_time_s) / sp.torque_ramp_time_s)
+    np.testing.assert_allclose(tr["drive_torque_demand_n_m"][during], ramp, atol=P.drive_motor.drive_torque_n_m
+                               * TICK_S / sp.torque_ramp_time_s + 1e-9)
+
+
 def test_traced_phase_signal_rises_and_matches_the_phase_starts(active):
     tr = active.trace
     phase = tr["signal/phase"]
@@ -180,9 +194,10 @@ def test_unsynchronisable_shift_is_refused_in_gear():
     assert np.isnan(m.shift_time_s).all()
     starts = run.phase_start_s
     assert np.all(np.isnan(starts[:, ShiftPhase.DISENGAGE]))  # the sleeve never started to move
-    refused_at = P.shift.command_time_s + P.shift.torque_ramp_time_s
-    np.testing.assert_allclose(starts[:, ShiftPhase.FAILED], refused_at, atol=TICK_S)
+    # refused at the command, before the torque is reduced: the motor keeps driving in the old gear
+    np.testing.assert_allclose(starts[:, ShiftPhase.FAILED], P.shift.command_time_s, atol=TICK_S)
     tr = run.trace
+    np.testing.assert_array_equal(tr["drive_torque_demand_n_m"], P.drive_motor.drive_torque_n_m)
     # in gear: the sleeve moves only by the fork's deflection under the interference force (< 0.1 mm of 3.5 mm)
     np.testing.assert_allclose(tr["sleeve_position_m"], -LAYOUT.engaged_m, rtol=0, atol=1e-4)
     np.testing.assert_allclose(tr["signal/sleeve_reference_m"], -LAYOUT.engaged_m, rtol=0, atol=1e-6)

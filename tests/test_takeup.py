@@ -138,6 +138,8 @@ def _disengaging(nsim: int, *, d_omega: float = -65.0, theta_std_rad: float = 3e
                          d_theta=np.linspace(0.0, 0.25, nsim), d_f=np.full(nsim, -2.4),
                          delivered_torque_n_m=np.zeros(nsim))
 
+    # as the sequencer at the shift command: the torque ramp starts and the sleeve is planned with it
+    seq.machine.enter(np.ones(nsim, bool), ShiftPhase.TORQUE_REDUCTION, np.full(nsim, 0.02))
     strategy.start_disengage(np.ones(nsim, bool), tick(0.02, d_omega))
     return seq, strategy, tick
 
@@ -153,7 +155,7 @@ def test_the_plan_is_stretched_while_the_sleeve_is_in_the_old_gear_when_the_moto
     assert np.all(strategy.arrival_s > first + 1e-3)
     need = strategy._need_s(later, np.arange(3), strategy._clear_s)
     assert np.all(strategy.arrival_s >= need - 1e-9)
-    assert np.all(seq.phase == ShiftPhase.DISENGAGE)
+    assert np.all(seq.phase == ShiftPhase.TORQUE_REDUCTION)
 
 
 def test_the_arrival_margin_grows_with_the_estimates_uncertainty():
