@@ -139,7 +139,7 @@ def test_a_stall_and_the_misses_it_causes_are_told_apart_from_the_others():
         wake[k] = max(due[k], end) + (3 * period if k == 60 else 0)
         end = done[k] = wake[k] + 400_000 + (6 * period if k == 10 else 0) + (800_000 if k == 40 else 0)
     missed = done > due + period
-    st = stalls(due, wake, done, missed)
+    st = stalls(due, wake, done, missed, period)
     assert st["stalls"] == 2 and st["stall_ms"] == [6.0, 3.0]
     assert missed[40] and 0 < st["misses_after_stalls"] == missed.sum() - 1
 

@@ -153,7 +153,7 @@ def summary_table(r: dict) -> str:
                  [f"{side}: deadline misses / ticks (hit %)",
                   f"{t['deadline_misses']} / {t['ticks']} ({t['deadline_hit_percent']:.2f} %)"
                   if t["ticks"] else "—"],
-                 [f"{side}: stalls ≥ {STALL_S * 1e3:g} ms [ms] / the misses until on time again",
+                 [f"{side}: stalls ≥ max({STALL_S * 1e3:g} ms, a period) [ms] / the misses until on time again",
                   f"{t['stalls']} {t['stall_ms']} / {t['misses_after_stalls']}" if t["ticks"] else "—"]]
         rows += [[f"{side}: {name.replace('_', ' ')}", str(v)] for name, v in r[side]["counters"].items()]
     if "plant" in r:

@@ -23,9 +23,10 @@ DEFAULT_SPIN_S = 100e-6
 (:func:`real_time_process`; p90 ≈ 30 µs, against ≈ 85 µs at Linux's default slack of 50 µs, on this project's
 2-core machine under load)."""
 STALL_S = 2e-3
-"""A tick stalled when the process lost at least this much wall time in it [s]: woke this much later than it could
-have (after its deadline and the previous tick's end), or worked this much longer than the run's median tick. Two
-periods of the 1 kHz run: its own work varies by a fraction of a period, a stall of the machine by several."""
+"""A tick stalled when the process lost at least this much wall time in it [s], and at least a period: woke that
+much later than it could have (after its deadline and the previous tick's end), or worked that much longer than the
+run's median tick. Two periods of the 1 kHz run, whose own work varies by a fraction of a period while a stall of
+the machine takes several; a paced run's work varies by milliseconds (tooth contact), so there it is a period."""
 TIMER_SLACK_NS = 1
 """The process's timer slack while it ticks [ns]: Linux lets a normal task's sleep end up to its slack (default
 50 µs) late, to batch wake-ups; a tick wants the wake-up it asked for."""
@@ -96,13 +97,14 @@ class TickClock:
             "work_ms": quantiles((done - wake) * 1e-6),
             "deadline_misses": misses,
             "deadline_hit_percent": 100.0 * (n - misses) / n if n else None,
-        } | stalls(due, wake, done, missed)
+        } | stalls(due, wake, done, missed, self.period_ns)
 
 
-def stalls(due: np.ndarray, wake: np.ndarray, done: np.ndarray, missed: np.ndarray) -> dict:
+def stalls(due: np.ndarray, wake: np.ndarray, done: np.ndarray, missed: np.ndarray, period_ns: int) -> dict:
     """The ticks in which the process stalled (:data:`STALL_S`) and the deadline misses that followed each until a
     tick was on time again (a stalled clock catches up tick by tick), from the ticks' deadlines, wake-ups and ends
-    [ns] and their misses (n,) each. The misses are counted either way; this says which ones a stall explains."""
+    [ns] and their misses (n,) each, at a period of ``period_ns``. The misses are counted either way; this says
+    which ones a stall explains."""
     n = len(done)
     if n == 0:
         return {"stalls": 0, "stall_ms": [], "misses_after_stalls": 0}
@@ -110,7 +112,7 @@ def stalls(due: np.ndarray, wake: np.ndarray, done: np.ndarray, missed: np.ndarr
     late_wake = wake - np.maximum(due, previous_end)
     work = done - wake
     lost = late_wake + np.maximum(work - np.median(work), 0)
-    stalled = np.flatnonzero(lost >= STALL_S * 1e9)
+    stalled = np.flatnonzero(lost >= max(STALL_S * 1e9, period_ns))
     after = np.zeros(n, bool)
     for k in stalled:
         on_time = np.flatnonzero(~missed[k:])
