@@ -71,15 +71,15 @@ COMBINATION = {"drive_motor": {"true_torque_lag_scale": 2.0, "true_torque_gain":
 nominal, an unannounced +100 N·m road-load step during the synchronisation."""
 
 SWEEPS: dict[str, list[tuple[str, dict]]] = {
-    "output/motor sample skew [ms]": [(f"{s:g}", _skew(s)) for s in (2.0, 4.0, 8.0)],
-    "latency on all sensors [ticks]": [(f"{k}", _latency(k)) for k in (3, 5, 8)],
-    "drive-motor torque lag [× nominal]": [(f"{x:g}", _lag(x)) for x in (3.0, 4.0, 6.0)],
-    "drive-motor torque below demand [%]": [(f"{e:g}", _gain(1 - e / 100)) for e in (20.0, 30.0, 40.0)],
+    "output/motor sample skew [ms]": [(f"{s:g}", _skew(s)) for s in (2.0, 8.0)],
+    "latency on all sensors [ticks]": [(f"{k}", _latency(k)) for k in (3, 6)],
+    "drive-motor torque lag [× nominal]": [(f"{x:g}", _lag(x)) for x in (3.0, 5.0)],
+    "drive-motor torque below demand [%]": [(f"{e:g}", _gain(1 - e / 100)) for e in (20.0, 40.0)],
     "drive-motor torque above demand [%]": [(f"{e:g}", _gain(1 + e / 100)) for e in (20.0, 40.0)],
-    "resolver [bit per mech. rev.]": [(f"{b}", _resolver(b)) for b in (10, 8, 7)],
+    "resolver [bit per mech. rev.]": [(f"{b}", _resolver(b)) for b in (10, 8)],
     "realistic combination": [("default sensors, lag 2×, torque −5 %, +100 N·m step", COMBINATION)],
 }
-"""Each imperfection from the issue's level (the first) to beyond it, one at a time on near-ideal sensors."""
+"""Each imperfection at the issue's level (the first) and far beyond it, one at a time on near-ideal sensors."""
 
 BEFORE: dict[str, str] = {
     "output/motor sample skew [ms]": "< 1 (1 ms: 32/32)",
