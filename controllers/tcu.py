@@ -25,6 +25,7 @@ from nsamt_mj.controllers.estimator import DrivelineEstimator
 from nsamt_mj.controllers.phases import ShiftPhase
 from nsamt_mj.controllers.sequencer import ShiftSequencer
 from nsamt_mj.driveline import gear_ratios
+from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Commands, Measurements, Readings
 
 
@@ -35,13 +36,23 @@ class Tcu:
       sequencer: the shift's sequencer, built from the controller's view of the parameters.
       initial_output_speed_rad_per_s, initial_motor_speed_rad_per_s: (nsim,) the estimator's prior: the speeds the
         TCU's sensors showed while it was driving before the shift.
+      command_delay_ticks: whole ticks between reading a tick's samples and its commands acting (a bench whose
+        controller writes its outputs at the next tick: 1). The TCU then works at the instant its commands will act:
+        the estimate is predicted there under the demands already sent (a Smith predictor; the estimator knows when
+        each demand acts), the shift-shaft angle extrapolated there at its measured speed, and the sequencer's
+        clock is that instant.
     """
 
     def __init__(self, sequencer: ShiftSequencer, *, initial_output_speed_rad_per_s: np.ndarray,
-                 initial_motor_speed_rad_per_s: np.ndarray) -> None:
+                 initial_motor_speed_rad_per_s: np.ndarray, command_delay_ticks: int = 0) -> None:
+        if isinstance(command_delay_ticks, bool) or not isinstance(command_delay_ticks, int | np.integer) or (
+                command_delay_ticks < 0):
+            raise ParameterError(f"command_delay_ticks = {command_delay_ticks!r} is invalid; valid: an int in "
+                                 f"[0, inf)")
         self.sequencer = sequencer
         params = self.params = sequencer.params
         self.nsim = sequencer.nsim
+        self.command_delay_s = int(command_delay_ticks) * params.simulation.control_period_s
         self.estimator = DrivelineEstimator(params, self.nsim,
                                             initial_output_speed_rad_per_s=initial_output_speed_rad_per_s,
                                             initial_motor_speed_rad_per_s=initial_motor_speed_rad_per_s)
@@ -52,12 +63,14 @@ class Tcu:
         self.output_inertia_kg_m2 = driveline.output_inertia_kg_m2(params)
 
     @classmethod
-    def after_driving(cls, sequencer: ShiftSequencer, output_speed_rad_per_s: np.ndarray) -> Tcu:
+    def after_driving(cls, sequencer: ShiftSequencer, output_speed_rad_per_s: np.ndarray, *,
+                      command_delay_ticks: int = 0) -> Tcu:
         """The TCU of a shift that starts from driving in the old gear at ``output_speed_rad_per_s`` (nsim,): its
         estimator's prior is the speeds its sensors showed then (the motor at i_old times the output)."""
         w_out = np.asarray(output_speed_rad_per_s, float)
         i_old, _ = gear_ratios(sequencer.params.driveline, sequencer.direction)
-        return cls(sequencer, initial_output_speed_rad_per_s=w_out, initial_motor_speed_rad_per_s=i_old * w_out)
+        return cls(sequencer, initial_output_speed_rad_per_s=w_out, initial_motor_speed_rad_per_s=i_old * w_out,
+                   command_delay_ticks=command_delay_ticks)
 
     @property
     def done(self) -> np.ndarray:
@@ -70,16 +83,17 @@ class Tcu:
                         np.where(ph >= ShiftPhase.TORQUE_RECOVERY, self.i_new, 0.0))
 
     def step(self, readings: Readings) -> Commands:
-        t = float(readings.time_s)
+        t = float(readings.time_s) + self.command_delay_s  # when this tick's commands act
         # The drive motor turns free (only the idlers on it) while the sleeve is in neutral: there its acceleration
         # shows the motor's real torque gain (the estimator fits it).
         self.estimator.set_motor_free(self.sequencer.phase == ShiftPhase.SYNCHRONIZE)
         self.estimator.step(readings)
         est = self.estimator.at(t)
-        shift_angle = readings.shift_shaft_angle_rad
+        shift_read = readings.shift_shaft_angle_rad
         period = self.params.simulation.control_period_s
-        shift_speed = np.zeros(self.nsim) if self._prev_shift is None else (shift_angle - self._prev_shift) / period
-        self._prev_shift = shift_angle.copy()
+        shift_speed = np.zeros(self.nsim) if self._prev_shift is None else (shift_read - self._prev_shift) / period
+        self._prev_shift = shift_read.copy()
+        shift_angle = shift_read + shift_speed * self.command_delay_s
         current = readings.shift_motor_current_a
         seen = Measurements(
             time_s=np.full(self.nsim, t), shift_shaft_angle_rad=shift_angle, shift_shaft_speed_rad_per_s=shift_speed,
