@@ -102,25 +102,24 @@ class EngagementPlanner:
         """The run-ups to neutral from the moving ξ-state ``start`` (3,), each speed's ruckig profile made once."""
         return _RunUps(self._planner, start, self.point_b_m)
 
-    def _grid(self, run_ups: _RunUps) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The crossing-speed grid, which of its speeds are admissible (the run-up moves forward only) and their
-        arrivals t_B − t0 (inf where not admissible).
+    def _slowest(self, run_ups: _RunUps) -> tuple[np.ndarray, int]:
+        """The crossing-speed grid and the index of its slowest admissible speed (the run-up moves forward only),
+        tried from the slowest up: a request later than that speed's arrival is refused without the others.
 
         Raises:
           InfeasibleRequestError: no grid speed is admissible.
         """
         grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
-        ok = np.array([run_ups.feasible(v) for v in grid])
-        if not ok.any():
-            raise InfeasibleRequestError(f"no crossing speed reaches neutral from the sleeve state "
-                                         f"{tuple(run_ups.start)} moving forward only")
-        times = np.array([run_ups.arrival(v) if good else np.inf for v, good in zip(grid, ok, strict=True)])
-        return grid, ok, times
+        for k, v in enumerate(grid):
+            if run_ups.feasible(v):
+                return grid, k
+        raise InfeasibleRequestError(f"no crossing speed reaches neutral from the sleeve state "
+                                     f"{tuple(run_ups.start)} moving forward only")
 
-    def _slowest(self, grid: np.ndarray, ok: np.ndarray, times: np.ndarray) -> tuple[float, float]:
-        """(v_lo, t_lo): the slowest admissible grid speed and its arrival [s after the start]."""
-        first = int(np.argmax(ok))
-        return float(grid[first]), float(times[first])
+    def _grid(self, run_ups: _RunUps, grid: np.ndarray, first: int) -> np.ndarray:
+        """The arrivals t_B − t0 at every grid speed (inf where not admissible; none below ``first``)."""
+        return np.array([run_ups.arrival(v) if k >= first and run_ups.feasible(v) else np.inf
+                         for k, v in enumerate(grid)])
 
     def _earliest(self, run_ups: _RunUps, grid: np.ndarray, times: np.ndarray) -> tuple[float, float]:
         """(v_best, t_best): the speed of the earliest arrival and that arrival [s after the start].
@@ -148,8 +147,9 @@ class EngagementPlanner:
         """(v_lo, t_lo, v_best, t_best) from the moving ξ-state ``start``: the slowest admissible crossing speed
         and its arrival, and the speed of the earliest arrival and that arrival [s after the start]."""
         run_ups = self._moving(start)
-        grid, ok, times = self._grid(run_ups)
-        return (*self._slowest(grid, ok, times), *self._earliest(run_ups, grid, times))
+        grid, first = self._slowest(run_ups)
+        v_lo = float(grid[first])
+        return v_lo, run_ups.arrival(v_lo), *self._earliest(run_ups, grid, self._grid(run_ups, grid, first))
 
     def _speeds_all(self, start_xi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`_speeds` of every row (nsim, 3): the rows at rest in closed form at once, the others one by one."""
@@ -270,12 +270,13 @@ class EngagementPlanner:
         moving = {}
         for i in np.flatnonzero(~rest):
             run_ups = self._moving(start_xi[i])
-            grid, ok, times = self._grid(run_ups)
-            v_los[i], t_los[i] = self._slowest(grid, ok, times)
+            grid, first = self._slowest(run_ups)
+            v_los[i] = grid[first]
+            t_los[i] = run_ups.arrival(v_los[i])
             moving[i] = run_ups
             # An arrival later than the slowest cannot be met whatever the earliest (t_best ≤ t_lo): no search.
             if not want[i] > t_los[i] + 1e-9:
-                v_his[i], t_his[i] = self._earliest(run_ups, grid, times)
+                v_his[i], t_his[i] = self._earliest(run_ups, grid, self._grid(run_ups, grid, first))
         for i in range(n):
             v_lo, t_lo, t_hi = v_los[i], t_los[i], t_his[i]
             if want[i] < t_hi - 1e-9:
