@@ -1,7 +1,7 @@
 """The bench's one tick of command delay, offline: how the shift reacts when each command acts one tick later.
 
     python experiments/hil_command_delay.py [--angles-deg 0 2.5 5 7.5 10] [--delays 0 1] [--shift up|down]
-        [--config FILE] [--out DIR] [--json]
+        [--told] [--config FILE] [--out DIR] [--json]
 
 The real-time run (``nsamt-mj hil``) applies the command computed from the measurement of tick k at tick k+1: its
 controller samples, computes and writes within its own tick, as on the paper's bench. This script runs the same
@@ -9,12 +9,14 @@ plant and TCU as ``nsamt-mj hil --job shift`` (:func:`nsamt_mj.hil.job.make_plan
 offline closed loop, with the commands held back by 0, 1, … ticks and nothing else changed, so the effect of the
 delay alone is measured, free of the wall clock: the speed and angle difference at the tips (point B), the clash
 events, the peak axial force, the shift time. With 0 ticks it is the offline run of ``nsamt-mj shift`` (checked).
+``--told`` adds, for every delay, the TCU told it (``nsamt-mj hil --tcu-delay-ticks``, ``Tcu(command_delay_ticks)``).
 Writes ``<out>/hil_command_delay.json`` (default ``<repo>/out/hil/``).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import sys
@@ -56,7 +58,8 @@ class DelayedCommands:
 
 
 def run_delayed(job: HilJob, params, ticks: int) -> dict:
-    """One shift of ``job`` offline with its commands ``ticks`` ticks late; its metrics as the real-time run's."""
+    """One shift of ``job`` offline with its commands ``ticks`` ticks late (its TCU told ``job.tcu_delay_ticks``);
+    its metrics as the real-time run's."""
     plant = make_plant(job, params)
     tcu = make_controller(job, params)
     ctrl = DelayedCommands(tcu, ticks, hold_drive_torque_n_m=plant.initial_drive_torque_n_m)
@@ -71,17 +74,20 @@ def run(args: argparse.Namespace) -> int:
     for strategy in ("active", "conventional"):
         for angle in args.angles_deg:
             job = HilJob("shift", strategy=strategy, direction=args.shift, initial_angle_rad=math.radians(angle))
-            by_delay = {d: run_delayed(job, p, d) for d in args.delays}
-            if 0 in by_delay:
+            by_delay = {str(d): run_delayed(job, p, d) for d in args.delays}
+            if args.told:
+                by_delay |= {f"{d}, told": run_delayed(dataclasses.replace(job, tcu_delay_ticks=d), p, d)
+                             for d in args.delays if d > 0}
+            if "0" in by_delay:
                 offline = run_shift(p, strategy, [job.initial_angle_rad], direction=args.shift).metrics.summary(0)
-                same = all(by_delay[0][k] == offline[k] for k in KEYS)
+                same = all(by_delay["0"][k] == offline[k] for k in KEYS)
                 if not same:
                     raise SystemExit(f"{strategy} {angle}°: 0 ticks of delay differs from `nsamt-mj shift`: "
-                                     f"{[(k, by_delay[0][k], offline[k]) for k in KEYS]}")
+                                     f"{[(k, by_delay['0'][k], offline[k]) for k in KEYS]}")
             results.append({"strategy": strategy, "initial_angle_deg": angle,
-                            "by_delay_ticks": {str(d): m for d, m in by_delay.items()}})
+                            "by_delay_ticks": by_delay})
             for d, m in by_delay.items():
-                rows.append([strategy, f"{angle:g}", str(d)] + [format_value(m[k]) for k in KEYS])
+                rows.append([strategy, f"{angle:g}", d] + [format_value(m[k]) for k in KEYS])
             print(f"{strategy} {angle:g}° done", file=sys.stderr, flush=True)
     out = {"shift": args.shift, "control_period_s": p.simulation.control_period_s, "runs": results}
     args.out.mkdir(parents=True, exist_ok=True)
@@ -101,6 +107,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--angles-deg", type=float, nargs="+", default=[0.0, 2.5, 5.0, 7.5, 10.0])
     parser.add_argument("--delays", type=int, nargs="+", default=[0, 1])
     parser.add_argument("--shift", choices=("up", "down"), default="up")
+    parser.add_argument("--told", action="store_true", help="also the TCU told each delay")
     parser.add_argument("--config", type=Path, default=None)
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     parser.add_argument("--json", action="store_true")

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from nsamt_mj import params as params_mod
+from nsamt_mj.errors import ParameterError
 from nsamt_mj.hil import protocol
 from nsamt_mj.hil.clock import TickClock, realtime_priority, stalls
 from nsamt_mj.hil.compare import best_shift_s, compare
@@ -184,6 +185,15 @@ def test_the_real_time_runs_objects_run_offline_as_the_offline_tracking(params):
     offline = run_tracking(params, "backstepping", hold_s=0.02).trace
     for name, values in plant.log.columns().items():
         assert np.array_equal(values, offline[name]), name
+
+
+def test_a_shift_tcu_can_be_told_the_benchs_command_delay(params):
+    told = HilJob("shift", tcu_delay_ticks=1)
+    assert make_controller(told, params).command_delay_s == params.simulation.control_period_s
+    assert make_controller(HilJob("shift"), params).command_delay_s == 0.0
+    assert told.name.endswith("_tcu_delay_1") and told.description(params) != HilJob("shift").description(params)
+    with pytest.raises(ParameterError, match="tcu_delay_ticks"):
+        HilJob("shift", tcu_delay_ticks=-1)
 
 
 def test_real_time_factor_is_the_fastest_the_plant_holds():

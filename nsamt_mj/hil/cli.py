@@ -31,6 +31,9 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--shift", choices=("up", "down"), default="up", help="shift only; up: 1→2, down: 2→1")
     p.add_argument("--initial-angle-deg", type=float, default=5.0,
                    help="shift only: relative angle sleeve − target ring at the start, 0 = aligned")
+    p.add_argument("--tcu-delay-ticks", type=int, choices=(0, 1), default=0,
+                   help="shift only: the command delay the TCU is told (1: the bench's, compensated; 0: the offline "
+                        "run's TCU)")
     p.add_argument("--law", choices=("backstepping", "pid"), default="backstepping", help="tracking law")
     p.add_argument("--hold", type=float, default=0.3, metavar="S",
                    help="track only: holding after the move [s] (0.3: the paper's case); a longer run spreads the "
@@ -98,7 +101,7 @@ def jobs_from_args(args: argparse.Namespace) -> list:
         return [HilJob("track", law=args.law, hold_s=args.hold, duration_s=args.duration)]
     strategies = ("active", "conventional") if args.strategy == "both" else (args.strategy,)
     return [HilJob("shift", strategy=s, direction=args.shift, initial_angle_rad=math.radians(args.initial_angle_deg),
-                   law=args.law, duration_s=args.duration) for s in strategies]
+                   law=args.law, duration_s=args.duration, tcu_delay_ticks=args.tcu_delay_ticks) for s in strategies]
 
 
 def run_from_args(args: argparse.Namespace) -> dict[str, dict]:

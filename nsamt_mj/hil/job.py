@@ -61,6 +61,9 @@ class HilJob:
       law: the shift actuator's tracking law.
       hold_s: holding after the tracked move (track only) [s].
       duration_s: cut the run off after this simulated time [s] (None: the offline run's duration).
+      tcu_delay_ticks: the command delay the TCU is told (shift only; :class:`~nsamt_mj.controllers.tcu.Tcu`'s
+        ``command_delay_ticks``): 0, the offline run's TCU; 1, a TCU that works at the instant its commands act on
+        the bench, compared with the same offline run (no delay, a TCU told none): what the compensation is for.
     """
 
     job: str = "track"
@@ -70,6 +73,7 @@ class HilJob:
     law: str = "backstepping"
     hold_s: float = 0.3
     duration_s: float | None = None
+    tcu_delay_ticks: int = 0
 
     def __post_init__(self) -> None:
         if self.job not in JOBS:
@@ -77,6 +81,9 @@ class HilJob:
         parse_enum(Strategy, "strategy", self.strategy)
         parse_enum(ShiftDirection, "direction", self.direction)
         parse_enum(TrackingLaw, "law", self.law)
+        if isinstance(self.tcu_delay_ticks, bool) or not isinstance(self.tcu_delay_ticks, int) or (
+                self.tcu_delay_ticks < 0):
+            raise ParameterError(f"tcu_delay_ticks = {self.tcu_delay_ticks!r} is invalid; valid: an int ≥ 0")
         if not (self.hold_s >= 0 and math.isfinite(self.hold_s)):
             raise ParameterError(f"hold_s = {self.hold_s!r} must be non-negative and finite")
         if self.duration_s is not None and not (self.duration_s > 0 and math.isfinite(self.duration_s)):
@@ -84,7 +91,10 @@ class HilJob:
 
     @property
     def name(self) -> str:
-        return "track" if self.job == "track" else f"shift_{self.direction}_{self.strategy}"
+        if self.job == "track":
+            return "track"
+        told = f"_tcu_delay_{self.tcu_delay_ticks}" if self.tcu_delay_ticks else ""
+        return f"shift_{self.direction}_{self.strategy}{told}"
 
     def description(self, params: Params) -> str:
         """Everything both processes must agree on, as text (its hash is the link's job fingerprint)."""
@@ -98,7 +108,8 @@ def make_controller(job: HilJob, params: Params) -> Controller:
         return TrackingController(controller_view(params), 1, job.law, track_trajectory(params), np.zeros(1))
     seq = ShiftSequencer(controller_view(params), 1, job.strategy, job.direction, job.law)
     # The TCU's prior, as run_shift gives it: driving at the shift speed the initial state is built with.
-    return Tcu.after_driving(seq, np.full(1, params.driveline.output_speed_rad_per_s))
+    return Tcu.after_driving(seq, np.full(1, params.driveline.output_speed_rad_per_s),
+                             command_delay_ticks=job.tcu_delay_ticks)
 
 
 @dataclass
