@@ -307,7 +307,12 @@ class EngagementPlanner:
                 lo, hi = v_los[ids][slow], v[slow]
                 d_s, w_s = dist[slow], w[slow]
                 at_lo = self._rest_arrival(d_s, lo) - w_s <= 0
-                root = _falling_root(lambda x: self._rest_arrival(d_s, x) - w_s, lo, hi, _SPEED_XTOL_REL * lo)
+                if len(d_s) == 1:  # a re-plan: the same root in Python floats, numpy's per-call cost is most of it
+                    d1, w1, b = float(d_s[0]), float(w_s[0]), self.point_b_m
+                    root = np.array([_falling_root_1(lambda x: _rest_duration_1(d1, x, self.limits) + b / x - w1,
+                                                     float(lo[0]), float(hi[0]), _SPEED_XTOL_REL * float(lo[0]))])
+                else:
+                    root = _falling_root(lambda x: self._rest_arrival(d_s, x) - w_s, lo, hi, _SPEED_XTOL_REL * lo)
                 v[slow] = np.where(at_lo, lo, root)
             dur, jerk, t_b, clear = self._rest_plans(dist, v)
             dur[slow, _CRUISE] += w[slow] - t_b[slow]  # the cruise closes the root's tolerance: exact arrival
@@ -446,6 +451,69 @@ def _falling_root(f, lo: np.ndarray, hi: np.ndarray, xtol: np.ndarray) -> np.nda
         lo, f_lo = np.where(live & below, x, lo), np.where(live & below, fx, f_lo)
         hi, f_hi = np.where(live & ~below, x, hi), np.where(live & ~below, fx, f_hi)
         side = np.where(live, np.where(below, 1, -1), side)
+    return x
+
+
+def _pulse_1(dv: float, a: float, j: float) -> tuple[float, float]:
+    """:func:`_pulse` of one speed change, in Python floats (the same operations, so the same bits)."""
+    dv = abs(dv)
+    if dv <= a * a / j:
+        return math.sqrt(dv / j), 0.0
+    return a / j, dv / a - a / j
+
+
+def _pulse_distance_1(v_from: float, v_to: float, a: float, j: float) -> float:
+    """:func:`_pulse_distance` of one speed change, in Python floats."""
+    tj, ta = _pulse_1(v_to - v_from, a, j)
+    return 0.5 * (v_from + v_to) * (2 * tj + ta)
+
+
+def _rest_duration_1(dist: float, v: float, limits: SleeveLimits) -> float:
+    """The duration of :func:`_rest_to_speed` for one row, in Python floats: the same operations in the same order
+    (its peak found by :func:`_falling_root_1`, the seven phases summed in order as numpy sums a row), so the
+    same bits (tests/test_shift_plan_batch.py)."""
+    a, j, v_max = limits.max_acceleration_m_per_s2, limits.max_jerk_m_per_s3, limits.max_velocity_m_per_s
+
+    def cover(vp: float) -> float:
+        return _pulse_distance_1(0.0, vp, a, j) + _pulse_distance_1(vp, v, a, j)
+
+    top = cover(v_max) <= dist
+    if top:
+        vp = v_max
+    elif cover(v) > dist:
+        vp = v
+    else:
+        vp = _falling_root_1(lambda x: dist - cover(x), v, v_max, _PEAK_RTOL * max(v, 1e-300))
+    cruise = max(dist - cover(vp), 0.0) / vp
+    tj_up, ta_up = _pulse_1(vp, a, j)
+    tj_dn, ta_dn = _pulse_1(vp - v, a, j)
+    return (((((tj_up + ta_up) + tj_up) + cruise) + tj_dn) + ta_dn) + tj_dn  # numpy sums a row of seven in order
+
+
+def _falling_root_1(f, lo: float, hi: float, xtol: float) -> float:
+    """:func:`_falling_root` of one row with a scalar f, in Python floats: the same iterates, so the same bits."""
+    f_lo, f_hi = f(lo), f(hi)
+    x = 0.5 * (lo + hi)
+    side = 0
+    for _ in range(_BISECTIONS):
+        den = f_hi - f_lo
+        new = hi - f_hi * (hi - lo) / den if den != 0 else math.inf
+        new = min(max(new, lo), hi) if math.isfinite(new) else 0.5 * (lo + hi)
+        fx = f(new)
+        moved = abs(new - x)
+        x = new
+        if moved <= xtol or fx == 0:
+            break
+        below = fx > 0  # the root is above x
+        if below and side == 1:
+            f_hi = 0.5 * f_hi  # hi kept twice in a row: halve its weight
+        if not below and side == -1:
+            f_lo = 0.5 * f_lo
+        if below:
+            lo, f_lo = x, fx
+        else:
+            hi, f_hi = x, fx
+        side = 1 if below else -1
     return x
 
 

@@ -132,3 +132,29 @@ def test_moving_starts_equal_the_plans_with_every_profile_made_afresh(monkeypatc
             assert a == b
         else:
             np.testing.assert_array_equal(a, b)
+
+
+def test_one_rows_float_path_equals_the_array_path_bit_for_bit():
+    # A re-plan from rest is one row: its stretched speed is found in Python floats (numpy's per-call cost is most
+    # of a one-row root), by the same operations as the array path, so the same bits: every branch of the peak
+    # (v_max fits, no room to rise, found), and whole plans alone and in a batch.
+    planner = _planner()
+    lim = planner.limits
+    rng = np.random.default_rng(5)
+    dist = np.concatenate([rng.uniform(1e-5, 6e-3, 400), [LAYOUT.engaged_m, 1e-2, 0.5]])
+    v = np.concatenate([np.geomspace(1e-4, planner.max_crossing_speed_m_per_s, 400), [1e-4, 0.01, 0.02]])
+    rng.shuffle(v)
+    want = shift_plan._rest_to_speed(dist, v, lim)[2]
+    got = np.array([shift_plan._rest_duration_1(float(d), float(x), lim) for d, x in zip(dist, v, strict=True)])
+    ok = shift_plan._rest_feasible(dist, v, lim)
+    assert ok.sum() > 100 and (~ok).sum() > 10
+    np.testing.assert_array_equal(got[ok], want[ok])
+    n = 7
+    start = np.stack([-LAYOUT.engaged_m + rng.uniform(-3e-5, 3e-5, n), np.zeros(n), np.zeros(n)], axis=1)
+    t0 = rng.uniform(0.01, 0.02, n)
+    arrival = planner.earliest_arrival_s(start, t0) + np.array([0.0, 1e-6, 1e-4, 1e-3, 0.01, 0.05, 0.3])
+    together = _outcome(planner, start, t0, arrival)
+    for i in range(n):
+        alone = _outcome(planner, start[i:i + 1], t0[i:i + 1], arrival[i:i + 1])
+        for a, b in zip(alone, together, strict=True):
+            np.testing.assert_array_equal(a[0], b[i])
