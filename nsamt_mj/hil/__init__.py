@@ -9,7 +9,8 @@ order:
   readings, as offline (the exact sensors for a loop without sensor models);
 - the plant process (:mod:`~nsamt_mj.hil.plant`) runs the offline closed loop (:class:`~nsamt_mj.sim.ClosedLoop`,
   a batch of one) with the same environment, sensor models and initial state, paced in wall-clock time, and logs
-  the columns of the comparison (:mod:`~nsamt_mj.hil.trace_log`).
+  the columns of the comparison (:mod:`~nsamt_mj.hil.trace_log`); the tracking job's plant steps the tracking model
+  without what only tooth contact uses (:mod:`~nsamt_mj.hil.tracking_plant`, the same steps bit for bit).
 
 Both tick on absolute deadlines (:mod:`~nsamt_mj.hil.clock`) of period T/f, T = 1 ms of simulated time and f the
 real-time factor (1 when the plant can hold real time; else the fastest pace it can hold, measured by replaying the
