@@ -196,7 +196,12 @@ class EngagementPlanner:
         return np.stack([grid[first], times[rows, first], v_best, t_best])
 
     def _rest_arrival(self, dist: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """t_B − t0 from rest ``dist`` before neutral at crossing speed v (broadcasting), closed form."""
+        """t_B − t0 from rest ``dist`` before neutral at crossing speed v (broadcasting), closed form; one row in
+        Python floats (:func:`_rest_duration_1`, the same bits)."""
+        if np.size(dist) == 1 and np.size(v) == 1:
+            x = float(np.ravel(v)[0])
+            t_b = _rest_duration_1(float(np.ravel(dist)[0]), x, self.limits) + self.point_b_m / x
+            return np.full(np.broadcast_shapes(np.shape(dist), np.shape(v)), t_b)
         return _rest_to_speed(dist, v, self.limits)[2] + self.point_b_m / v
 
     def _rest_plans(self, dist: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

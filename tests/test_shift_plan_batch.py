@@ -147,8 +147,10 @@ def test_one_rows_float_path_equals_the_array_path_bit_for_bit():
     want = shift_plan._rest_to_speed(dist, v, lim)[2]
     got = np.array([shift_plan._rest_duration_1(float(d), float(x), lim) for d, x in zip(dist, v, strict=True)])
     ok = shift_plan._rest_feasible(dist, v, lim)
-    assert ok.sum() > 100 and (~ok).sum() > 10
-    np.testing.assert_array_equal(got[ok], want[ok])
+    assert ok.sum() > 100 and (~ok).sum() > 10  # the infeasible ones too: the callers mask them, alike
+    np.testing.assert_array_equal(got, want)
+    arrival = np.array([planner._rest_arrival(dist[i:i + 1], v[i:i + 1])[0] for i in range(len(v))])
+    np.testing.assert_array_equal(arrival, planner._rest_arrival(dist, v))
     n = 7
     start = np.stack([-LAYOUT.engaged_m + rng.uniform(-3e-5, 3e-5, n), np.zeros(n), np.zeros(n)], axis=1)
     t0 = rng.uniform(0.01, 0.02, n)
