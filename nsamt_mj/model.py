@@ -305,7 +305,18 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
     colliding = _collide_subset(p, sleeve_teeth)
     _set_tooth_springs(spec, p, colliding, roofs, flanks)
     _share_springs(spec, p, [*roofs[1], *roofs[2], *flanks[1], *flanks[2]])
+    if not p.simulation.visual_geoms:
+        _drop_drawn_only(spec)
     return spec
+
+
+def _drop_drawn_only(spec: mujoco.MjSpec) -> None:
+    """Delete the geoms that only are drawn (no contact type or affinity, in no explicit pair): every body's inertial
+    is explicit, so the model steps the same bit for bit without them (``simulation.visual_geoms``)."""
+    paired = {pair.geomname1 for pair in spec.pairs} | {pair.geomname2 for pair in spec.pairs}
+    for g in list(spec.geoms):
+        if g.contype == 0 and g.conaffinity == 0 and g.name not in paired:
+            spec.delete(g)
 
 
 def colliding_sleeve_teeth(params: Params) -> int:

@@ -350,6 +350,10 @@ class SimulationParams(_Group):
                "gaps' clash-free window, with a guard) without MuJoCo's collision detection: the same steps bit for "
                "bit, at about half the cost of a free step; but a batch with this per-simulation option steps on one "
                "thread, so it is on only where a batch runs on one thread anyway (a study's worker processes)")
+    visual_geoms: bool = _p(
+        True, "build the geoms that are only drawn (the bodies' shapes, the sleeve teeth that do not collide); off "
+              "in a study's batches, which nobody draws: the same steps bit for bit (the bodies' inertials are "
+              "explicit, so geoms carry no mass) without those geoms' kinematics")
 
     @property
     def substeps(self) -> int:

@@ -104,3 +104,21 @@ def test_conventional_shift_metrics_equal_the_full_models(case, subset):
     for name, rel in (("peak_axial_force_n", 0.07), ("peak_circumferential_torque_n_m", 0.03),
                       ("final_teeth_torque_n_m", 1e-3), ("shift_time_s", 1e-9), ("engagement_time_s", 1e-3)):
         np.testing.assert_allclose(getattr(sub, name), getattr(full, name), rtol=rel, atol=1e-9, err_msg=name)
+
+
+def test_a_model_without_drawn_only_geoms_steps_the_same_bit_for_bit():
+    # Studies build their batches' model without the geoms that are only drawn (simulation.visual_geoms): the
+    # colliding ones and every body's inertial stay, so a clashing conventional shift is the same bit for bit.
+    p = SUBSETS[0].values[0]
+    drawn, bare = (compile_model(p.replace(simulation={"visual_geoms": v})) for v in (True, False))
+    colliding = (drawn.geom_contype != 0) | (drawn.geom_conaffinity != 0)
+    colliding[[*drawn.pair_geom1, *drawn.pair_geom2]] = True  # the flank pieces collide in explicit pairs only
+    assert bare.ngeom == int(colliding.sum()) < drawn.ngeom and bare.npair == drawn.npair
+    np.testing.assert_array_equal(bare.body_mass, drawn.body_mass)
+    kw = dict(trace_sim=None, nthread=1, output_speed_rad_per_s=[120.0] * 2, road_load_n_m=[30.0] * 2)
+    a, b = (run_shift(p.replace(simulation={"visual_geoms": v}), "conventional", [0.03, 0.12], **kw)
+            for v in (True, False))
+    np.testing.assert_array_equal(a.run.end_time_s, b.run.end_time_s)
+    for name in ("peak_axial_force_n", "peak_circumferential_torque_n_m", "clash_events", "shift_time_s",
+                 "final_teeth_torque_n_m", "vehicle_acceleration_max_m_per_s2"):
+        np.testing.assert_array_equal(getattr(a.metrics, name), getattr(b.metrics, name), err_msg=name)
