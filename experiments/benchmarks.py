@@ -13,8 +13,9 @@ Rows:
 - ``batch_throughput``: physics steps per second of a batch of 64 active shifts (initial angles spread over a
   pitch) through the closed loop on all CPUs vs one thread (ratio); for reference the same for MuJoCo alone,
   open-loop ``mujoco.rollout`` of the shifts' initial states (flanks engaged) for 2000 steps.
-- ``study_throughput``: physics steps per second of the default study's first chunk of each strategy as
-  ``nsamt-mj study`` runs it (its samples, chunk size and model, all CPUs) through the closed loop
+- ``study_throughput``: physics steps per second of the default study's first chunk of each strategy as a worker
+  of ``nsamt-mj study`` runs it (its samples, chunk size and model, one thread, the contact gate on) through the
+  closed loop
   vs ``Batch.rollout`` alone replaying the controls it recorded, tick by tick on the same simulations, from the same
   initial states, with the same model, batch size and threads, recording the same per-step fields and with MuJoCo's
   collision detection off in the same simulation ticks as the loop's contact gate had it (ratio; the closed loop
@@ -259,8 +260,12 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
     spec = StudySpec() if chunk_size is None else StudySpec(samples=chunk_size, chunk_size=chunk_size)
     base = Params()
     plan = plan_study(base, spec)
-    p = base.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH})
-    out: dict[str, float] = {"study_chunk_size": float(spec.chunk_size), "study_ncpu": float(os.cpu_count() or 1)}
+    # As a study's worker process runs a chunk (study.run_chunk): its batch on one thread, the contact gate on, the
+    # model without the geoms that are only drawn.
+    p = base.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH, "contact_gate": True,
+                                 "visual_geoms": False})
+    out: dict[str, float] = {"study_chunk_size": float(spec.chunk_size), "study_ncpu": float(os.cpu_count() or 1),
+                             "study_nthread": 1.0}
     totals = {"closed": [0.0, 0.0]}
     for strategy in spec.strategies:
         chunk = next(c for c in plan.chunks if c.strategy == strategy)
@@ -274,7 +279,7 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
 
         t0, c0 = time.perf_counter(), time.process_time()
         run_shift(p, strategy, angles, direction=spec.direction, trace_sim=None, output_speed_rad_per_s=speeds,
-                  road_load_n_m=loads, observers=recorder)
+                  road_load_n_m=loads, observers=recorder, nthread=1)
         closed, closed_cpu = time.perf_counter() - t0, time.process_time() - c0
         rec = recs[0]
         recorded = rec.loop.recorded
@@ -282,7 +287,7 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
         substeps = p.simulation.substeps
         steps = float(sum(len(ids) for ids, _, _ in rec.ticks) * substeps)
         out[f"study_{strategy}_gated_steps"] = float(sum(int(off.sum()) for _, _, off in rec.ticks) * substeps) / steps
-        batch = mjbatch.Batch(model, len(angles))
+        batch = mjbatch.Batch(model, len(angles), nthread=1)
         gated = any(off.any() for _, _, off in rec.ticks)  # per-simulation options step a batch on one thread
         flags = batch.expand("opt.disableflags") if gated else None
         detect_on = int(model.opt.disableflags)
