@@ -232,10 +232,12 @@ def _lines(rows: list[dict], sweeps: list[str], path: Path) -> None:
             x = [float(r["level"]) for r in rs]
             axes[0, j].plot(x, [100 * r["clashes"] / r["n"] for r in rs], style, label=strategy)
             axes[1, j].plot(x, [r["peak_axial_force_max_n"] for r in rs], style, label=strategy)
-        first = float(next(r["level"] for r in rows if r["sweep"] == sweep))
+        levels = [float(r["level"]) for r in rows if r["sweep"] == sweep]
         for ax in axes[:, j]:
-            ax.axvline(first, color="0.6", ls=":", lw=1)
+            ax.axvline(levels[0], color="0.6", ls=":", lw=1)
             ax.tick_params(labelsize=7)
+            if levels[-1] < levels[0]:  # worse towards the right (fewer resolver bits)
+                ax.invert_xaxis()
         axes[0, j].set_ylim(-5, 105)
         axes[1, j].set_ylim(bottom=0)
         axes[1, j].set_xlabel(sweep, fontsize=7)
