@@ -254,7 +254,9 @@ def _bars(rows: list[dict], sweeps: list[str], path: Path) -> None:
     fig, axes = plt.subplots(2, 1, figsize=(1.6 * len(sweeps) + 2.0, 6.0), constrained_layout=True)
     x = np.arange(len(sweeps))
     for k, (strategy, color) in enumerate((("active", "tab:blue"), ("conventional", "tab:orange"))):
-        rs = [next(r for r in rows if r["sweep"] == s and r["strategy"] == strategy) for s in sweeps]
+        rs = [next((r for r in rows if r["sweep"] == s and r["strategy"] == strategy), None) for s in sweeps]
+        if None in rs:  # a half of a run (--strategies)
+            continue
         axes[0].bar(x + (k - 0.5) * 0.4, [100 * r["clashes"] / r["n"] for r in rs], 0.4, color=color,
                     label=strategy)
         axes[1].bar(x + (k - 0.5) * 0.4, [r["peak_axial_force_max_n"] for r in rs], 0.4, color=color)

@@ -64,3 +64,10 @@ def test_halves_joined_from_json_give_the_table_and_the_figure(rs, tmp_path):
     assert joined["largest_level_without_active_clash"] == {SKEW: "4", LAG: "3"}
     assert (tmp_path / "j" / "robustness_sensing.png").stat().st_size > 0
     assert "| level before |" in (tmp_path / "j" / "robustness_sensing.md").read_text()
+
+
+def test_one_strategy_at_one_level_draws_its_bars(rs, tmp_path):
+    """A half of the combination run (--strategies active): one level, one strategy, still a table and a figure."""
+    rs._write([_row("realistic combination", "default sensors", "active", 0)], {"angles": 200}, tmp_path,
+              must_show=False)
+    assert (tmp_path / "robustness_sensing.png").stat().st_size > 0
