@@ -394,6 +394,10 @@ def _rest_to_speed(dist: np.ndarray, v: np.ndarray, limits: SleeveLimits
     and the duration [s]."""
     dist, v = np.broadcast_arrays(np.asarray(dist, float), np.asarray(v, float))
     j, v_max = limits.max_jerk_m_per_s3, limits.max_velocity_m_per_s
+    if dist.size == 1:  # one row in Python floats (:func:`_rest_phases_1`, the same bits)
+        durations = np.array(_rest_phases_1(float(dist.flat[0]), float(v.flat[0]), limits)).reshape((*dist.shape, 7))
+        jerks = np.broadcast_to(np.array([j, 0.0, -j, 0.0, -j, 0.0, j]), durations.shape).copy()
+        return durations, jerks, durations.sum(axis=-1)
 
     def cover(vp: np.ndarray) -> np.ndarray:
         return _pulse_distance(np.zeros_like(vp), vp, limits) + _pulse_distance(vp, v, limits)
@@ -473,10 +477,9 @@ def _pulse_distance_1(v_from: float, v_to: float, a: float, j: float) -> float:
     return 0.5 * (v_from + v_to) * (2 * tj + ta)
 
 
-def _rest_duration_1(dist: float, v: float, limits: SleeveLimits) -> float:
-    """The duration of :func:`_rest_to_speed` for one row, in Python floats: the same operations in the same order
-    (its peak found by :func:`_falling_root_1`, the seven phases summed in order as numpy sums a row), so the
-    same bits (tests/test_shift_plan_batch.py)."""
+def _rest_phases_1(dist: float, v: float, limits: SleeveLimits) -> tuple[float, ...]:
+    """The seven phase durations of :func:`_rest_to_speed` for one row, in Python floats: the same operations in the
+    same order (its peak found by :func:`_falling_root_1`), so the same bits (tests/test_shift_plan_batch.py)."""
     a, j, v_max = limits.max_acceleration_m_per_s2, limits.max_jerk_m_per_s3, limits.max_velocity_m_per_s
 
     def cover(vp: float) -> float:
@@ -492,7 +495,15 @@ def _rest_duration_1(dist: float, v: float, limits: SleeveLimits) -> float:
     cruise = max(dist - cover(vp), 0.0) / vp
     tj_up, ta_up = _pulse_1(vp, a, j)
     tj_dn, ta_dn = _pulse_1(vp - v, a, j)
-    return (((((tj_up + ta_up) + tj_up) + cruise) + tj_dn) + ta_dn) + tj_dn  # numpy sums a row of seven in order
+    return tj_up, ta_up, tj_up, cruise, tj_dn, ta_dn, tj_dn
+
+
+def _rest_duration_1(dist: float, v: float, limits: SleeveLimits) -> float:
+    """The duration of :func:`_rest_to_speed` for one row: its phases summed in order, as numpy sums a row."""
+    total = 0.0
+    for d in _rest_phases_1(dist, v, limits):
+        total += d
+    return total
 
 
 def _falling_root_1(f, lo: float, hi: float, xtol: float) -> float:

@@ -144,8 +144,10 @@ def test_one_rows_float_path_equals_the_array_path_bit_for_bit():
     dist = np.concatenate([rng.uniform(1e-5, 6e-3, 400), [LAYOUT.engaged_m, 1e-2, 0.5]])
     v = np.concatenate([np.geomspace(1e-4, planner.max_crossing_speed_m_per_s, 400), [1e-4, 0.01, 0.02]])
     rng.shuffle(v)
-    want = shift_plan._rest_to_speed(dist, v, lim)[2]
+    phases, _, want = shift_plan._rest_to_speed(dist, v, lim)
     got = np.array([shift_plan._rest_duration_1(float(d), float(x), lim) for d, x in zip(dist, v, strict=True)])
+    one = np.concatenate([shift_plan._rest_to_speed(dist[i:i + 1], v[i:i + 1], lim)[0] for i in range(len(v))])
+    np.testing.assert_array_equal(one, phases)
     ok = shift_plan._rest_feasible(dist, v, lim)
     assert ok.sum() > 100 and (~ok).sum() > 10  # the infeasible ones too: the callers mask them, alike
     np.testing.assert_array_equal(got, want)
