@@ -537,6 +537,8 @@ def _crossing_times(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray,
     """:func:`_time_of_crossing` of every row (start (n, 3), segments (n, nseg)), by bisection on each row's
     crossing segment; profiles that move forward only."""
     n, nseg = durations.shape
+    if n == 1:
+        return np.array([_crossing_time_1(start[0], durations[0], jerks[0], xi)])
     states = np.empty((n, nseg + 1, 3))
     states[:, 0] = start
     for k in range(nseg):
@@ -557,6 +559,28 @@ def _crossing_times(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray,
     t = np.concatenate([np.zeros((n, 1)), np.cumsum(durations, axis=1)], axis=1)[rows, seg] + 0.5 * (lo + hi)
     t = np.where(reached.any(axis=1), t, np.inf)
     return np.where(start[:, 0] >= xi, 0.0, t)
+
+
+def _crossing_time_1(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray, xi: float) -> float:
+    """:func:`_crossing_times` of one row in Python floats: the same operations in the same order, so the same bits."""
+    x, v, a = (float(c) for c in start)
+    if x >= xi:
+        return 0.0
+    t = 0.0
+    for tau, jk in zip(durations.tolist(), jerks.tolist(), strict=True):
+        x1 = x + tau * (v + tau * (a / 2 + tau * jk / 6))
+        if x1 >= xi:
+            lo, hi = 0.0, tau
+            for _ in range(_BISECTIONS):
+                mid = 0.5 * (lo + hi)
+                if _beyond(mid, x - xi, v, a, jk) >= 0:
+                    hi = mid
+                else:
+                    lo = mid
+            return t + 0.5 * (lo + hi)
+        x, v, a = x1, v + tau * (a + tau * jk / 2), a + tau * jk
+        t += tau
+    return math.inf
 
 
 def _min_velocity(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray) -> float:

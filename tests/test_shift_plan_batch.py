@@ -162,3 +162,22 @@ def test_one_rows_float_path_equals_the_array_path_bit_for_bit():
         alone = _outcome(planner, start[i:i + 1], t0[i:i + 1], arrival[i:i + 1])
         for a, b in zip(alone, together, strict=True):
             np.testing.assert_array_equal(a[0], b[i])
+
+
+def test_one_rows_crossing_time_equals_the_array_path_bit_for_bit():
+    planner = _planner()
+    rng = np.random.default_rng(7)
+    n = 40
+    dist = rng.uniform(5e-4, LAYOUT.engaged_m, n)
+    v = rng.uniform(0.05, 1.0, n) * np.array([float(shift_plan.reachable_velocity(np.array([d]), planner.limits)[0])
+                                              for d in dist])
+    durations, jerks, _, _ = planner._rest_plans(dist, v)
+    start = np.stack([-dist, np.zeros(n), np.zeros(n)], axis=1)
+    start[0, 0] = planner.clear_m + 1e-5  # already past: crossed at once
+    cut = durations[:, :shift_plan._CRUISE].copy()
+    cut[1, :] = 0.0  # never gets there: inf
+    batch = shift_plan._crossing_times(start, cut, jerks[:, :shift_plan._CRUISE], planner.clear_m)
+    one = [shift_plan._crossing_times(start[i:i + 1], cut[i:i + 1], jerks[i:i + 1, :shift_plan._CRUISE],
+                                      planner.clear_m)[0] for i in range(n)]
+    assert batch[0] == 0.0 and batch[1] == np.inf and np.isfinite(batch[2:]).all()
+    np.testing.assert_array_equal(one, batch)
