@@ -52,7 +52,9 @@ CONTACT_GATE_GUARD_RAD = 2e-3
 beyond the reach of the relative speed, for :class:`ContactGate` to switch that ring off (a drive motor at its torque
 limit moves Δθ by < 1 mrad more in a tick than Δω alone)."""
 CONTACT_GATE_REACH = 3.0
-"""Travel counted over a tick: this many times the speed at its start times the tick."""
+"""Travel counted over a tick: this many times the travel at the speed and acceleration at its start,
+|v|·T + |a|·T²/2 (a sleeve at rest against a compressed fork, or thrown back off a tooth, moves by its
+acceleration alone)."""
 
 
 class ContactGate:
@@ -90,25 +92,32 @@ class ContactGate:
         colliding |= {int(g) for g in (*model.pair_geom1, *model.pair_geom2)}
         return all(int(model.geom_bodyid[g]) in bodies for g in colliding)
 
-    def free(self, qpos: np.ndarray, qvel: np.ndarray | None = None, *, reach_s: float = 0.0) -> np.ndarray:
-        """Can no sleeve tooth touch a ring tooth? qpos (..., nq), optionally qvel (..., nv) → (...) bool.
+    def free(self, qpos: np.ndarray, qvel: np.ndarray | None = None, *, reach_s: float = 0.0,
+             qacc: np.ndarray | None = None) -> np.ndarray:
+        """Can no sleeve tooth touch a ring tooth? qpos (..., nq), optionally qvel and qacc (..., nv) → (...) bool.
 
-        With ``qvel`` the guards and the travel over ``reach_s`` [s] at those speeds are kept.
+        With ``qvel`` the guards and the travel over ``reach_s`` [s] at those speeds (and accelerations, with
+        ``qacc``; NaN: unknown, never free) are kept.
         """
         q = self.index.qpos
         x, theta = qpos[..., q["sleeve"]], qpos[..., q["output_shaft"]]
         axial_m, angle_rad = self.tips_m, self.half_window_rad
         if qvel is not None:
             v = self.index.qvel
-            axial_m = axial_m - CONTACT_GATE_GUARD_M - CONTACT_GATE_REACH * reach_s * np.abs(qvel[..., v["sleeve"]])
+            acc = np.zeros_like(qvel) if qacc is None else qacc
+
+            def reach(dof: np.ndarray, dof_acc: np.ndarray) -> np.ndarray:
+                return CONTACT_GATE_REACH * (reach_s * np.abs(dof) + 0.5 * reach_s**2 * np.abs(dof_acc))
+
+            axial_m = axial_m - CONTACT_GATE_GUARD_M - reach(qvel[..., v["sleeve"]], acc[..., v["sleeve"]])
             angle_rad = angle_rad - CONTACT_GATE_GUARD_RAD
         free = np.ones(x.shape, bool)
         for ring, side in ((1, -1.0), (2, 1.0)):
             apart = side * x < axial_m
             lim = angle_rad
             if qvel is not None:
-                lim = lim - CONTACT_GATE_REACH * reach_s * np.abs(qvel[..., v["output_shaft"]]
-                                                                  - qvel[..., v[f"ring{ring}"]])
+                o, r = v["output_shaft"], v[f"ring{ring}"]
+                lim = lim - reach(qvel[..., o] - qvel[..., r], acc[..., o] - acc[..., r])
             inside = np.abs(geometry.wrap_relative_angle(theta - qpos[..., q[f"ring{ring}"]], self.teeth)) < lim
             free &= apart | inside
         return free
@@ -240,6 +249,8 @@ class ClosedLoop:
         end_time = np.full(self.nsim, nticks * period)
         steps = 0
         warn_before = b.warning[:, :, 1].copy()
+        # The gate's accelerations: each simulation's last step of the previous tick (none before the first tick).
+        gate_acc = np.full((self.nsim, self.model.nv), np.nan) if self.contact_gate is not None else None
         for k in range(nticks):
             t0 = k * period
             meas = self.measurements(t0)
@@ -257,7 +268,7 @@ class ClosedLoop:
             ids = np.flatnonzero(active)
             out = self._out if len(ids) == self.nsim else self._subset_buffers(len(ids))
             gated = np.zeros(len(ids), bool) if self.contact_gate is None else \
-                self.contact_gate.free(b.qpos[ids], b.qvel[ids], reach_s=period)
+                self.contact_gate.free(b.qpos[ids], b.qvel[ids], reach_s=period, qacc=gate_acc[ids])
             if self._flags is not None:
                 self._flags[ids] = np.where(gated, self._detect_off, self._detect_on)
             self.detection_off[:] = False
@@ -286,6 +297,8 @@ class ClosedLoop:
                 failed[i] = True
                 reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
             if self.contact_gate is not None:
+                qv = rec["qvel"]
+                gate_acc[ids] = (qv[:, -1] - qv[:, -2]) / dt if self.substeps > 1 else np.nan
                 for j in np.flatnonzero(self.contact_gate.verify(rec["qpos"], gated)):
                     i = ids[j]
                     failed[i] = True
