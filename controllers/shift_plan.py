@@ -25,6 +25,7 @@ without searching for the earliest (which is never later). Both give the same pl
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -339,6 +340,7 @@ class _RunUps:
 
     def __init__(self, planner: SegmentPlanner, start: np.ndarray, point_b_m: float) -> None:
         self.start = start
+        self._start = tuple(float(x) for x in start)  # Python floats: the same arithmetic, without numpy's per-op cost
         self._planner, self._point_b_m = planner, point_b_m
         self._made: dict[float, tuple[float, bool]] = {}
 
@@ -346,8 +348,8 @@ class _RunUps:
         """(run-up duration [s], moves forward only) at crossing speed v."""
         made = self._made.get(v)
         if made is None:
-            d1, j1, t1 = self._planner.segments(tuple(self.start), (0.0, v, 0.0))
-            made = self._made[v] = (t1, _min_velocity(self.start, d1, j1) >= -1e-9)
+            d1, j1, t1 = self._planner.segment_lists(self._start, (0.0, v, 0.0))
+            made = self._made[v] = (t1, _min_velocity(self._start, d1, j1) >= -1e-9)
         return made
 
     def feasible(self, v: float) -> bool:
@@ -583,8 +585,9 @@ def _crossing_time_1(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray
     return math.inf
 
 
-def _min_velocity(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray) -> float:
-    """Smallest velocity along a constant-jerk profile (ends and vertices of each quadratic)."""
+def _min_velocity(start: Sequence[float], durations: Sequence[float], jerks: Sequence[float]) -> float:
+    """Smallest velocity along a constant-jerk profile (ends and vertices of each quadratic); arrays or lists, the
+    same arithmetic (lists of Python floats are several times faster)."""
     _, v, a = start
     lowest = v
     for dt_seg, j in zip(durations, jerks, strict=True):

@@ -159,6 +159,13 @@ class SegmentPlanner:
                  minimum_duration: float | None = None) -> tuple[np.ndarray, np.ndarray, float]:
         """Durations (11,) and jerks (11,) of ruckig's profile (2 brake + 7 main + 2 accel phases) and its
         duration [s]."""
+        durations, jerks, total = self.segment_lists(start, target, minimum_duration)
+        return np.array(durations), np.array(jerks), total
+
+    def segment_lists(self, start: tuple[float, float, float], target: tuple[float, float, float],
+                      minimum_duration: float | None = None) -> tuple[list[float], list[float], float]:
+        """:meth:`segments` as Python lists of floats (the same values): a planner's search asks for thousands of
+        profiles and reads them in Python, where arrays only cost."""
         inp = self._inp
         inp.current_position, inp.current_velocity, inp.current_acceleration = ([v] for v in start)
         inp.target_position, inp.target_velocity, inp.target_acceleration = ([v] for v in target)
@@ -170,9 +177,7 @@ class SegmentPlanner:
         if result not in (Result.Working, Result.Finished):
             raise InfeasibleRequestError(f"ruckig found no trajectory {start} -> {target}: {result}")
         prof = self._traj.profiles[0][0]
-        durations = np.concatenate([prof.brake.t, prof.t, prof.accel.t])
-        jerks = np.concatenate([prof.brake.j, prof.j, prof.accel.j])
-        return durations, jerks, self._traj.duration
+        return prof.brake.t + prof.t + prof.accel.t, prof.brake.j + prof.j + prof.accel.j, self._traj.duration
 
 
 def plan_move(x0: np.ndarray | float, x1: np.ndarray | float, *, limits: SleeveLimits,
