@@ -596,9 +596,12 @@ def _min_velocity(start: Sequence[float], durations: Sequence[float], jerks: Seq
         if j != 0:
             tv = -a / j
             if 0 < tv < dt_seg:
-                lowest = min(lowest, v + tv * (a + tv * j / 2))
+                vertex = v + tv * (a + tv * j / 2)
+                if vertex < lowest:  # min() without its call
+                    lowest = vertex
         v, a = v + dt_seg * (a + dt_seg * j / 2), a + dt_seg * j
-        lowest = min(lowest, v)
+        if v < lowest:
+            lowest = v
     return lowest
 
 

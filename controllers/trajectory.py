@@ -167,8 +167,8 @@ class SegmentPlanner:
         """:meth:`segments` as Python lists of floats (the same values): a planner's search asks for thousands of
         profiles and reads them in Python, where arrays only cost."""
         inp = self._inp
-        inp.current_position, inp.current_velocity, inp.current_acceleration = ([v] for v in start)
-        inp.target_position, inp.target_velocity, inp.target_acceleration = ([v] for v in target)
+        inp.current_position, inp.current_velocity, inp.current_acceleration = [start[0]], [start[1]], [start[2]]
+        inp.target_position, inp.target_velocity, inp.target_acceleration = [target[0]], [target[1]], [target[2]]
         inp.minimum_duration = minimum_duration
         try:
             result = self._otg.calculate(inp, self._traj)
