@@ -174,6 +174,16 @@ class ClosedLoop:
         self._subset_out: dict[int, dict[str, np.ndarray]] = {}
         # Live view, refreshed by every batch call on a simulation (the forward after each tick's rollout).
         self._sensordata = self.batch.bind("sensordata")
+        # Live views of the state and the inputs, bound once (each Batch attribute access is a bind() lookup).
+        self._qpos, self._qvel, self._act, self._ctrl = (self.batch.bind(f) for f in ("qpos", "qvel", "act", "ctrl"))
+        q, v = self.index.qpos, self.index.qvel
+        self._meas_qpos = [q[j] for j in ("shift_shaft", "drive_motor", "output_shaft")]
+        self._meas_qvel = [v[j] for j in ("shift_shaft", "drive_motor", "output_shaft")]
+        # Each step's end after the tick's start, dt·(1 … substeps) [s].
+        self._step_offsets_s = model.opt.timestep * np.arange(1, self.substeps + 1)
+        self._observed_columns = [self.index.sensor[name].start
+                                  for name in ("output_shaft_pos", "drive_motor_pos", "drive_motor_torque")]
+        self._records: list | None = None
         # The controllers' sensors are joint positions and speeds (the state), the drive motor's torque (gain·act
         # for a plain filter actuator) and the shift motor's current (force/K of dcmotor, which integrates the
         # current before it computes the force: the force recorded for the tick's last step is the current at the
@@ -207,17 +217,16 @@ class ClosedLoop:
         k = self.params.shift_actuator.motor_constant
         if self._drive_gain is None:
             return sensors.measurements(time_s, self._sensordata, self.index.sensor, motor_constant=k)
-        b, q, v = self.batch, self.index.qpos, self.index.qvel
-        qpos, qvel = b.qpos, b.qvel
+        # One gather per state vector, (3, nsim) rows of fresh memory: each field a copy, not a view of the state.
+        angle = np.ascontiguousarray(self._qpos[:, self._meas_qpos].T)
+        speed = np.ascontiguousarray(self._qvel[:, self._meas_qvel].T)
         return Measurements(
             time_s=np.full(self.nsim, time_s),
-            shift_shaft_angle_rad=qpos[:, q["shift_shaft"]].copy(),
-            shift_shaft_speed_rad_per_s=qvel[:, v["shift_shaft"]].copy(),
-            motor_angle_rad=qpos[:, q["drive_motor"]].copy(), motor_speed_rad_per_s=qvel[:, v["drive_motor"]].copy(),
-            output_angle_rad=qpos[:, q["output_shaft"]].copy(),
-            output_speed_rad_per_s=qvel[:, v["output_shaft"]].copy(),
+            shift_shaft_angle_rad=angle[0], shift_shaft_speed_rad_per_s=speed[0],
+            motor_angle_rad=angle[1], motor_speed_rad_per_s=speed[1],
+            output_angle_rad=angle[2], output_speed_rad_per_s=speed[2],
             shift_motor_current_a=self._shift_force / k,
-            drive_torque_n_m=self._drive_gain * b.act[:, self.index.act["drive_motor"]])
+            drive_torque_n_m=self._drive_gain * self._act[:, self.index.act["drive_motor"]])
 
     def run(self, controller: Controller, initial: InitialState, duration_s: float,
             observers: Sequence[Observer] = ()) -> RunResult:
@@ -240,6 +249,7 @@ class ClosedLoop:
         self.recorded = STATE_RECORD + POSE_RECORD if self.record_poses else STATE_RECORD
         self._out = {k: self._buffers[k] for k in self.recorded}
         self._subset_out = {}
+        self._records = None
         self.gated_steps = 0
         dt = self.model.opt.timestep
         period = dt * self.substeps
@@ -259,7 +269,7 @@ class ClosedLoop:
             end_time[~active & (end_time > t0)] = t0
             if not active.any():
                 break
-            ctrl = b.ctrl
+            ctrl = self._ctrl
             ctrl[:, idx.ctrl["shift_motor"]] = cmd.shift_voltage_v
             ctrl[:, idx.ctrl["drive_motor"]] = cmd.drive_torque_demand_n_m
             env = self.environment.controls(t0, meas.output_speed_rad_per_s)
@@ -275,7 +285,7 @@ class ClosedLoop:
             self.detection_off[ids] = gated
             self.gated_steps += int(gated.sum()) * self.substeps
             try:
-                rec = b.rollout(self.substeps, record=self.recorded, ids=ids, out=out)
+                rec = self._rollout(ids, out)
             except mjbatch.SimulationError as exc:
                 # The others ran to completion into ``out``; the failed ones keep their state and stop here.
                 for i in exc.ids:
@@ -284,18 +294,22 @@ class ClosedLoop:
                     end_time[i] = t0
                 rec = out
             warn_now = b.warning[:, :, 1]
-            rising = np.any(warn_now > warn_before, axis=1) & active
-            for i in np.flatnonzero(rising):
-                names = [self._warn_names[w] for w in np.flatnonzero(warn_now[i] > warn_before[i])]
-                failed[i] = True
-                reasons[i] = f"MuJoCo warning {', '.join(names)} in the tick starting at t = {t0:.6f} s"
-                end_time[i] = t0
-            warn_before = warn_now.copy()
-            finite = np.all(np.isfinite(rec["qpos"][:, -1]), axis=1) & np.all(np.isfinite(rec["qvel"][:, -1]), axis=1)
-            for j in np.flatnonzero(~finite):
-                i = ids[j]
-                failed[i] = True
-                reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
+            # The full checks only where a counter changed or a state is not finite (never, in a healthy tick).
+            if not np.array_equal(warn_now, warn_before):
+                rising = np.any(warn_now > warn_before, axis=1) & active
+                for i in np.flatnonzero(rising):
+                    names = [self._warn_names[w] for w in np.flatnonzero(warn_now[i] > warn_before[i])]
+                    failed[i] = True
+                    reasons[i] = f"MuJoCo warning {', '.join(names)} in the tick starting at t = {t0:.6f} s"
+                    end_time[i] = t0
+                warn_before = warn_now.copy()
+            last_qpos, last_qvel = rec["qpos"][:, -1], rec["qvel"][:, -1]
+            if not (np.isfinite(last_qpos).all() and np.isfinite(last_qvel).all()):
+                finite = np.all(np.isfinite(last_qpos), axis=1) & np.all(np.isfinite(last_qvel), axis=1)
+                for j in np.flatnonzero(~finite):
+                    i = ids[j]
+                    failed[i] = True
+                    reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
             if self.contact_gate is not None:
                 qv = rec["qvel"]
                 gate_acc[ids] = (qv[:, -1] - qv[:, -2]) / dt if self.substeps > 1 else np.nan
@@ -318,7 +332,7 @@ class ClosedLoop:
                     for i in exc.ids:
                         failed[i] = True
                         reasons[i] = reasons[i] or f"MuJoCo error at t = {t0 + period:.6f} s: {b.error(int(i))}"
-            times = t0 + dt * np.arange(1, self.substeps + 1)
+            times = t0 + self._step_offsets_s
             record = TickRecord(times, full["qpos"], full["qvel"], full["act"], full["ctrl"], full["sensordata"],
                                 full.get("xpos"), full.get("xquat"), cmd, active & ~failed)
             steps += self.substeps
@@ -336,11 +350,26 @@ class ClosedLoop:
 
     def _observe_sensors(self, times: np.ndarray, sensordata: np.ndarray) -> None:
         """Feed the sensor models the tick's per-step samples (each computed at the state its step started from)."""
-        s = self.index.sensor
-        column = {name: sensordata[:, :, s[name]][..., 0]
-                  for name in ("output_shaft_pos", "drive_motor_pos", "drive_motor_torque")}
-        self.sensors.observe(StepAngles(times - self.model.opt.timestep, column["output_shaft_pos"],
-                                        column["drive_motor_pos"], column["drive_motor_torque"]))
+        output, motor, torque = self._observed_columns
+        self.sensors.observe(StepAngles(times - self.model.opt.timestep, sensordata[:, :, output],
+                                        sensordata[:, :, motor], sensordata[:, :, torque]))
+
+    def _rollout(self, ids: np.ndarray, out: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """One tick's ``Batch.rollout`` of the simulations ``ids`` into ``out``.
+
+        For the whole batch, after a first call through ``Batch.rollout`` (which checks the buffers), later calls
+        go to its C call with the same list of records: the wrapper makes a template of every recorded field from
+        an MjData on every call (≈ 15 µs a tick, most of a batch of one's Python per tick). The C call, its inputs
+        and its failure report (``SimulationError``) are the wrapper's.
+        """
+        b = self.batch
+        if len(ids) < self.nsim or self._records is None:
+            rec = b.rollout(self.substeps, record=self.recorded, ids=ids, out=out)
+            if len(ids) == self.nsim:
+                self._records = [(item, 0, rec[item]) for item in self.recorded]
+            return rec
+        b._check(None, b._b.rollout(None, self.substeps, None, int(mujoco.mjtState.mjSTATE_CTRL), self._records))
+        return out
 
     def _subset_buffers(self, n: int) -> dict[str, np.ndarray]:
         """Record buffers for a call on n < nsim simulations, allocated once per size (the hot path)."""

@@ -107,3 +107,35 @@ def test_recorded_body_poses_are_mujocos_at_the_start_of_each_step():
         mujoco.mj_kinematics(MODEL, data)
         np.testing.assert_allclose(tr["body_position_m"][k], data.xpos, atol=1e-15)
         np.testing.assert_allclose(tr["body_quaternion_wxyz"][k], data.xquat, atol=1e-15)
+
+
+class ThroughBatchRollout(ClosedLoop):
+    """The loop with every tick through ``Batch.rollout`` (its public wrapper: the reference)."""
+
+    def _rollout(self, ids, out):
+        return self.batch.rollout(self.substeps, record=self.recorded, ids=ids, out=out)
+
+
+def test_the_loops_rollout_records_what_batch_rollout_records():
+    """After its first tick the loop calls the batch's C rollout directly: the same records, bit for bit."""
+    init = make_state(MODEL, P, sleeve_position_m=-0.5e-3, output_speed_rad_per_s=[30.0, 60.0],
+                      motor_speed_rad_per_s=[60.0, 90.0], nsim=2)
+    chunks = []
+    for cls in (ClosedLoop, ThroughBatchRollout):
+        loop = cls(MODEL, P, 2)
+        tracers = [TraceRecorder(loop, i) for i in range(2)]
+        loop.run(Push(2, bad=-1, t_bad=np.inf), init, 0.01, tracers)
+        chunks.append([c for t in tracers for c in t.raw_chunks()])
+    assert len(chunks[0]) == len(chunks[1]) == 20
+    for ours, reference in zip(*chunks, strict=True):
+        assert ours.keys() == reference.keys()
+        assert all(np.array_equal(ours[k], reference[k]) for k in ours)
+
+
+def test_a_batch_of_one_fails_with_its_reason():
+    loop = ClosedLoop(MODEL, P, 1)
+    init = make_state(MODEL, P, sleeve_position_m=0.0, output_speed_rad_per_s=0.0, motor_speed_rad_per_s=0.0)
+    result = loop.run(Push(1, bad=0, t_bad=0.005), init, 0.02)
+    assert result.failed.tolist() == [True]
+    assert "MuJoCo" in result.failure_reason[0] and "t = 0.005" in result.failure_reason[0]
+    assert result.end_time_s[0] == pytest.approx(0.005)
