@@ -72,6 +72,10 @@ _START = struct.Struct("<QqqI")
 _MEAS = struct.Struct(f"<{len(MEAS_FIELDS)}d")
 _READINGS = struct.Struct(f"<{len(READING_FIELDS)}dB{len(EDGE_FIELDS) * MAX_EDGES}d")
 _READINGS_HEAD = struct.Struct(f"<{len(READING_FIELDS)}dB")
+_EDGE_SLOTS = [struct.Struct(f"<{k}d") for k in range(MAX_EDGES + 1)]
+"""By the number of edges kept: their values of one :data:`EDGE_FIELDS` column."""
+_EDGE_PADS = [struct.pack(f"<{MAX_EDGES - k}d", *[float("nan")] * (MAX_EDGES - k)) for k in range(MAX_EDGES + 1)]
+"""By the number of edges kept: the NaN slots after them in one column."""
 _CMD = struct.Struct(f"<{len(CONTROL_FIELDS)}dI{len(SIGNALS)}d")
 _STOP = struct.Struct("<B")
 
@@ -176,16 +180,18 @@ def pack_readings(readings: Readings) -> tuple[tuple, int]:
 
 def readings_body(readings: Readings) -> tuple[bytes, int]:
     """(body, edges dropped) of a READINGS packet: ``_READINGS.pack(*pack_readings(readings)[0])`` byte for byte
-    (tested), the edge slots written as one array (the plant sends one every tick)."""
+    (tested), each edge column packed from its kept slots and the packed NaN after them (the plant sends one every
+    tick)."""
     times = readings.output_time_s[0]
     kept = min(times.shape[0], MAX_EDGES)
     dropped = int(np.count_nonzero(~np.isnan(times[kept:]))) if times.shape[0] > kept else 0
-    edges = np.full((len(EDGE_FIELDS), MAX_EDGES), np.nan)
-    for i, n in enumerate(EDGE_FIELDS):
-        edges[i, :kept] = getattr(readings, n)[0, :kept]
     head = _READINGS_HEAD.pack(*[float("nan") if (v := getattr(readings, n)) is None else float(v[0])
                                  for n in READING_FIELDS], kept)
-    return head + edges.astype("<f8", copy=False).tobytes(), dropped
+    slot, pad = _EDGE_SLOTS[kept], _EDGE_PADS[kept]
+    parts = [head]
+    for n in EDGE_FIELDS:
+        parts += (slot.pack(*getattr(readings, n)[0, :kept].tolist()), pad)
+    return b"".join(parts), dropped
 
 
 def unpack_readings(time_s: float, payload: tuple) -> Readings:

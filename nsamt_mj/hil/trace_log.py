@@ -47,16 +47,19 @@ class StepLog:
         self.substeps = substeps
         self.ticks = 0
 
-        def column() -> np.ndarray:
+        def columns(n: int) -> np.ndarray:
             # Written here, so that every page is touched before the run: np.zeros maps a large array lazily, and
             # the first write to each page during the run would take a page fault (≈ 10 µs a tick in all).
-            return np.full((nticks, substeps), 0.0)
+            return np.full((nticks, substeps, n), 0.0)
 
-        self._time = column()
-        self._qpos = {c: (index.qpos[j], column()) for c, j in _QPOS.items()}
-        self._qvel = {c: (index.qvel[j], column()) for c, j in _QVEL.items()}
-        self._ctrl = {c: (index.ctrl[a], column()) for c, a in _CTRL.items()}
-        self._act = {c: (index.act[a], column()) for c, a in _ACT.items()}
+        self._time = np.full((nticks, substeps), 0.0)
+        # Per record field: the log's column names, their addresses in the field, and a (nticks, substeps, n) log
+        # of them, written with one gather a tick.
+        self._fields = [(names, [addr[key] for key in keys], columns(len(names)))
+                        for names, keys, addr in ((tuple(_QPOS), _QPOS.values(), index.qpos),
+                                                  (tuple(_QVEL), _QVEL.values(), index.qvel),
+                                                  (tuple(_CTRL), _CTRL.values(), index.ctrl),
+                                                  (tuple(_ACT), _ACT.values(), index.act))]
         self._signals = np.full((nticks, len(SIGNALS)), np.nan)
         self._has_signal = np.zeros(len(SIGNALS), bool)
 
@@ -65,10 +68,9 @@ class StepLog:
             return
         k = self.ticks
         self._time[k] = record.time_s
-        for source, fields in ((record.qpos, self._qpos), (record.qvel, self._qvel), (record.ctrl, self._ctrl),
-                               (record.act, self._act)):
-            for i, out in fields.values():
-                out[k] = source[0, :, i]
+        for source, (_, addresses, out) in zip((record.qpos, record.qvel, record.ctrl, record.act), self._fields,
+                                               strict=True):
+            out[k] = source[0][:, addresses]
         if record.commands.signals:
             self.set_signals(k, {n: float(np.asarray(v).reshape(-1)[0]) for n, v in record.commands.signals.items()})
         self.ticks += 1
@@ -84,8 +86,8 @@ class StepLog:
         """The logged steps as named per-step columns (nstep,), with the signals as ``signal/<name>``."""
         n = self.ticks
         cols = {"time_s": self._time[:n].reshape(-1)}
-        for fields in (self._qpos, self._qvel, self._ctrl, self._act):
-            cols |= {c: out[:n].reshape(-1) for c, (_, out) in fields.items()}
+        for names, _, out in self._fields:
+            cols |= {c: out[:n, :, j].reshape(-1) for j, c in enumerate(names)}
         cols["sleeve_travel_sensor_m"] = sleeve_travel_m(self.finger_length_m, cols["shift_shaft_position_rad"])
         for i, name in enumerate(SIGNALS):
             if self._has_signal[i]:
