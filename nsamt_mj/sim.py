@@ -184,6 +184,10 @@ class ClosedLoop:
         self._observed_columns = [self.index.sensor[name].start
                                   for name in ("output_shaft_pos", "drive_motor_pos", "drive_motor_torque")]
         self._records: list | None = None
+        # Every simulation active, none gated: the common tick's masks, read-only.
+        self._everyone, self._all_ids, self._ungated = np.ones(nsim, bool), np.arange(nsim), np.zeros(nsim, bool)
+        for a in (self._everyone, self._all_ids, self._ungated):
+            a.setflags(write=False)
         # The controllers' sensors are joint positions and speeds (the state), the drive motor's torque (gain·act
         # for a plain filter actuator) and the shift motor's current (force/K of dcmotor, which integrates the
         # current before it computes the force: the force recorded for the tick's last step is the current at the
@@ -265,25 +269,30 @@ class ClosedLoop:
             t0 = k * period
             meas = self.measurements(t0)
             cmd = controller.step(meas if self.sensors is None else self.sensors.read(self._truth(meas)))
-            active = ~(failed | controller.done)
-            end_time[~active & (end_time > t0)] = t0
-            if not active.any():
-                break
+            done = controller.done
+            if failed.any() or done.any():
+                active = ~(failed | done)
+                end_time[~active & (end_time > t0)] = t0
+                if not active.any():
+                    break
+                ids = np.flatnonzero(active)
+            else:
+                active, ids = self._everyone, self._all_ids
             ctrl = self._ctrl
             ctrl[:, idx.ctrl["shift_motor"]] = cmd.shift_voltage_v
             ctrl[:, idx.ctrl["drive_motor"]] = cmd.drive_torque_demand_n_m
             env = self.environment.controls(t0, meas.output_speed_rad_per_s)
             ctrl[:, idx.ctrl["road_load"]] = env.road_load_n_m
             ctrl[:, idx.ctrl["sleeve_disturbance"]] = env.sleeve_disturbance_n
-            ids = np.flatnonzero(active)
             out = self._out if len(ids) == self.nsim else self._subset_buffers(len(ids))
-            gated = np.zeros(len(ids), bool) if self.contact_gate is None else \
+            gated = self._ungated[:len(ids)] if self.contact_gate is None else \
                 self.contact_gate.free(b.qpos[ids], b.qvel[ids], reach_s=period, qacc=gate_acc[ids])
             if self._flags is not None:
                 self._flags[ids] = np.where(gated, self._detect_off, self._detect_on)
             self.detection_off[:] = False
             self.detection_off[ids] = gated
-            self.gated_steps += int(gated.sum()) * self.substeps
+            if self.contact_gate is not None:
+                self.gated_steps += int(gated.sum()) * self.substeps
             try:
                 rec = self._rollout(ids, out)
             except mjbatch.SimulationError as exc:
