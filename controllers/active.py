@@ -93,7 +93,11 @@ afresh every tick, needs more than this beyond the planned arrival [s]: Δω is 
 the old gear (the half-shafts' wind-up released by the torque reduction swings it by several rad/s), so the first
 plan's prediction can be off by several ms of synchronisation ..."""
 REPLAN_EXTRA_S = 2.0e-3
-"""... and then given this much more time than needed [s], so a drifting prediction does not re-plan every tick."""
+"""... and then given this much more time than needed [s], so a drifting prediction does not re-plan every tick.
+A re-plan the planner refuses is not asked for again while the sleeve follows the same plan and the need has not
+shrunk below the refused one: further along that plan, nearer neutral, the sleeve has less room to slow down, and
+in the default 1000-shift study every such repeat was refused again (they were most of the active strategy's
+planning time)."""
 
 
 class ActiveStrategy:
@@ -138,10 +142,17 @@ class ActiveStrategy:
         self._segments = SegmentPlanner(tracker.limits)
         self._half_window = geometry.engagement_half_window_rad(params.teeth)
         self._plan_accel = ALIGNMENT_PLAN_TORQUE_FRACTION * g.accel_gain * dm.torque_limit_n_m
+        self._plans = np.zeros(nsim, int)
+        """sleeve plans made so far per simulation (a plan's number)."""
+        self._refused_plan = np.full(nsim, -1)
+        """the plan whose re-plan was last refused (-1: none) ..."""
+        self._refused_need = np.full(nsim, np.inf)
+        """... and the need [s] that was refused (:data:`REPLAN_EXTRA_S`)."""
 
     def _plan_arrival(self, ids: np.ndarray, arrival: np.ndarray) -> None:
         self.arrival_s[ids] = arrival
         self.times.planned_arrival_s[ids] = arrival
+        self._plans[ids] += 1
 
     def start_disengage(self, mask: np.ndarray, tick: ShiftTick) -> None:
         """The fastest plan first; the drive motor can start once the old ring is cleared, so its earliest
@@ -247,6 +258,8 @@ class ActiveStrategy:
         s = self.geo.direction.sign
         t = tick.t
         for i, want in zip(ids[late], need[late], strict=True):
+            if self._refused_plan[i] == self._plans[i] and want >= self._refused_need[i]:
+                continue
             ref = s * self.tracker.trajectory.sample(t)[i:i + 1, :3]
             if ref[0, 0] >= self.geo.clear_m:
                 continue
@@ -261,6 +274,7 @@ class ActiveStrategy:
                     arrival = again
                 plan = self.planner.plan(ref, t[one], arrival, np.full(1, s))
             except InfeasibleRequestError:
+                self._refused_plan[i], self._refused_need[i] = self._plans[i], want
                 continue
             old = self.arrival_s[i]
             self.tracker.follow_rows(plan.trajectory, one)
