@@ -20,6 +20,7 @@ from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, ShiftSequ
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.shift import ShiftRun, run_shift
+from nsamt_mj.sim import contact_wrench
 
 P = Params().replace(sensors={"mode": "ideal"})
 PITCH = geometry.pitch_rad(P.teeth)
@@ -39,9 +40,32 @@ def active() -> ShiftRun:
     return run_shift(P, Strategy.ACTIVE, ANGLES)
 
 
+class _TipsAndChamfers:
+    """Observer: the largest axial force of ring 2 on the sleeve before the full-width flanks overlap, where only the
+    tip lands and chamfers can touch (what a clash is made of) [N] (nsim,)."""
+
+    def __init__(self, loop) -> None:
+        self.index = loop.index
+        self.peak_n = np.zeros(loop.nsim)
+
+    def on_tick(self, record) -> None:
+        axial, _ = contact_wrench(record.sensordata, self.index, 2)
+        xi = record.qpos[:, :, self.index.qpos["sleeve"]]
+        before = (xi >= 0.0) & (xi < LAYOUT.flanks_overlap_m) & record.active[:, None]
+        self.peak_n = np.maximum(self.peak_n, np.where(before, axial, 0.0).max(axis=1))
+
+
 @pytest.fixture(scope="module")
-def conventional() -> ShiftRun:
-    return run_shift(P, Strategy.CONVENTIONAL, ANGLES)
+def conventional_observed() -> tuple[ShiftRun, _TipsAndChamfers]:
+    made: list[_TipsAndChamfers] = []
+    run = run_shift(P, Strategy.CONVENTIONAL, ANGLES,
+                    observers=lambda loop: made.append(_TipsAndChamfers(loop)) or made)
+    return run, made[0]
+
+
+@pytest.fixture(scope="module")
+def conventional(conventional_observed) -> ShiftRun:
+    return conventional_observed[0]
 
 
 # ----------------------------------------------------------------------------------------------- active vs conventional
@@ -71,7 +95,8 @@ def test_active_beats_conventional_on_force_and_time(active, conventional):
     assert np.all(a.shift_time_s <= c.shift_time_s), (a.shift_time_s, c.shift_time_s)
 
 
-def test_conventional_clashes_where_the_geometry_predicts(conventional):
+def test_conventional_clashes_where_the_geometry_predicts(conventional_observed):
+    conventional, tips = conventional_observed
     m = conventional.metrics
     clashed = m.clash_events > 0
     np.testing.assert_array_equal(clashed, m.predicted_clash)
@@ -80,8 +105,13 @@ def test_conventional_clashes_where_the_geometry_predicts(conventional):
     assert abs(rate - expected) <= 1 / N_ANGLES + 0.05, (rate, expected)
     # Speed was synchronised below the threshold (only the angle is left to chance).
     assert np.all(np.abs(m.tips_delta_omega_rad_per_s) < P.shift.conventional_speed_threshold_rad_per_s)
-    # Clash-free pushes have no engagement-window force; every clash is far above the threshold.
-    assert np.all(m.peak_axial_force_n[~clashed] < P.shift.clash_force_threshold_n)
+    # Clash-free pushes do not touch the tips and chamfers; every clash is far above the threshold. Below the
+    # chamfers a clash-free push can still carry force inside the engagement window: with no drive torque the
+    # relative drift may land the ring on a flank while the sleeve slides through the ring teeth's lead-in, and the
+    # flanks' friction and the lead-in's incline push it back (at 2.81°, Δθ −2.71° at the tips, 0.5° inside the
+    # window: nothing until 2.60 mm, then 29 N·m in one step and 102 N axially, 0.146 of the flank force). That is
+    # a landing, not a clash, so the window's peak is not what this asserts on.
+    assert np.all(tips.peak_n[~clashed] < 1.0), tips.peak_n
     assert np.all(m.peak_axial_force_n[clashed] > P.shift.clash_force_threshold_n)
 
 
