@@ -55,7 +55,16 @@ default sensors at 160 rad/s, three times the contact speed); its integral, the 
 TAKEUP_HANDOVER_RAD = 1.0e-3
 """... or once its braking is done (the reference at the contact speed) within this angle of the flank [rad]: the
 torque recovery's first newton-metres close the rest (≤ 1 mrad: ≤ 0.6 rad/s at the flank) instead of the creep and
-the wait for the landing to show."""
+the wait for the landing to show. This and the stop above only with the sleeve past the lead-in
+(:data:`TAKEUP_LEAD_IN_HOLD_RAD`)."""
+TAKEUP_LEAD_IN_HOLD_RAD = 0.7e-3
+"""While the sleeve is still in the ring teeth's lead-in (short of ``geo.engaged_m``, where
+``tooth_contact.lead_in_levels_m`` runs it out to the flanks) the take-up stops this far short of the flank [rad]
+and hands over only once the sleeve is past it (a torque lag early): a landing on the lead-in's 1:26 incline pushes
+the sleeve back by the flanks' friction and the incline, 0.146 of the landing's force (measured in 2→1 shifts:
+70 N·m in one step at 2.72 mm, 160–258 N axially). Inside the handover's angle, so the torque recovery takes over as
+the sleeve leaves the lead-in; holding further out cost the 1→2 shifts more (3 mrad: +5–6 ms, 1 mrad: +2–6 ms,
+measured on 10 angles)."""
 TAKEUP_STILL_TICKS = 6
 """[ticks]: creeping at the contact speed (0.1 rad/s) the ring moves 0.6 mrad in 6 ms ..."""
 TAKEUP_STILL_RAD = 0.3e-3
@@ -343,16 +352,21 @@ class ActiveStrategy:
             wrapped = geometry.wrap_relative_angle(d_theta, self.params.teeth)
             dt = self.params.simulation.control_period_s
             lead = self.alignment.torque_lag_s + dt
+            # Let go one lead early: the torque recovery's first newton-metres act that much later.
+            v_plan = self.geo.direction.sign * self.tracker.trajectory.sample(t)[:, 1]
+            past_lead_in = xi + np.maximum(v_plan, 0.0) * lead >= self.geo.engaged_m
+            hold = np.where(past_lead_in, 0.0, TAKEUP_LEAD_IN_HOLD_RAD)
             demand = np.where(taking, self.takeup.command(d_omega, wrapped, d_f, dt=dt, lead_s=lead,
-                                                          torque_gain=self.alignment.torque_gain), demand)
+                                                          torque_gain=self.alignment.torque_gain, hold_rad=hold),
+                              demand)
             gap = self.takeup.gap_rad(wrapped)
             self._theta_hist = np.roll(self._theta_hist, -1, axis=0)
             self._theta_hist[-1] = np.where(taking, wrapped, np.nan)
             moved = np.abs(self._theta_hist[-1] - self._theta_hist[0])  # NaN (not still) until the ticks are in
             on_flank = (gap < TAKEUP_TOLERANCE_RAD) & (np.abs(d_omega) < TAKEUP_SPEED_TOLERANCE_RAD_PER_S)
-            stopped = (gap < TAKEUP_NEAR_RAD) & (moved < TAKEUP_STILL_RAD)
+            stopped = (gap < TAKEUP_NEAR_RAD) & (moved < TAKEUP_STILL_RAD) & past_lead_in
             braked = -self.takeup.reference_speed_rad_per_s <= 1.5 * self.takeup.v_c
-            handover = (gap < TAKEUP_HANDOVER_RAD) & braked
+            handover = (gap < TAKEUP_HANDOVER_RAD) & braked & past_lead_in
             late = (t - self._takeup_start > TAKEUP_TIMEOUT_S) | (
                 t - self._tips_s > self.params.shift.engage_timeout_s - TAKEUP_BEFORE_BLOCKED_S)
             self._takeup_done |= taking & (on_flank | stopped | handover | late)

@@ -13,6 +13,10 @@ forward and a proportional speed loop, :math:`T = (\Delta f - \dot{\Delta\omega}
 \Delta\omega_{ref}))/g` (Eq. 20: Δω' = −g·T + Δf). The gap is predicted one motor lag ahead, so braking starts in
 time. The flanks meet at about the contact speed v_c whatever the loop's error was on the way, and then stay
 pressed together with the small torque k·v_c/g.
+
+A hold h > 0 ends the braking curve h short of the flank with the reference at rest (Δω_ref = 0 for d ≤ h): the ring
+waits there, e.g. while the sleeve is still in the ring teeth's lead-in, where a landing's friction and the lead-in's
+incline would push the sleeve back; h = 0 is the law above, bit for bit.
 """
 
 from __future__ import annotations
@@ -75,19 +79,25 @@ class BacklashTakeup:
         self._ref = np.where(mask, d_omega, self._ref)
 
     def command(self, d_omega: np.ndarray, d_theta_wrapped: np.ndarray, d_f: np.ndarray, *, dt: float,
-                lead_s: np.ndarray | float = 0.0, torque_gain: np.ndarray | float = 1.0) -> np.ndarray:
+                lead_s: np.ndarray | float = 0.0, torque_gain: np.ndarray | float = 1.0,
+                hold_rad: np.ndarray | float = 0.0) -> np.ndarray:
         """Torque demand [N·m] (nsim,), within ±torque_limit_n_m.
 
         ``lead_s`` [s]: how long a demand takes to act (the motor's lag and a tick); the braking curve is followed
         by the gap predicted that far ahead, so the braking starts in time, and the speed loop's gain is kept
         below LEAD_GAIN_PRODUCT/lead so that a late motor does not make it ring. ``torque_gain``: the motor's real
-        torque gain κ̂ (delivered / demanded), Δω' = −g·κ̂·T + Δf.
+        torque gain κ̂ (delivered / demanded), Δω' = −g·κ̂·T + Δf. ``hold_rad`` [rad] (≥ 0, scalar or (nsim,)): the
+        ring stops this far short of the flank (module docstring); 0 lands.
         """
         if self._ref is None:
             raise ParameterError("BacklashTakeup.command before start")
         gap = self.gap_rad(d_theta_wrapped) + d_omega * lead_s
         k = np.minimum(self.k, LEAD_GAIN_PRODUCT / np.maximum(lead_s, 1e-9))
         target = -closing_speed_rad_per_s(gap, max_speed=self.v_max, decel=self.decel, contact_speed=self.v_c)
+        hold = np.asarray(hold_rad, float)
+        if np.any(hold > 0.0):
+            held = -closing_speed_rad_per_s(gap - hold, max_speed=self.v_max, decel=self.decel, contact_speed=0.0)
+            target = np.where(hold > 0.0, held, target)
         # The reference speed moves towards the braking curve at most at ``decel`` speeding up: its rate is fed
         # forward, so the loop only corrects and can stay slow (a late motor)
         # (twice the curve's deceleration, so the reference keeps up with the curve while braking)

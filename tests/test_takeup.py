@@ -8,9 +8,11 @@ import math
 import numpy as np
 import pytest
 
+from nsamt_mj import geometry, tooth_contact
 from nsamt_mj.controllers.alignment import AlignmentController
 from nsamt_mj.controllers.bang_bang import alignment_error
-from nsamt_mj.controllers.sequencer import ShiftPhase, ShiftSequencer
+from nsamt_mj.controllers.sequencer import ShiftDirection, ShiftPhase, ShiftSequencer
+from nsamt_mj.controllers.strategy import ShiftGeometry
 from nsamt_mj.controllers.takeup import BacklashTakeup, closing_speed_rad_per_s
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.params import Params
@@ -54,6 +56,53 @@ def test_take_up_meets_the_flank_slowly_whatever_the_lag(lag_s, gap0):
     speed, t = _take_up(lag_s, lag_s + DT, gap0)
     assert -0.35 < speed < 0.0
     assert t < 0.125
+
+
+@pytest.mark.parametrize("lag_s", [0.002, 0.008])
+def test_a_hold_stops_the_ring_short_of_the_flank(lag_s):
+    """With a hold the ring comes to rest between the flank and the hold, never touching the flank; let go, it lands
+    at about the contact speed as before."""
+    hold = 1e-3
+    tu = BacklashTakeup(GAIN, 60.0, FLANK)
+    theta, omega, torque = np.array([FLANK + 0.05]), np.zeros(1), np.zeros(1)
+    tu.start(np.ones(1, bool), omega)
+    h = 1e-5
+    for k in range(int(0.3 / DT)):
+        held = k * DT < 0.2
+        demand = tu.command(omega, theta, np.full(1, -2.0), dt=DT, lead_s=lag_s + DT, hold_rad=hold if held else 0.0)
+        for _ in range(int(DT / h)):
+            torque = demand + (torque - demand) * math.exp(-h / lag_s)
+            omega = omega + (-GAIN * torque - 2.0) * h
+            theta = theta + omega * h
+            if theta[0] <= FLANK:
+                assert not held, "the held ring touched the flank"
+                assert -0.35 < omega[0] < 0.0
+                return
+        if k * DT > 0.15 and held:
+            assert FLANK < theta[0] <= FLANK + hold + 1e-4 and abs(omega[0]) < 0.05, (theta[0] - FLANK, omega[0])
+    raise AssertionError("the let-go take-up never reached the flank")
+
+
+def test_a_zero_hold_is_the_law_bit_for_bit():
+    rng = np.random.default_rng(3)
+    d_omega, theta, d_f = rng.normal(0, 2, 64), FLANK + rng.uniform(-0.01, 0.1, 64), rng.normal(0, 5, 64)
+    a, b = BacklashTakeup(GAIN, 60.0, FLANK), BacklashTakeup(GAIN, 60.0, FLANK)
+    a.start(np.ones(64, bool), d_omega)
+    b.start(np.ones(64, bool), d_omega)
+    for _ in range(5):
+        np.testing.assert_array_equal(a.command(d_omega, theta, d_f, dt=DT, lead_s=0.004),
+                                      b.command(d_omega, theta, d_f, dt=DT, lead_s=0.004, hold_rad=np.zeros(64)))
+
+
+def test_the_take_up_lands_once_the_sleeve_is_past_the_lead_in():
+    """The active strategy holds the take-up short of the flank until the sleeve reaches ``engaged_m``: that is
+    where the ring teeth's lead-in runs out to the flanks (its depth below the chamfer's base, travelled from the
+    flanks' overlap)."""
+    p = Params()
+    z_lead, _, z_base = tooth_contact.lead_in_levels_m(p.teeth)
+    lead_in_end_m = geometry.axial_layout(p.teeth).flanks_overlap_m + (z_base - z_lead)
+    for direction in ShiftDirection:
+        assert ShiftGeometry.of(p, direction).engaged_m == pytest.approx(lead_in_end_m, abs=1e-12)
 
 
 def test_take_up_rejects_bad_parameters():
