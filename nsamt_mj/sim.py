@@ -40,6 +40,10 @@ POSE_RECORD = ("xpos", "xquat")
 """Recorded besides with ``ClosedLoop.record_poses`` (traces, Rerun): MuJoCo's body poses."""
 
 
+_DIRECT_ROLLOUT = [True]
+"""Whether ``ClosedLoop`` may call ``Batch.rollout``'s C call directly (False once this MuJoCo's internals differ)."""
+
+
 def _warning_names() -> list[str]:
     return [mujoco.mjtWarning(i).name for i in range(mujoco.mjtWarning.mjNWARNING.value)]
 
@@ -374,10 +378,17 @@ class ClosedLoop:
         b = self.batch
         if len(ids) < self.nsim or self._records is None:
             rec = b.rollout(self.substeps, record=self.recorded, ids=ids, out=out)
-            if len(ids) == self.nsim:
+            if len(ids) == self.nsim and _DIRECT_ROLLOUT[0]:
                 self._records = [(item, 0, rec[item]) for item in self.recorded]
             return rec
-        b._check(None, b._b.rollout(None, self.substeps, None, int(mujoco.mjtState.mjSTATE_CTRL), self._records))
+        try:
+            status = b._b.rollout(None, self.substeps, None, int(mujoco.mjtState.mjSTATE_CTRL), self._records)
+        except (AttributeError, TypeError):
+            # A MuJoCo whose batch internals differ: the public call from now on (it raised before stepping).
+            _DIRECT_ROLLOUT[0] = False
+            self._records = None
+            return b.rollout(self.substeps, record=self.recorded, ids=ids, out=out)
+        b._check(None, status)
         return out
 
     def _subset_buffers(self, n: int) -> dict[str, np.ndarray]:

@@ -132,6 +132,39 @@ def test_the_loops_rollout_records_what_batch_rollout_records():
         assert all(np.array_equal(ours[k], reference[k]) for k in ours)
 
 
+def test_a_mujoco_whose_batch_internals_differ_takes_the_public_rollout(monkeypatch):
+    """The direct C call is an optimisation on MuJoCo's private batch API: where that is not there the loop falls
+    back to ``Batch.rollout`` and records the same, bit for bit."""
+    import nsamt_mj.sim as sim_mod
+
+    class PublicOnly:
+        """A batch without the private names the direct call uses."""
+
+        def __init__(self, batch):
+            self._batch = batch
+
+        def __getattr__(self, name):
+            if name in ("_b", "_check"):
+                raise AttributeError(name)
+            return getattr(self._batch, name)
+
+    monkeypatch.setattr(sim_mod, "_DIRECT_ROLLOUT", [True])
+    init = make_state(MODEL, P, sleeve_position_m=-0.5e-3, output_speed_rad_per_s=[30.0, 60.0],
+                      motor_speed_rad_per_s=[60.0, 90.0], nsim=2)
+    chunks = []
+    for public_only in (False, True):
+        loop = ClosedLoop(MODEL, P, 2)
+        if public_only:
+            loop.batch = PublicOnly(loop.batch)
+        tracers = [TraceRecorder(loop, i) for i in range(2)]
+        loop.run(Push(2, bad=-1, t_bad=np.inf), init, 0.01, tracers)
+        chunks.append([c for t in tracers for c in t.raw_chunks()])
+    assert sim_mod._DIRECT_ROLLOUT == [False]
+    assert len(chunks[0]) == len(chunks[1]) == 20
+    for ours, reference in zip(*chunks, strict=True):
+        assert all(np.array_equal(ours[k], reference[k]) for k in ours)
+
+
 def test_a_batch_of_one_fails_with_its_reason():
     loop = ClosedLoop(MODEL, P, 1)
     init = make_state(MODEL, P, sleeve_position_m=0.0, output_speed_rad_per_s=0.0, motor_speed_rad_per_s=0.0)
