@@ -60,7 +60,7 @@ the wait for the landing to show. This and the stop above only with the sleeve p
 TAKEUP_LEAD_IN_HOLD_RAD = 0.7e-3
 """While the sleeve is still in the ring teeth's lead-in (short of ``geo.engaged_m``, where
 ``tooth_contact.lead_in_levels_m`` runs it out to the flanks) the take-up stops this far short of the flank [rad]
-and hands over only once the sleeve is past it (a torque lag early): a landing on the lead-in's 1:26 incline pushes
+and hands over only once the sleeve is past it: a landing on the lead-in's 1:26 incline pushes
 the sleeve back by the flanks' friction and the incline, 0.146 of the landing's force (measured in 2→1 shifts:
 70 N·m in one step at 2.72 mm, 160–258 N axially). Inside the handover's angle, so the torque recovery takes over as
 the sleeve leaves the lead-in; holding further out cost the 1→2 shifts more (3 mrad: +5–6 ms, 1 mrad: +2–6 ms,
@@ -352,9 +352,7 @@ class ActiveStrategy:
             wrapped = geometry.wrap_relative_angle(d_theta, self.params.teeth)
             dt = self.params.simulation.control_period_s
             lead = self.alignment.torque_lag_s + dt
-            # Let go one lead early: the torque recovery's first newton-metres act that much later.
-            v_plan = self.geo.direction.sign * self.tracker.trajectory.sample(t)[:, 1]
-            past_lead_in = xi + np.maximum(v_plan, 0.0) * lead >= self.geo.engaged_m
+            past_lead_in = xi >= self.geo.engaged_m
             hold = np.where(past_lead_in, 0.0, TAKEUP_LEAD_IN_HOLD_RAD)
             demand = np.where(taking, self.takeup.command(d_omega, wrapped, d_f, dt=dt, lead_s=lead,
                                                           torque_gain=self.alignment.torque_gain, hold_rad=hold),
