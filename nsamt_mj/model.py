@@ -321,7 +321,10 @@ def _drop_drawn_only(spec: mujoco.MjSpec) -> None:
 
 def colliding_sleeve_teeth(params: Params) -> int:
     """How many sleeve teeth collide: ``simulation.colliding_sleeve_teeth`` rounded up to a divisor of the tooth
-    count (evenly spaced, so the contacts of a ring stay rotationally symmetric); 0 or ≥ the tooth count: all."""
+    count (evenly spaced, each carrying N/n of the ring's contact, :func:`_share_springs`); 0 or ≥ the tooth count:
+    all. Any count gives the same summed force because every joint slides along or turns about the common axis:
+    only the axial force and the torque about the axis do work, and they add alike over identical teeth (symmetry
+    is not needed; ``tests/test_collision_subset.py``)."""
     n, want = params.teeth.tooth_count, params.simulation.colliding_sleeve_teeth
     if want == 0 or want >= n:
         return n
