@@ -279,9 +279,10 @@ class ActiveStrategy:
                     plan = self.planner.plan(ref, t[one], arrival, np.full(1, s))
                     again = self._need_s(tick, one, plan.clear_time_s) + REPLAN_EXTRA_S
                     if again[0] <= arrival[0]:
-                        break
+                        break  # the plan just made is for this arrival
                     arrival = again
-                plan = self.planner.plan(ref, t[one], arrival, np.full(1, s))
+                else:
+                    plan = self.planner.plan(ref, t[one], arrival, np.full(1, s))
             except InfeasibleRequestError:
                 self._refused_plan[i], self._refused_need[i] = self._plans[i], want
                 continue
