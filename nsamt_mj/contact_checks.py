@@ -136,6 +136,13 @@ def flank_static(params: Params, drive_torque_n_m: float = 100.0, duration_s: fl
     _, torque = contact_wrench(sd[tail], idx, 1)
     r = _contact_radius_m(sd[tail], idx, 1)
     rel = qpos[tail, idx.qpos["output_shaft"]] - qpos[tail, idx.qpos["ring1"]]
+    return _flank_compression(torque, r, rel, half, p)
+
+
+def _flank_compression(torque: np.ndarray, r: np.ndarray, rel: np.ndarray, half: float, p: Params
+                       ) -> tuple[float, float]:
+    """Ring 1's mean flank compression at the contact radius [m] and its reference F/K_fl [m], F = flank torque/(N·r),
+    from per-step flank torque, contact radius and relative angle output shaft − ring 1 (engaged at −half)."""
     compression = float(np.mean((-half - rel) * r))
     force = float(np.mean(np.abs(torque) / r)) / p.teeth.tooth_count
     return compression, force / p.contact.flank_stiffness_n_per_m
@@ -176,10 +183,9 @@ def flank_slide(params: Params, drive_torque_n_m: float = 5.0, sleeve_speed_m_pe
     r = _contact_radius_m(sd[keep], idx, 1)
     rel = qpos[keep, idx.qpos["output_shaft"]] - qpos[keep, idx.qpos["ring1"]]
     carried = np.abs(torque) > 0.05 * np.mean(np.abs(torque))
-    compression = float(np.mean((-half - rel[carried]) * r[carried]))
-    force = float(np.mean(np.abs(torque[carried]) / r[carried])) / t.tooth_count
+    compression, reference = _flank_compression(torque[carried], r[carried], rel[carried], half, p)
     speed = float(np.mean(np.diff(x[keep])) / model.opt.timestep)
-    return int(np.sum(~carried)), compression, force / p.contact.flank_stiffness_n_per_m, speed
+    return int(np.sum(~carried)), compression, reference, speed
 
 
 def flank_impact(params: Params, tangential_speed_m_per_s: float = 0.05, timestep_s: float | None = None
