@@ -266,10 +266,13 @@ class ActiveStrategy:
             return
         s = self.geo.direction.sign
         t = tick.t
+        refs = None  # the references, sampled once at the first re-plan: a re-plan replaces only its own row
         for i, want in zip(ids[late], need[late], strict=True):
             if self._refused_plan[i] == self._plans[i] and want >= self._refused_need[i]:
                 continue
-            ref = s * self.tracker.trajectory.sample(t)[i:i + 1, :3]
+            if refs is None:
+                refs = s * self.tracker.trajectory.sample(t)[:, :3]
+            ref = refs[i:i + 1]
             if ref[0, 0] >= self.geo.clear_m:
                 continue
             one = np.array([i])
