@@ -296,10 +296,12 @@ class EngagementPlanner:
         durations, jerks = np.zeros((n, 2 * _CRUISE + 1)), np.zeros((n, 2 * _CRUISE + 1))
         for i in np.flatnonzero(~rest):
             v = v_his[i]
-            dur, jerk, t_b, clear = self._one(start_xi[i], v)
-            if want[i] > t_b + 1e-9:
+            # The earliest's arrival from its run-up (made once), so that only the plan that is kept is made.
+            stretch = want[i] > moving[i].arrival(v) + 1e-9
+            if stretch:
                 v = self._moving_speed(moving[i], v_los[i], v, want[i], i)
-                dur, jerk, t_b, clear = self._one(start_xi[i], v)
+            dur, jerk, t_b, clear = self._one(start_xi[i], v)
+            if stretch:
                 dur[_CRUISE] += want[i] - t_b  # the cruise closes what is left of the root's tolerance: exact arrival
                 stretched[i] = True
             durations[i], jerks[i] = dur, jerk
