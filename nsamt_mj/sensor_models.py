@@ -77,36 +77,35 @@ class NoiseStream:
 
 
 TICK_NOISE_BLOCK = 256
-"""Ticks of noise a single simulation's sensor models draw at once [ticks]: one draw costs about as much for 256
-counters as for one (the hashes' per-call overhead), and the real-time plant reads the sensors every 1 ms tick."""
+"""Ticks of noise the sensor models draw at once [ticks]: one draw costs about as much for 256 counters as for one
+(the hashes' per-call overhead), and the models read every channel every 1 ms tick."""
 
 
 class _TickNoise:
-    """The noise of one channel at the tick counters 0, 1, 2, … read in order: ``at(k)`` is
+    """The noise of one channel at the tick counters 0, 1, 2, … read in order: ``at(k)`` (nsim,) is
     ``NoiseStream(seed, ids, channel).draw(k)`` bit for bit (tested).
 
-    A batch draws each tick's samples when it is read (as before); a single simulation (``block`` > 1) draws
-    ``block`` ticks ahead in one call, the same elementwise operations on a longer array.
+    ``block`` ticks are drawn ahead in one call, the same elementwise operations on a (block, nsim) array, so that a
+    tick's samples are one contiguous row.
     """
 
     def __init__(self, seed: int, sim_ids: np.ndarray, channel: int, *, block: int) -> None:
         self.block = block
-        self._stream = NoiseStream(seed, sim_ids if block == 1 else sim_ids[:, None], channel)
+        self._stream = NoiseStream(seed, sim_ids[None, :], channel)
         self._k0 = 0
         self._values: np.ndarray | None = None
 
     def at(self, k: int) -> np.ndarray:
-        if self.block == 1:
-            return self._stream.draw(k)
         if self._values is None or not self._k0 <= k < self._k0 + self.block:
             self._k0 = k
-            self._values = self._stream.draw(np.arange(k, k + self.block)[None, :])
-        return self._values[:, k - self._k0]
+            self._values = self._stream.draw(np.arange(k, k + self.block)[:, None])
+        return self._values[k - self._k0]
 
 
 def quantise(value: np.ndarray, step: float) -> np.ndarray:
     """``value`` rounded to the nearest multiple of ``step`` (> 0), as a tracking converter settles on its LSB."""
-    return np.round(np.asarray(value) / step) * step
+    # np.rint is what np.round does for 0 decimals (half to even), without its dispatch (tested).
+    return np.rint(np.asarray(value) / step) * step
 
 
 def resolver_step_rad(p: SensorParams) -> float:
@@ -154,16 +153,17 @@ class Truth:
 
 
 class _History:
-    """The last ``keep`` per-step samples of a channel, (nsim, keep) values at shared times, linearly interpolated.
+    """The last ``keep`` per-step samples of ``channels`` channels, (channels, nsim, keep) values at shared times,
+    linearly interpolated.
 
     The samples live in a buffer of twice that length, appended at its end and moved back to its start only when it
     is full, so an append copies the new samples, not the whole history.
     """
 
-    def __init__(self, nsim: int, keep: int) -> None:
+    def __init__(self, channels: int, nsim: int, keep: int) -> None:
         self.keep = keep
         self._times = np.full(2 * keep, -np.inf)
-        self._values = np.zeros((nsim, 2 * keep))
+        self._values = np.zeros((channels, nsim, 2 * keep))
         self._end = keep
 
     @property
@@ -172,40 +172,45 @@ class _History:
 
     @property
     def values(self) -> np.ndarray:
-        return self._values[:, self._end - self.keep:self._end]
+        return self._values[:, :, self._end - self.keep:self._end]
 
     def reset(self, time_s: float, value: np.ndarray, rate: np.ndarray, step_s: float) -> None:
-        """A history of ``value`` changing at ``rate`` (nsim,) up to ``time_s``, one sample per ``step_s``."""
+        """A history of ``value`` changing at ``rate`` (channels, nsim) up to ``time_s``, one sample per ``step_s``."""
         self._end = self.keep
         self.times[:] = time_s - np.arange(self.keep)[::-1] * step_s
-        self.values[:] = value[:, None] + rate[:, None] * (self.times - time_s)[None, :]
+        self.values[:] = value[:, :, None] + rate[:, :, None] * (self.times - time_s)[None, None, :]
 
-    def append(self, times: np.ndarray, values: np.ndarray) -> None:
+    def append(self, times: np.ndarray, *values: np.ndarray) -> None:
+        """Samples at ``times`` (n,), one (nsim, n) array per channel."""
         n, keep = len(times), self.keep
         if n >= keep:
             self._end = keep
             self.times[:] = times[-keep:]
-            self.values[:] = values[:, -keep:]
+            for c, v in enumerate(values):
+                self._values[c, :, :keep] = v[:, -keep:]
             return
         if self._end + n > 2 * keep:
             self._times[:keep - n] = self._times[self._end - keep + n:self._end]
-            self._values[:, :keep - n] = self._values[:, self._end - keep + n:self._end]
+            self._values[:, :, :keep - n] = self._values[:, :, self._end - keep + n:self._end]
             self._end = keep - n
-        self._times[self._end:self._end + n] = times
-        self._values[:, self._end:self._end + n] = values
-        self._end += n
+        end = self._end
+        self._times[end:end + n] = times
+        for c, v in enumerate(values):
+            self._values[c, :, end:end + n] = v
+        self._end = end + n
 
     def at(self, t: float) -> np.ndarray:
-        """Values at time t (clamped to the kept span) (nsim,)."""
-        times, values = self.times, self.values
-        j = int(np.searchsorted(times, t, side="right"))
+        """Values at time t (clamped to the kept span) (channels, nsim)."""
+        start, end = self._end - self.keep, self._end
+        j = int(self._times[start:end].searchsorted(t, side="right"))
         if j <= 0:
-            return values[:, 0].copy()
-        if j >= len(times):
-            return values[:, -1].copy()
-        t0, t1 = times[j - 1], times[j]
+            return self._values[:, :, start].copy()
+        if j >= self.keep:
+            return self._values[:, :, end - 1].copy()
+        t0, t1 = self._times[start + j - 1], self._times[start + j]
         w = 0.0 if t1 <= t0 else (t - t0) / (t1 - t0)
-        return values[:, j - 1] + w * (values[:, j] - values[:, j - 1])
+        v0, v1 = self._values[:, :, start + j - 1], self._values[:, :, start + j]
+        return v0 + w * (v1 - v0)
 
 
 class SensorModels:
@@ -234,33 +239,30 @@ class SensorModels:
         steps_per_tick = params.simulation.substeps
         ticks = math.ceil(max(p.resolver_latency_s, p.tone_wheel_latency_s) / self.period_s) + 2
         self._keep = steps_per_tick * ticks + 1
-        self._motor = _History(nsim, self._keep)
-        self._torque = _History(nsim, self._keep)
+        self._inverter = _History(2, nsim, self._keep)  # drive-motor angle, delivered torque
         self._pitch = tone_wheel_pitch_rad(p)
         n = p.tone_wheel_tooth_count
         self._tooth_error = p.tone_wheel_pitch_error_rad * standard_normal(
             p.seed, self.sim_ids[:, None], _CHANNELS["tone_pitch"], np.arange(n)[None, :])
-        block = TICK_NOISE_BLOCK if nsim == 1 else 1
-        self._noise = {name: _TickNoise(p.seed, self.sim_ids, _CHANNELS[name], block=block)
+        self._noise = {name: _TickNoise(p.seed, self.sim_ids, _CHANNELS[name], block=TICK_NOISE_BLOCK)
                        for name in ("resolver", "torque", "shift_angle")}
-        self._edges_t = np.full((nsim, 0), np.nan)
-        self._edges_a = np.full((nsim, 0), np.nan)
+        self._edges = _Edges.none()
         self._last_out = np.zeros(nsim)
         self._last_out_t = 0.0
         self._tick = 0
         self._can: deque[tuple[np.ndarray, ...]] = deque()
         self._local: deque[tuple[np.ndarray, ...]] = deque()
         self._started = False
+        self._now = np.zeros(1)
 
     # ------------------------------------------------------------------------------------------ feeding
     def reset(self, truth: Truth) -> None:
         """Start from the exact state at ``truth.time_s`` (the sensors have been running before)."""
-        self._motor.reset(truth.time_s, truth.motor_angle_rad, truth.motor_speed_rad_per_s, self.dt)
-        self._torque.reset(truth.time_s, truth.drive_torque_n_m, np.zeros(self.nsim), self.dt)
+        self._inverter.reset(truth.time_s, np.stack([truth.motor_angle_rad, truth.drive_torque_n_m]),
+                             np.stack([truth.motor_speed_rad_per_s, np.zeros(self.nsim)]), self.dt)
         self._last_out = truth.output_angle_rad.astype(float).copy()
         self._last_out_t = truth.time_s
-        self._edges_t = np.full((self.nsim, 0), np.nan)
-        self._edges_a = np.full((self.nsim, 0), np.nan)
+        self._edges = _Edges.none()
         self._tick = 0
         self._can.clear()
         self._local.clear()
@@ -270,26 +272,30 @@ class SensorModels:
         """Take in the per-step samples of the tick that just ran (times increasing, after the last ones)."""
         if not self._started:
             raise ParameterError("SensorModels.observe before reset: call reset with the initial truth first")
-        self._motor.append(steps.time_s, steps.motor_angle_rad)
-        self._torque.append(steps.time_s, steps.drive_torque_n_m)
+        self._inverter.append(steps.time_s, steps.motor_angle_rad, steps.drive_torque_n_m)
         self._add_edges(steps.time_s, steps.output_angle_rad)
 
     def _add_edges(self, times: np.ndarray, angles: np.ndarray) -> None:
         """Tone-wheel edges between the last sample and ``angles`` (nsim, S) at ``times`` (S,)."""
-        prev = np.concatenate([self._last_out[:, None], angles[:, :-1]], axis=1)
-        t_prev = np.concatenate([[self._last_out_t], times[:-1]])
-        self._last_out = angles[:, -1].copy()
+        s = angles.shape[1]
+        # The last sample of the previous tick, then this tick's: edges lie between neighbouring columns.
+        a = np.empty((self.nsim, s + 1))
+        a[:, 0] = self._last_out
+        a[:, 1:] = angles
+        t = np.empty(s + 1)
+        t[0] = self._last_out_t
+        t[1:] = times
+        self._last_out = a[:, s].copy()
         self._last_out_t = float(times[-1])
-        k0 = np.floor(prev / self._pitch)
-        k1 = np.floor(angles / self._pitch)
-        sims, steps = np.nonzero(k0 != k1)
+        k = np.floor(a / self._pitch)
+        sims, steps = np.nonzero(k[:, 1:] != k[:, :-1])
         if len(sims) == 0:
             return
-        forward = k1[sims, steps] > k0[sims, steps]
-        tooth = np.where(forward, k0[sims, steps] + 1, k0[sims, steps])
+        k0, k1 = k[sims, steps], k[sims, steps + 1]
+        tooth = np.where(k1 > k0, k0 + 1, k0)
         edge_angle = tooth * self._pitch
-        a0, a1 = prev[sims, steps], angles[sims, steps]
-        ta, tb = t_prev[steps], times[steps]
+        a0, a1 = a[sims, steps], a[sims, steps + 1]
+        ta, tb = t[steps], t[steps + 1]
         frac = (edge_angle - a0) / (a1 - a0)
         speed = (a1 - a0) / (tb - ta)
         # The tooth's real edge is off its nominal angle by its manufacturing error: it passes the sensor that much
@@ -299,20 +305,7 @@ class SensorModels:
         res = self.p.tone_wheel_timer_resolution_s
         if res > 0:
             t_edge = np.floor(t_edge / res + 1e-9) * res
-        count = np.bincount(sims, minlength=self.nsim)
-        width = self._edges_t.shape[1] + int(count.max())
-        new_t = np.full((self.nsim, width), np.nan)
-        new_a = np.full((self.nsim, width), np.nan)
-        new_t[:, :self._edges_t.shape[1]] = self._edges_t
-        new_a[:, :self._edges_a.shape[1]] = self._edges_a
-        fill = np.sum(~np.isnan(self._edges_t), axis=1)
-        order = np.argsort(sims, kind="stable")
-        sims_o = sims[order]
-        rank = np.arange(len(sims_o)) - np.searchsorted(sims_o, sims_o)
-        cols = fill[sims_o] + rank
-        new_t[sims_o, cols] = t_edge[order]
-        new_a[sims_o, cols] = edge_angle[order]
-        self._edges_t, self._edges_a = _compact(new_t, new_a)
+        self._edges = self._edges.add(sims, t_edge, edge_angle)
 
     # ------------------------------------------------------------------------------------------ reading
     def read(self, truth: Truth) -> Readings:
@@ -321,7 +314,6 @@ class SensorModels:
             self.reset(truth)
         t = truth.time_s
         n = self.nsim
-        nan = np.full(n, np.nan)
         full = np.full(n, t)
         if self.ideal:
             return Readings(t, truth.motor_angle_rad.copy(), truth.motor_speed_rad_per_s.copy(), full.copy(),
@@ -332,56 +324,74 @@ class SensorModels:
         p = self.p
         k = self._tick
         self._tick += 1
-        self._motor.append(np.array([t]), truth.motor_angle_rad[:, None])
-        self._torque.append(np.array([t]), truth.drive_torque_n_m[:, None])
+        self._now[0] = t
+        self._inverter.append(self._now, truth.motor_angle_rad[:, None], truth.drive_torque_n_m[:, None])
         # Inverter: resolver and torque estimate, sampled resolver_latency_s before the message.
         t_res = t - p.resolver_latency_s
-        theta_m = self._motor.at(t_res)
+        theta_m, torque = self._inverter.at(t_res)
         noise = p.resolver_noise_electrical_rad / p.resolver_pole_pairs
         theta_m = quantise(theta_m + noise * self._noise["resolver"].at(k), resolver_step_rad(p))
-        torque = self._torque.at(t_res)
         torque = torque / self.torque_gain + p.torque_estimate_noise_n_m * self._noise["torque"].at(k)
         inverter = (theta_m, np.full(n, t_res), torque, np.full(n, t_res))
         # TCU inputs: the edges that have reached it, the shift-shaft angle now.
-        if self._edges_t.shape[1] == 0:
-            # No edge waiting (every tick of a shaft that does not turn): what the sort below gives then.
-            edge_t, edge_a = np.full((n, 1), np.nan), np.full((n, 1), np.nan)
-        else:
-            ready = self._edges_t <= t - p.tone_wheel_latency_s + 1e-12
-            edge_t = np.where(ready, self._edges_t, np.nan)
-            edge_a = np.where(ready, self._edges_a, np.nan)
-            self._edges_t = np.where(ready, np.nan, self._edges_t)
-            self._edges_a = np.where(ready, np.nan, self._edges_a)
-            self._edges_t, self._edges_a = _compact(self._edges_t, self._edges_a)
-            edge_t, edge_a = _compact(edge_t, edge_a, min_width=1)
+        delivered, self._edges = self._edges.split(t - p.tone_wheel_latency_s + 1e-12)
+        edge_t, edge_a = delivered.dense(n)
         shift = quantise(truth.shift_shaft_angle_rad + p.shift_angle_noise_rad * self._noise["shift_angle"].at(k),
                          shift_angle_step_rad(p))
-        local = (edge_a, edge_t, shift, full.copy())
+        local = (edge_a, edge_t, shift, full)
         theta_m, t_m, torque, t_tq = _delay(self._can, inverter, p.can_delay_ticks)
         edge_a, edge_t, shift, t_s = _delay(self._local, local, p.local_delay_ticks, edges=(0, 1))
-        return Readings(t, theta_m, nan.copy(), t_m, torque, t_tq, edge_a, np.full(edge_a.shape, np.nan), edge_t,
-                        shift, t_s, truth.shift_motor_current_a)
+        return Readings(t, theta_m, np.full(n, np.nan), t_m, torque, t_tq, edge_a, np.full(edge_a.shape, np.nan),
+                        edge_t, shift, t_s, truth.shift_motor_current_a)
 
 
-def _compact(times: np.ndarray, values: np.ndarray, *, min_width: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """Edge arrays (nsim, W) with the valid entries moved left in time order, trimmed to the widest row."""
-    valid = ~np.isnan(times)
-    if not valid.any():
-        # Most ticks carry no edge: the stable sort of all-invalid rows is the identity, so take the first columns.
-        n, w = times.shape
-        t, v = np.full((n, min_width), np.nan), np.full((n, min_width), np.nan)
-        v[:, :min(w, min_width)] = values[:, :min_width]
-        return t, v
-    width = max(int(valid.sum(axis=1).max(initial=0)), min_width)
-    key = np.where(valid, times, np.inf)
-    order = np.argsort(key, axis=1, kind="stable")[:, :width]
-    t = np.take_along_axis(times, order, axis=1) if width else np.zeros((times.shape[0], 0))
-    v = np.take_along_axis(values, order, axis=1) if width else np.zeros((times.shape[0], 0))
-    if t.shape[1] < width:
-        pad = width - t.shape[1]
-        t = np.pad(t, ((0, 0), (0, pad)), constant_values=np.nan)
-        v = np.pad(v, ((0, 0), (0, pad)), constant_values=np.nan)
-    return t, v
+@dataclass(frozen=True)
+class _Edges:
+    """Tone-wheel edges waiting for the TCU, flat: simulation (m,), time [s] (m,), nominal angle [rad] (m,), in the
+    order (simulation, time), equal times in the order they were found."""
+
+    sims: np.ndarray
+    times: np.ndarray
+    angles: np.ndarray
+
+    @staticmethod
+    def none() -> _Edges:
+        return _Edges(np.zeros(0, np.intp), np.zeros(0), np.zeros(0))
+
+    def add(self, sims: np.ndarray, times: np.ndarray, angles: np.ndarray) -> _Edges:
+        """These edges and new ones (simulations non-decreasing, each simulation's in the order found)."""
+        if len(self.sims):
+            sims = np.concatenate([self.sims, sims])
+            times = np.concatenate([self.times, times])
+            angles = np.concatenate([self.angles, angles])
+        # lexsort is stable: a tie keeps the waiting edge first, then the order found.
+        order = np.lexsort((times, sims))
+        return _Edges(sims[order], times[order], angles[order])
+
+    def split(self, time_s: float) -> tuple[_Edges, _Edges]:
+        """(the edges at or before ``time_s``, the others), each in the same order."""
+        ready = self.times <= time_s
+        if ready.all():
+            return self, _Edges.none()
+        wait = ~ready
+        return (_Edges(self.sims[ready], self.times[ready], self.angles[ready]),
+                _Edges(self.sims[wait], self.times[wait], self.angles[wait]))
+
+    def dense(self, nsim: int) -> tuple[np.ndarray, np.ndarray]:
+        """(times, angles) (nsim, E): each simulation's edges from the left in order, NaN after them; E is the most
+        any simulation has, at least 1."""
+        m = len(self.sims)
+        if m == 0:
+            return np.full((nsim, 1), np.nan), np.full((nsim, 1), np.nan)
+        count = np.bincount(self.sims, minlength=nsim)
+        first = np.cumsum(count) - count
+        cols = np.arange(m) - first[self.sims]
+        width = int(count.max())
+        t = np.full((nsim, width), np.nan)
+        a = np.full((nsim, width), np.nan)
+        t[self.sims, cols] = self.times
+        a[self.sims, cols] = self.angles
+        return t, a
 
 
 def _delay(queue: deque, sample: tuple[np.ndarray, ...], ticks: int, *, edges: tuple[int, ...] = ()

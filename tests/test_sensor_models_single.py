@@ -1,5 +1,5 @@
 """A single simulation's sensor models (the real-time plant's, the single shift's) read exactly what the same
-simulation reads in a batch, over many ticks: the fast paths of a batch of one change no bit."""
+simulation reads in a batch, over many ticks: a batch's shape changes no bit."""
 
 from __future__ import annotations
 
@@ -8,19 +8,10 @@ import dataclasses
 import numpy as np
 
 from nsamt_mj.params import Params
-from nsamt_mj.sensor_models import TICK_NOISE_BLOCK, NoiseStream, SensorModels, StepAngles, Truth, _TickNoise
+from nsamt_mj.sensor_models import TICK_NOISE_BLOCK, SensorModels, StepAngles, Truth
 
 P = Params()
 DT, S, T = P.simulation.timestep_s, P.simulation.substeps, P.simulation.control_period_s
-
-
-def test_tick_noise_drawn_in_blocks_is_the_streams_draw_bit_for_bit():
-    ids = np.array([4], np.uint64)
-    stream = NoiseStream(11, ids, 3)
-    block = _TickNoise(11, ids, 3, block=TICK_NOISE_BLOCK)
-    ticks = [*range(2 * TICK_NOISE_BLOCK + 7), 0, 1, 5 * TICK_NOISE_BLOCK]  # in order, then a restart and a jump
-    for k in ticks:
-        np.testing.assert_array_equal(block.at(k), stream.draw(k))
 
 
 def _readings(nsim: int, sim_ids: np.ndarray, ticks: int) -> list:

@@ -1,11 +1,13 @@
-"""The sensor models' fast paths (noise streams hashed once, the history appended without shifting) equal the
-obvious implementations bit for bit."""
+"""The sensor models' fast paths (noise streams hashed once and drawn in blocks, the history appended without
+shifting, the waiting tone-wheel edges kept flat, quantisation by rint) equal the obvious implementations bit for
+bit."""
 
 import math
 
 import numpy as np
+import pytest
 
-from nsamt_mj.sensor_models import NoiseStream, _History, _splitmix64, standard_normal
+from nsamt_mj.sensor_models import NoiseStream, _Edges, _History, _splitmix64, _TickNoise, quantise, standard_normal
 
 
 def _reference_normal(seed, sim_ids, channel, counter):
@@ -54,24 +56,89 @@ def test_a_noise_stream_draws_standard_normal_bit_for_bit():
 def test_the_history_keeps_the_last_samples_as_a_shifted_window_would():
     rng = np.random.default_rng(1)
     nsim, keep = 3, 11
-    fast, slow = _History(nsim, keep), _ShiftingHistory(nsim, keep)
+    fast, slow = _History(2, nsim, keep), [_ShiftingHistory(nsim, keep) for _ in range(2)]
     t = 0.0
-    for h in (fast, slow):  # filled, as after SensorModels.reset
+    fast.append(np.arange(-keep + 1, 1) * 1e-3, np.zeros((nsim, keep)), np.zeros((nsim, keep)))
+    for h in slow:  # filled, as after SensorModels.reset
         h.append(np.arange(-keep + 1, 1) * 1e-3, np.zeros((nsim, keep)))
     for n in [1, 5, 1, 1, 10, 3, 11, 12, 1, 7, 7, 7, 2, 1, 1, 1, 9] * 3:
         times = t + np.arange(1, n + 1) * 1e-3
         t = float(times[-1])
-        values = rng.normal(size=(nsim, n))
-        fast.append(times, values)
-        slow.append(times, values)
-        np.testing.assert_array_equal(fast.times, slow.times)
-        np.testing.assert_array_equal(fast.values, slow.values)
+        values = rng.normal(size=(2, nsim, n))
+        fast.append(times, *values)
+        for h, v in zip(slow, values, strict=True):
+            h.append(times, v)
+        for c, h in enumerate(slow):
+            np.testing.assert_array_equal(fast.times, h.times)
+            np.testing.assert_array_equal(fast.values[c], h.values)
         for q in (t - 0.02, t - 4.5e-3, t - 1e-3, t, t + 1.0):
-            j = int(np.searchsorted(slow.times, q, side="right"))
-            if 0 < j < keep:
-                t0, t1 = slow.times[j - 1], slow.times[j]
-                w = 0.0 if t1 <= t0 else (q - t0) / (t1 - t0)
-                want = slow.values[:, j - 1] + w * (slow.values[:, j] - slow.values[:, j - 1])
-            else:
-                want = slow.values[:, min(max(j, 1), keep) - 1] if j > 0 else slow.values[:, 0]
-            np.testing.assert_array_equal(fast.at(q), want)
+            got = fast.at(q)
+            for c, h in enumerate(slow):
+                j = int(np.searchsorted(h.times, q, side="right"))
+                if 0 < j < keep:
+                    t0, t1 = h.times[j - 1], h.times[j]
+                    w = 0.0 if t1 <= t0 else (q - t0) / (t1 - t0)
+                    want = h.values[:, j - 1] + w * (h.values[:, j] - h.values[:, j - 1])
+                else:
+                    want = h.values[:, min(max(j, 1), keep) - 1] if j > 0 else h.values[:, 0]
+                np.testing.assert_array_equal(got[c], want)
+
+
+@pytest.mark.parametrize("ids", [[4], [0, 3, 7, 2**40]])
+def test_tick_noise_drawn_in_blocks_is_the_streams_draw_bit_for_bit(ids):
+    ids = np.array(ids, np.uint64)
+    stream = NoiseStream(11, ids, 3)
+    block = _TickNoise(11, ids, 3, block=16)
+    for k in [*range(40), 0, 1, 100]:  # in order, then a restart and a jump
+        np.testing.assert_array_equal(block.at(k), stream.draw(k))
+
+
+def test_quantise_rounds_as_np_round_does():
+    rng = np.random.default_rng(2)
+    step = 2 * math.pi / 2**14
+    values = np.concatenate([rng.normal(scale=50.0, size=2000), (np.arange(-40, 40) + 0.5) * step,
+                             np.arange(-40, 40) * step, [0.0, -0.0, 1e-300, -1e-300]])
+    got, want = quantise(values, step), np.round(values / step) * step
+    np.testing.assert_array_equal(got.view(np.uint64), want.view(np.uint64))
+
+
+class _PerSimulationEdges:
+    """The waiting edges as one list per simulation, each kept in time order by a stable sort."""
+
+    def __init__(self, nsim):
+        self.rows = [[] for _ in range(nsim)]
+
+    def add(self, sims, times, angles):
+        for s, t, a in zip(sims, times, angles, strict=True):
+            self.rows[s].append((t, a))
+        self.rows = [sorted(r, key=lambda e: e[0]) for r in self.rows]
+
+    def take(self, time_s):
+        out = [[e for e in r if e[0] <= time_s] for r in self.rows]
+        self.rows = [[e for e in r if not e[0] <= time_s] for r in self.rows]
+        width = max(1, max(len(r) for r in out))
+        t = np.full((len(out), width), np.nan)
+        a = np.full((len(out), width), np.nan)
+        for i, r in enumerate(out):
+            for j, (te, ae) in enumerate(r):
+                t[i, j], a[i, j] = te, ae
+        return t, a
+
+
+def test_waiting_edges_are_delivered_as_per_simulation_sorted_lists_would():
+    rng = np.random.default_rng(3)
+    nsim = 5
+    fast, slow = _Edges.none(), _PerSimulationEdges(nsim)
+    for tick in range(200):
+        m = int(rng.integers(0, 12))
+        sims = np.sort(rng.integers(0, nsim, m))
+        # times around the tick, some late (a slow shaft's tooth error), some equal (ties keep their order)
+        times = np.round(tick * 1e-3 + rng.normal(scale=1e-3, size=m), 4)
+        angles = rng.normal(size=m)
+        if m:
+            fast = fast.add(sims, times, angles)
+            slow.add(sims, times, angles)
+        delivered, fast = fast.split(tick * 1e-3 - 0.5e-3)
+        got, want = delivered.dense(nsim), slow.take(tick * 1e-3 - 0.5e-3)
+        for g, w in zip(got, want, strict=True):
+            np.testing.assert_array_equal(g, w)
