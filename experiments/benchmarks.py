@@ -20,7 +20,8 @@ Rows:
   initial states, with the same model, batch size and threads, recording the same per-step fields and with MuJoCo's
   collision detection off in the same simulation ticks as the loop's contact gate had it (ratio; the closed loop
   includes the model compile); ``*_qpos_only`` rows: the replay recording qpos only; ``*_gated_steps`` the share of
-  physics steps the contact gate ran without collision detection.
+  physics steps the contact gate ran without collision detection. ``study_throughput_1000`` (rows ``study1000_*``):
+  the same for the first chunks of the 1000-shift study (``nsamt-mj study --samples 500``: 128 shifts per chunk).
 
 "The default shift" is the active 1→2 upshift from the default initial angle, as ``nsamt-mj shift`` runs it
 (``run_shift`` with the per-step trace of simulation 0; the model compile, ≈10 ms, is included).
@@ -58,6 +59,8 @@ from nsamt_mj.study import STUDY_COLLIDING_SLEEVE_TEETH, StudySpec, plan_study
 DEFAULT_ANGLE_RAD = math.radians(DEFAULT_INITIAL_ANGLE_DEG)
 OPEN_LOOP_STEPS = 2000
 """Steps per simulation of the open-loop reference rollout in ``batch_throughput`` (40 ms, flanks engaged)."""
+THOUSAND_SHIFT_SAMPLES = 500
+"""Samples per strategy of the 1000-shift study (``nsamt-mj study --samples 500``): its chunks are the default 128."""
 
 
 def _time_steps(model: mujoco.MjModel, data: mujoco.MjData, n: int, before: Callable[[], None] | None = None
@@ -255,17 +258,21 @@ class _ControlRecorder:
         self.last_qpos = record.qpos[:, -1].copy()  # of every simulation, at its last tick
 
 
-def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
-    """Closed-loop study chunks vs open-loop ``Batch.rollout`` replaying their controls: physics steps/s."""
-    spec = StudySpec() if chunk_size is None else StudySpec(samples=chunk_size, chunk_size=chunk_size)
+def bench_study_throughput(samples: int | None = None, prefix: str = "study") -> dict[str, float]:
+    """Closed-loop study chunks vs open-loop ``Batch.rollout`` replaying their controls: physics steps/s.
+
+    ``samples``: per strategy, as ``nsamt-mj study --samples`` (None: the default study's); the first chunk of each
+    strategy is measured (its size the study's chunk size, or all the samples if fewer). Row names start with
+    ``prefix``.
+    """
+    spec = StudySpec() if samples is None else StudySpec(samples=samples)
     base = Params()
     plan = plan_study(base, spec)
     # As a study's worker process runs a chunk (study.run_chunk): its batch on one thread, the contact gate on, the
     # model without the geoms that are only drawn.
     p = base.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH, "contact_gate": True,
                                  "visual_geoms": False})
-    out: dict[str, float] = {"study_chunk_size": float(spec.chunk_size), "study_ncpu": float(os.cpu_count() or 1),
-                             "study_nthread": 1.0}
+    out: dict[str, float] = {f"{prefix}_ncpu": float(os.cpu_count() or 1), f"{prefix}_nthread": 1.0}
     totals = {"closed": [0.0, 0.0]}
     for strategy in spec.strategies:
         chunk = next(c for c in plan.chunks if c.strategy == strategy)
@@ -286,15 +293,17 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
         model = compile_model(p)
         substeps = p.simulation.substeps
         steps = float(sum(len(ids) for ids, _, _ in rec.ticks) * substeps)
-        out[f"study_{strategy}_gated_steps"] = float(sum(int(off.sum()) for _, _, off in rec.ticks) * substeps) / steps
+        gated_steps = float(sum(int(off.sum()) for _, _, off in rec.ticks) * substeps)
+        out[f"{prefix}_{strategy}_chunk_size"] = float(len(angles))
+        out[f"{prefix}_{strategy}_gated_steps"] = gated_steps / steps
         batch = mjbatch.Batch(model, len(angles), nthread=1)
         gated = any(off.any() for _, _, off in rec.ticks)  # per-simulation options step a batch on one thread
         flags = batch.expand("opt.disableflags") if gated else None
         detect_on = int(model.opt.disableflags)
         detect_off = detect_on | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
         initial = shift_initial_state(p, ShiftDirection(spec.direction), angles, model, output_speed_rad_per_s=speeds)
-        out[f"study_{strategy}_physics_steps_per_shift"] = steps / len(angles)
-        out[f"study_{strategy}_closed_loop_steps_per_s"] = steps / closed
+        out[f"{prefix}_{strategy}_physics_steps_per_shift"] = steps / len(angles)
+        out[f"{prefix}_{strategy}_closed_loop_steps_per_s"] = steps / closed
         totals["closed"][0] += steps
         totals["closed"][1] += closed
         # The replay records what the closed loop records (the metrics' inputs), and, for reference, qpos only.
@@ -314,27 +323,28 @@ def bench_study_throughput(chunk_size: int | None = None) -> dict[str, float]:
             replay, replay_cpu = time.perf_counter() - t0, time.process_time() - c0
             if not label:  # does the replay retrace the closed loop? (chaotic impacts may let it drift)
                 sleeve = Index.of(model).qpos["sleeve"]
-                out[f"study_{strategy}_replay_max_end_sleeve_deviation_m"] = float(
+                out[f"{prefix}_{strategy}_replay_max_end_sleeve_deviation_m"] = float(
                     np.max(np.abs(batch.qpos[:, sleeve] - rec.last_qpos[:, sleeve])))
-            out[f"study_{strategy}_open_loop_rollout{label}_steps_per_s"] = steps / replay
-            out[f"study_{strategy}_closed_over_open{label}"] = replay / closed
+            out[f"{prefix}_{strategy}_open_loop_rollout{label}_steps_per_s"] = steps / replay
+            out[f"{prefix}_{strategy}_closed_over_open{label}"] = replay / closed
             # CPU time (all threads) is what a busy machine does not distort: the same ratio per CPU-second.
-            out[f"study_{strategy}_closed_over_open{label}_cpu"] = replay_cpu / closed_cpu
+            out[f"{prefix}_{strategy}_closed_over_open{label}_cpu"] = replay_cpu / closed_cpu
             totals.setdefault(f"open{label}", [0.0, 0.0])
             totals[f"open{label}"][0] += steps
             totals[f"open{label}"][1] += replay
-    out["study_closed_loop_steps_per_s"] = totals["closed"][0] / totals["closed"][1]
+    out[f"{prefix}_closed_loop_steps_per_s"] = totals["closed"][0] / totals["closed"][1]
     for label in ("", "_qpos_only"):
         rate = totals[f"open{label}"][0] / totals[f"open{label}"][1]
-        out[f"study_open_loop_rollout{label}_steps_per_s"] = rate
-        out[f"study_closed_over_open{label}"] = out["study_closed_loop_steps_per_s"] / rate
+        out[f"{prefix}_open_loop_rollout{label}_steps_per_s"] = rate
+        out[f"{prefix}_closed_over_open{label}"] = out[f"{prefix}_closed_loop_steps_per_s"] / rate
     return out
 
 
 BENCHES: dict[str, Callable[[], dict[str, float]]] = {
     "mj_step": bench_mj_step, "control_tick": bench_control_tick, "shift_vs_replay": bench_shift_vs_replay,
     "rerun_save_vs_off": bench_rerun_save_vs_off, "batch_throughput": bench_batch_throughput,
-    "study_throughput": bench_study_throughput}
+    "study_throughput": bench_study_throughput,
+    "study_throughput_1000": lambda: bench_study_throughput(THOUSAND_SHIFT_SAMPLES, "study1000")}
 
 
 def main(argv: list[str] | None = None) -> int:
