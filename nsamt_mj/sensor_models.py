@@ -249,6 +249,8 @@ class SensorModels:
         self._edges = _Edges.none()
         self._last_out = np.zeros(nsim)
         self._last_out_t = 0.0
+        self._tick_angles = np.empty((nsim, 0))  # the samples of a tick and its times: buffers for _add_edges
+        self._tick_times = np.empty(0)
         self._tick = 0
         self._can: deque[tuple[np.ndarray, ...]] = deque()
         self._local: deque[tuple[np.ndarray, ...]] = deque()
@@ -278,30 +280,42 @@ class SensorModels:
     def _add_edges(self, times: np.ndarray, angles: np.ndarray) -> None:
         """Tone-wheel edges between the last sample and ``angles`` (nsim, S) at ``times`` (S,)."""
         s = angles.shape[1]
-        # The last sample of the previous tick, then this tick's: edges lie between neighbouring columns.
-        a = np.empty((self.nsim, s + 1))
+        w = s + 1
+        if self._tick_angles.shape[1] != w:
+            self._tick_angles = np.empty((self.nsim, w))
+            self._tick_times = np.empty(w)
+        # The last sample of the previous tick, then this tick's, one row per simulation: an edge lies between
+        # neighbouring samples of a row whose tooth numbers differ.
+        a, t = self._tick_angles, self._tick_times
         a[:, 0] = self._last_out
         a[:, 1:] = angles
-        t = np.empty(s + 1)
         t[0] = self._last_out_t
         t[1:] = times
-        self._last_out = a[:, s].copy()
+        self._last_out = a[:, s]  # read before the next tick overwrites it
         self._last_out_t = float(times[-1])
+        a = a.ravel()
         k = np.floor(a / self._pitch)
-        sims, steps = np.nonzero(k[:, 1:] != k[:, :-1])
-        if len(sims) == 0:
+        # Neighbours compared in the flat array (one contiguous pass), the pairs across two rows taken out.
+        cross = k[1:] != k[:-1]
+        cross[s::w] = False
+        first = np.flatnonzero(cross)  # flat index of each crossing's earlier sample, in (simulation, step) order
+        if len(first) == 0:
             return
-        k0, k1 = k[sims, steps], k[sims, steps + 1]
+        sims, steps = np.divmod(first, w)
+        after = first + 1
+        k0, k1 = k[first], k[after]
         tooth = np.where(k1 > k0, k0 + 1, k0)
         edge_angle = tooth * self._pitch
-        a0, a1 = a[sims, steps], a[sims, steps + 1]
-        ta, tb = t[steps], t[steps + 1]
-        frac = (edge_angle - a0) / (a1 - a0)
-        speed = (a1 - a0) / (tb - ta)
+        a0 = a[first]
+        da = a[after] - a0
+        ta = t[steps]
+        span_s = t[steps + 1] - ta
+        frac = (edge_angle - a0) / da
+        speed = da / span_s
         # The tooth's real edge is off its nominal angle by its manufacturing error: it passes the sensor that much
         # later (at the local speed); the TCU still believes the nominal angle.
         err = self._tooth_error[sims, np.mod(tooth, self.p.tone_wheel_tooth_count).astype(int)]
-        t_edge = ta + frac * (tb - ta) + err / speed
+        t_edge = ta + frac * span_s + err / speed
         res = self.p.tone_wheel_timer_resolution_s
         if res > 0:
             t_edge = np.floor(t_edge / res + 1e-9) * res

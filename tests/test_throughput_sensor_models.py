@@ -7,7 +7,20 @@ import math
 import numpy as np
 import pytest
 
-from nsamt_mj.sensor_models import NoiseStream, _Edges, _History, _splitmix64, _TickNoise, quantise, standard_normal
+from nsamt_mj.params import Params
+from nsamt_mj.sensor_models import (
+    NoiseStream,
+    SensorModels,
+    StepAngles,
+    Truth,
+    _Edges,
+    _History,
+    _splitmix64,
+    _TickNoise,
+    quantise,
+    standard_normal,
+    tone_wheel_pitch_rad,
+)
 
 
 def _reference_normal(seed, sim_ids, channel, counter):
@@ -142,3 +155,55 @@ def test_waiting_edges_are_delivered_as_per_simulation_sorted_lists_would():
         got, want = delivered.dense(nsim), slow.take(tick * 1e-3 - 0.5e-3)
         for g, w in zip(got, want, strict=True):
             np.testing.assert_array_equal(g, w)
+
+
+def _reference_edges(last, last_t, times, angles, pitch, tooth_error, res):
+    """The tick's edges as found on the (nsim, S) arrays with a shifted copy of the samples."""
+    prev = np.concatenate([last[:, None], angles[:, :-1]], axis=1)
+    t_prev = np.concatenate([[last_t], times[:-1]])
+    k0, k1 = np.floor(prev / pitch), np.floor(angles / pitch)
+    sims, steps = np.nonzero(k0 != k1)
+    forward = k1[sims, steps] > k0[sims, steps]
+    tooth = np.where(forward, k0[sims, steps] + 1, k0[sims, steps])
+    edge_angle = tooth * pitch
+    a0, a1 = prev[sims, steps], angles[sims, steps]
+    ta, tb = t_prev[steps], times[steps]
+    frac = (edge_angle - a0) / (a1 - a0)
+    speed = (a1 - a0) / (tb - ta)
+    err = tooth_error[sims, np.mod(tooth, tooth_error.shape[1]).astype(int)]
+    t_edge = np.floor((ta + frac * (tb - ta) + err / speed) / res + 1e-9) * res
+    return sims, t_edge, edge_angle
+
+
+def test_tone_wheel_edges_are_found_as_on_shifted_sample_arrays():
+    p = Params()
+    dt, s = p.simulation.timestep_s, p.simulation.substeps
+    pitch = tone_wheel_pitch_rad(p.sensors)
+    rng = np.random.default_rng(4)
+    nsim = 8
+    sm = SensorModels(p, nsim)
+    z = np.zeros(nsim)
+    start = np.array([-0.0, 0.0, 3 * pitch, -2 * pitch, 0.5, 1.0, -1.0, -0.0])
+    sm.reset(Truth(0.0, start, z, z, z, z, z))
+    last, last_t = start.copy(), 0.0
+    for tick in range(25):
+        times = tick * s * dt + dt * np.arange(1, s + 1)
+        j = np.arange(1, s + 1) + tick * s
+        angles = np.stack([
+            start[0] + 0 * j * dt,                                   # standing at -0.0
+            120.0 * j * dt,                                          # forward, about one edge per tick
+            start[2] - 90.0 * j * dt,                                # backward
+            start[3] + 2e-3 * np.sin(0.3 * j),                       # shaking around an edge
+            np.round(start[4] + 4000.0 * j * dt, 1) + 0 * j,         # several teeth in one step, held values
+            start[5] + np.cumsum(rng.normal(scale=0.05, size=s)) + 0.05 * tick,  # random walk
+            np.floor((start[6] + 60.0 * j * dt) / pitch) * pitch,    # exactly on tooth angles
+            start[7] - 30.0 * j * dt,                                # backward from -0.0: the tooth -0.0
+        ])
+        want = _reference_edges(last, last_t, times, angles, pitch, sm._tooth_error,
+                                p.sensors.tone_wheel_timer_resolution_s)
+        order = np.lexsort((want[1], want[0]))
+        sm.observe(StepAngles(times, angles, np.zeros((nsim, s)), np.zeros((nsim, s))))
+        got, sm._edges = sm._edges.split(np.inf)
+        for g, w in zip((got.sims, got.times, got.angles), want, strict=True):
+            np.testing.assert_array_equal(np.asarray(g).view(np.uint64), np.asarray(w)[order].view(np.uint64))
+        last, last_t = angles[:, -1], float(times[-1])
