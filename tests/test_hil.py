@@ -318,3 +318,23 @@ def test_the_command_reports_a_missing_peer_in_one_line(capsys):
     err = capsys.readouterr().err
     assert code == 2
     assert "no plant appeared" in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def _plant_reports_controller_hangs(role, job, params, settings, rtf, q) -> None:
+    """A process body for the test below: the plant reports at once, the controller never does."""
+    if role == "plant":
+        q.put((role, "error", "no controller appeared (test)"))
+        return
+    time.sleep(600.0)
+
+
+def test_a_side_that_never_reports_is_stopped_not_waited_for(params):
+    from nsamt_mj.hil.session import _run_both
+
+    t0 = time.perf_counter()
+    with pytest.raises(HilError) as err:
+        _run_both(HilJob("track", duration_s=0.01), params, _settings(), 1.0,
+                  target=_plant_reports_controller_hangs, grace_s=1.0)
+    assert "the controller process gave no result within 1 s after the plant process reported" in str(err.value)
+    assert "plant: no controller appeared (test)" in str(err.value)
+    assert time.perf_counter() - t0 < 30.0  # two spawned interpreters and the grace, not the controller's 600 s

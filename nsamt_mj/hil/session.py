@@ -8,6 +8,7 @@ import multiprocessing as mp
 import os
 import queue
 import sys
+import time
 import traceback
 from pathlib import Path
 
@@ -122,16 +123,26 @@ def _child(role: str, job: HilJob, params: Params, settings: LinkSettings, rtf: 
         q.put((role, "error", f"internal error in the {role} process: {exc!r}"))
 
 
-def _run_both(job: HilJob, params: Params, settings: LinkSettings, rtf: float) -> dict:
-    """Both sides in spawned processes; their results by role. HilError if either failed."""
+def _run_both(job: HilJob, params: Params, settings: LinkSettings, rtf: float, *, target=None,
+              grace_s: float | None = None) -> dict:
+    """Both sides in spawned processes; their results by role. HilError if either failed.
+
+    Once one side has reported, the other has ``grace_s`` (default: the peer and lost timeouts plus 5 s, within
+    which a healthy side notices that its peer is gone and reports) to report too; a side that does not is stopped
+    and reported, so a hung process never hangs the run. ``target``: the processes' body (tests only).
+    """
     ctx = mp.get_context("spawn")
     q = ctx.Queue()
-    procs = {r: ctx.Process(target=_child, args=(r, job, params, settings, rtf, q), name=f"nsamt-mj-hil-{r}")
+    body = _child if target is None else target
+    procs = {r: ctx.Process(target=body, args=(r, job, params, settings, rtf, q), name=f"nsamt-mj-hil-{r}")
              for r in ("plant", "controller")}
+    grace = settings.peer_timeout_s + settings.lost_timeout_s + 5.0 if grace_s is None else grace_s
     for p in procs.values():
         p.start()
     results: dict[str, tuple] = {}
     interrupted = False
+    first_at: float | None = None
+    hung: set[str] = set()
     try:
         while len(results) < len(procs):
             try:
@@ -141,11 +152,20 @@ def _run_both(job: HilJob, params: Params, settings: LinkSettings, rtf: float) -
                 for r, p in procs.items():
                     if r not in results and p.exitcode is not None:
                         results[r] = ("error", f"the {r} process ended with exit code {p.exitcode} without a result")
+            if results and first_at is None:
+                first_at = time.monotonic()
+            if first_at is not None and time.monotonic() - first_at > grace:
+                for r in procs:
+                    if r not in results:
+                        hung.add(r)
+                        other = next(iter(results))
+                        results[r] = ("error", f"the {r} process gave no result within {grace:g} s after the "
+                                               f"{other} process reported; it was stopped")
     except KeyboardInterrupt:
         interrupted = True
     finally:
-        for p in procs.values():
-            p.join(timeout=5.0)
+        for r, p in procs.items():
+            p.join(timeout=0.5 if r in hung else 5.0)
             if p.is_alive():
                 p.terminate()
                 p.join()
