@@ -77,8 +77,13 @@ class NoiseStream:
 
 
 TICK_NOISE_BLOCK = 256
-"""Ticks of noise the sensor models draw at once [ticks]: one draw costs about as much for 256 counters as for one
-(the hashes' per-call overhead), and the models read every channel every 1 ms tick."""
+"""The most ticks of noise the sensor models draw at once [ticks]: one draw costs about as much for 256 counters as
+for one (the hashes' per-call overhead), and the models read every channel every 1 ms tick."""
+
+NOISE_BLOCK_SAMPLES = 8192
+"""Samples a batch draws at once per channel, at most: a batch of n simulations draws 8192 // n ticks (at least one,
+at most :data:`TICK_NOISE_BLOCK`), so that a draw's (ticks, n) arrays stay in the core's cache (64 kB each) and a
+short run draws little that it never reads."""
 
 
 class _TickNoise:
@@ -156,14 +161,14 @@ class _History:
     """The last ``keep`` per-step samples of ``channels`` channels, (channels, nsim, keep) values at shared times,
     linearly interpolated.
 
-    The samples live in a buffer of twice that length, appended at its end and moved back to its start only when it
-    is full, so an append copies the new samples, not the whole history.
+    The samples live in a buffer of four times that length, appended at its end and moved back to its start only when
+    it is full, so an append copies the new samples, not the whole history.
     """
 
     def __init__(self, channels: int, nsim: int, keep: int) -> None:
         self.keep = keep
-        self._times = np.full(2 * keep, -np.inf)
-        self._values = np.zeros((channels, nsim, 2 * keep))
+        self._times = np.full(4 * keep, -np.inf)
+        self._values = np.zeros((channels, nsim, 4 * keep))
         self._end = keep
 
     @property
@@ -189,7 +194,7 @@ class _History:
             for c, v in enumerate(values):
                 self._values[c, :, :keep] = v[:, -keep:]
             return
-        if self._end + n > 2 * keep:
+        if self._end + n > len(self._times):
             self._times[:keep - n] = self._times[self._end - keep + n:self._end]
             self._values[:, :, :keep - n] = self._values[:, :, self._end - keep + n:self._end]
             self._end = keep - n
@@ -244,7 +249,8 @@ class SensorModels:
         n = p.tone_wheel_tooth_count
         self._tooth_error = p.tone_wheel_pitch_error_rad * standard_normal(
             p.seed, self.sim_ids[:, None], _CHANNELS["tone_pitch"], np.arange(n)[None, :])
-        self._noise = {name: _TickNoise(p.seed, self.sim_ids, _CHANNELS[name], block=TICK_NOISE_BLOCK)
+        block = min(TICK_NOISE_BLOCK, max(1, NOISE_BLOCK_SAMPLES // nsim))
+        self._noise = {name: _TickNoise(p.seed, self.sim_ids, _CHANNELS[name], block=block)
                        for name in ("resolver", "torque", "shift_angle")}
         self._edges = _Edges.none()
         self._last_out = np.zeros(nsim)
@@ -397,10 +403,8 @@ class _Edges:
         m = len(self.sims)
         if m == 0:
             return np.full((nsim, 1), np.nan), np.full((nsim, 1), np.nan)
-        count = np.bincount(self.sims, minlength=nsim)
-        first = np.cumsum(count) - count
-        cols = np.arange(m) - first[self.sims]
-        width = int(count.max())
+        cols = np.arange(m) - self.sims.searchsorted(self.sims)  # place in its simulation's row
+        width = int(cols.max()) + 1
         t = np.full((nsim, width), np.nan)
         a = np.full((nsim, width), np.nan)
         t[self.sims, cols] = self.times
