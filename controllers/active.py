@@ -182,7 +182,7 @@ class ActiveStrategy:
             tau = tc - t0
             w_c = d_omega[ids] + d_f[ids] * tau
             th_c = d_theta[ids] + d_omega[ids] * tau + 0.5 * d_f[ids] * tau**2
-            sync = self._earliest_alignment(tc, w_c, th_c, d_f[ids], ids)
+            sync = self.alignment.earliest_arrival(tc, w_c, th_c, d_f[ids], sims=ids)
             need = sync + self._margin_s(ids)
             if np.all(need <= arrival + 1e-9):
                 break
@@ -230,7 +230,7 @@ class ActiveStrategy:
         d_f = tick.d_f[ids]
         w_c = tick.d_omega[ids] + d_f * tau
         th_c = tick.d_theta[ids] + tick.d_omega[ids] * tau + 0.5 * d_f * tau**2
-        return self._earliest_alignment(tc, w_c, th_c, d_f, ids) + self._margin_s(ids)
+        return self.alignment.earliest_arrival(tc, w_c, th_c, d_f, sims=ids) + self._margin_s(ids)
 
     def _margin_s(self, ids: np.ndarray) -> np.ndarray:
         """The arrival margin [s] (n,): ``shift.alignment_margin_s`` plus the time to correct the estimate's
@@ -298,15 +298,6 @@ class ActiveStrategy:
             self.machine.note(mask, t, [f"plan stretched by {1e3 * (plan.arrival_time_s[0] - old):.1f} ms before "
                                         f"the old ring was cleared: the drive motor's need grew to "
                                         f"{1e3 * (want - t[i]):.1f} ms from now"])
-
-    def _earliest_alignment(self, t: np.ndarray, omega: np.ndarray, theta: np.ndarray, d_f: np.ndarray,
-                            ids: np.ndarray) -> np.ndarray:
-        """AlignmentController.earliest_arrival for a subset ``ids`` of its simulations (others padded)."""
-        def full(a: np.ndarray) -> np.ndarray:
-            out = np.zeros(self.nsim)
-            out[ids] = a
-            return out
-        return self.alignment.earliest_arrival(full(t), full(omega), full(theta), full(d_f))[ids]
 
     def start_synchronize(self, mask: np.ndarray, tick: ShiftTick) -> None:
         lim = self.params.drive_motor.torque_limit_n_m

@@ -73,6 +73,10 @@ class AlignmentStatus:
     """the command output [N·m]."""
 
 
+_ALL = slice(None)
+"""Rows of all simulations."""
+
+
 def _lag_decay(elapsed: np.ndarray, tau: np.ndarray | float) -> np.ndarray:
     """exp(−elapsed/τ), 0 where τ = 0 (τ a scalar or per simulation)."""
     tau = np.asarray(tau, float)
@@ -198,11 +202,14 @@ class AlignmentController:
         """The torque gain κ̂ the controller works with (nsim,)."""
         return self._gain.copy()
 
-    def _sim_array(self, name: str, value: ArrayLike) -> np.ndarray:
+    def _sim_array(self, name: str, value: ArrayLike, n: int | None = None) -> np.ndarray:
+        """``value`` as a float array of the n simulations (n: nsim unless given)."""
+        n = self.nsim if n is None else n
         a = _floats(name, value)
-        if a.ndim > 1 or (a.ndim == 1 and a.shape[0] not in (1, self.nsim)):
-            raise ParameterError(f"{name} has shape {a.shape}; expected () or ({self.nsim},) (nsim)")
-        return np.broadcast_to(a, (self.nsim,)).astype(float)
+        if a.ndim > 1 or (a.ndim == 1 and a.shape[0] not in (1, n)):
+            raise ParameterError(f"{name} has shape {a.shape}; expected () or ({n},)"
+                                 + (" (nsim)" if n == self.nsim else " (one per simulation of sims)"))
+        return np.broadcast_to(a, (n,)).astype(float)
 
     def _mask(self, sims: ArrayLike | None) -> np.ndarray:
         if sims is None:
@@ -231,22 +238,23 @@ class AlignmentController:
         """The plan ends this long before the arrival, per simulation [s]."""
         return self.lag_settle_time_constants * self._tau
 
-    def _torque_at(self, t: np.ndarray) -> np.ndarray:
-        """Delivered torque of the lag model at times t [s], (nsim,)."""
-        e = _lag_decay(t - self._t_model, self._tau)
-        return self._demand + (self._torque - self._demand) * e
+    def _torque_at(self, t: np.ndarray, rows: slice | np.ndarray = _ALL) -> np.ndarray:
+        """Delivered torque of the lag model at times t [s] of the simulations ``rows`` (default all)."""
+        demand = self._demand[rows]
+        e = _lag_decay(t - self._t_model[rows], self._tau[rows])
+        return demand + (self._torque[rows] - demand) * e
 
-    def _effective_limit(self, disturbance: np.ndarray) -> np.ndarray:
+    def _effective_limit(self, disturbance: np.ndarray, rows: slice | np.ndarray = _ALL) -> np.ndarray:
         # u = −g·T_d + Δf with |T_d| ≤ T_max: |u| ≤ U − |Δf| is reachable in both directions. A disturbance the motor
         # cannot overcome leaves a token bound (every plan then reports infeasible and the demand saturates).
         nominal = self.accel_gain * self.torque_limit_n_m
-        u = np.minimum(self.plan_torque_fraction, self.gain_reserve * self._gain) * nominal
+        u = np.minimum(self.plan_torque_fraction, self.gain_reserve * self._gain[rows]) * nominal
         return np.maximum(u - np.abs(disturbance), 1e-9 * u)
 
-    def _lag_free(self, omega: np.ndarray, theta: np.ndarray, torque: np.ndarray,
-                  disturbance: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        tau = self._tau
-        return theta + tau * omega, omega - self.accel_gain * self._gain * tau * torque + tau * disturbance
+    def _lag_free(self, omega: np.ndarray, theta: np.ndarray, torque: np.ndarray, disturbance: np.ndarray,
+                  rows: slice | np.ndarray = _ALL) -> tuple[np.ndarray, np.ndarray]:
+        tau = self._tau[rows]
+        return theta + tau * omega, omega - self.accel_gain * self._gain[rows] * tau * torque + tau * disturbance
 
     # ---------------------------------------------------------------------------------------------------------
     def plan(self, t_now: ArrayLike, t_arrival: ArrayLike, *, initial_torque_n_m: ArrayLike | None = None,
@@ -292,20 +300,23 @@ class AlignmentController:
         self._locked &= ~m
 
     def earliest_arrival(self, t_now: ArrayLike, omega: ArrayLike, delta_theta: ArrayLike,
-                         disturbance_accel: ArrayLike) -> np.ndarray:
+                         disturbance_accel: ArrayLike, *, sims: ArrayLike | None = None) -> np.ndarray:
         """Earliest arrival time [s] (absolute, (nsim,)) the controller can meet from this state.
 
         Time-optimal time to the best gap in lag-free coordinates with the disturbance-reduced limit, plus the
-        settle time of the lag. Arguments as :meth:`command`.
+        settle time of the lag. Arguments as :meth:`command`; with ``sims`` (n,) (indices of simulations) they and
+        the result are those simulations' (n,), the same numbers as theirs of all (each simulation on its own).
         """
-        t_now = self._sim_array("t_now", t_now)
-        omega = self._sim_array("omega", omega)
-        theta = self._sim_array("delta_theta", delta_theta)
-        df = self._sim_array("disturbance_accel", disturbance_accel)
-        y, z = self._lag_free(omega, theta, self._torque_at(t_now), df)
-        p = np.full(self.nsim, self.pitch_rad)
-        best = _best_gap(z, y, np.full(self.nsim, self.theta_aligned_rad), p, self._effective_limit(df))
-        return t_now + best.time_s + self._settle
+        rows = _ALL if sims is None else np.asarray(sims, np.intp)
+        n = self.nsim if sims is None else len(rows)
+        t_now = self._sim_array("t_now", t_now, n)
+        omega = self._sim_array("omega", omega, n)
+        theta = self._sim_array("delta_theta", delta_theta, n)
+        df = self._sim_array("disturbance_accel", disturbance_accel, n)
+        y, z = self._lag_free(omega, theta, self._torque_at(t_now, rows), df, rows)
+        p = np.full(n, self.pitch_rad)
+        best = _best_gap(z, y, np.full(n, self.theta_aligned_rad), p, self._effective_limit(df, rows))
+        return t_now + best.time_s + self.lag_settle_time_constants * self._tau[rows]
 
     def command(self, t_now: ArrayLike, omega: ArrayLike, delta_theta: ArrayLike,
                 disturbance_accel: ArrayLike, *, delivered_torque_n_m: ArrayLike | None = None) -> np.ndarray:

@@ -26,7 +26,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import scipy.optimize
@@ -53,13 +54,14 @@ _PEAK_RTOL = 1e-13
 """Relative tolerance of the closed-form profiles' peak speed (1e-14 s in their durations)."""
 _GOLDEN_STEPS = 80
 """Golden-section steps refining the earliest arrival between grid speeds (0.618^80 ≈ 2e-17 of the bracket)."""
+_MEMO_STARTS = 512
+"""Starts whose searches a planner keeps (:meth:`EngagementPlanner._moving`); more are forgotten at once."""
 
 
 @dataclass(frozen=True)
 class EngagementPlan:
     """A batch of engagement plans: the trajectories (in x_slv, not ξ) and their timing, each (nsim,)."""
 
-    trajectory: SleeveTrajectory
     arrival_time_s: np.ndarray
     """t_B: when the tips reach B."""
     crossing_speed_m_per_s: np.ndarray
@@ -68,6 +70,13 @@ class EngagementPlan:
     """when the sleeve's tips leave the old ring's tips behind (ξ = ξ_clear) [s]."""
     stretched: np.ndarray
     """bool: slower than the fastest plan, to wait for the drive motor."""
+    segments: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] = field(repr=False)
+    """the trajectories' start times (nsim,), start states (nsim, 3), durations and jerks (nsim, nseg)."""
+
+    @cached_property
+    def trajectory(self) -> SleeveTrajectory:
+        """The plans' trajectories, made when first asked for: a re-plan's first rounds only need the timing."""
+        return SleeveTrajectory(*self.segments)
 
 
 class EngagementPlanner:
@@ -87,6 +96,11 @@ class EngagementPlanner:
         self.clear_m, self.point_b_m, self.end_m = clear_m, point_b_m, end_m
         self._planner = SegmentPlanner(limits)
         self.max_crossing_speed_m_per_s = float(reachable_velocity(np.array([end_m - point_b_m]), limits)[0])
+        # The searches of the starts planned from lately, by the start's bytes: a re-plan asks two or three times
+        # from one start, and re-plans from rest share theirs. They are functions of the start alone, so a search
+        # kept is the search made again, bit for bit.
+        self._run_ups: dict[bytes, _RunUps] = {}
+        self._rest: dict[bytes, np.ndarray] = {}
 
     def _one(self, start: np.ndarray, v: float) -> tuple[np.ndarray, np.ndarray, float, float]:
         """Segments (durations, jerks) of the plan from ξ-state ``start`` with crossing speed v, then
@@ -100,8 +114,15 @@ class EngagementPlanner:
         return durations, jerks, t1 + cruise, clear
 
     def _moving(self, start: np.ndarray) -> _RunUps:
-        """The run-ups to neutral from the moving ξ-state ``start`` (3,), each speed's ruckig profile made once."""
-        return _RunUps(self._planner, start, self.point_b_m)
+        """The run-ups to neutral from the moving ξ-state ``start`` (3,), each speed's ruckig profile made once,
+        kept with the searches made on them for the next request from the same start."""
+        key = np.asarray(start, float).tobytes()
+        run_ups = self._run_ups.get(key)
+        if run_ups is None:
+            if len(self._run_ups) >= _MEMO_STARTS:
+                self._run_ups.clear()
+            run_ups = self._run_ups[key] = _RunUps(self._planner, start, self.point_b_m)
+        return run_ups
 
     def _slowest(self, run_ups: _RunUps) -> tuple[np.ndarray, int]:
         """The crossing-speed grid and the index of its slowest admissible speed (the run-up moves forward only),
@@ -110,9 +131,12 @@ class EngagementPlanner:
         Raises:
           InfeasibleRequestError: no grid speed is admissible.
         """
+        if run_ups.slowest is not None:
+            return run_ups.slowest
         grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
         for k, v in enumerate(grid):
             if run_ups.feasible(v):
+                run_ups.slowest = grid, k
                 return grid, k
         raise InfeasibleRequestError(f"no crossing speed reaches neutral from the sleeve state "
                                      f"{tuple(run_ups.start)} moving forward only")
@@ -122,13 +146,21 @@ class EngagementPlanner:
         return np.array([run_ups.arrival(v) if k >= first and run_ups.feasible(v) else np.inf
                          for k, v in enumerate(grid)])
 
-    def _earliest(self, run_ups: _RunUps, grid: np.ndarray, times: np.ndarray) -> tuple[float, float]:
+    def _earliest(self, run_ups: _RunUps) -> tuple[float, float]:
         """(v_best, t_best): the speed of the earliest arrival and that arrival [s after the start].
 
         From a moving start the arrival is not monotone in v over the whole range (a fast crossing may need a
         longer run-up), so the earliest is searched on the grid and refined between its neighbours; between v_lo
         and v_best it falls monotonically, which the root finding of :meth:`plan` uses.
         """
+        if run_ups.earliest is None:
+            run_ups.earliest = self._search_earliest(run_ups)
+        return run_ups.earliest
+
+    def _search_earliest(self, run_ups: _RunUps) -> tuple[float, float]:
+        """:meth:`_earliest`, searched."""
+        grid, first = self._slowest(run_ups)
+        times = self._grid(run_ups, grid, first)
         best = int(np.argmin(times))
         lo_v, hi_v = grid[max(best - 1, 0)], grid[min(best + 1, len(grid) - 1)]
         v_best, t_best = float(grid[best]), float(times[best])
@@ -150,7 +182,7 @@ class EngagementPlanner:
         run_ups = self._moving(start)
         grid, first = self._slowest(run_ups)
         v_lo = float(grid[first])
-        return v_lo, run_ups.arrival(v_lo), *self._earliest(run_ups, grid, self._grid(run_ups, grid, first))
+        return v_lo, run_ups.arrival(v_lo), *self._earliest(run_ups)
 
     def _speeds_all(self, start_xi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`_speeds` of every row (nsim, 3): the rows at rest in closed form at once, the others one by one."""
@@ -164,7 +196,20 @@ class EngagementPlanner:
         return out[0], out[1], out[2], out[3]
 
     def _speeds_rest(self, dist: np.ndarray) -> np.ndarray:
-        """:meth:`_speeds` from rest ``dist`` (n,) before neutral, all rows at once: (4, n)."""
+        """:meth:`_speeds` from rest ``dist`` (n,) before neutral, all rows at once: (4, n); one row's kept for
+        the next request from there (a row's speeds do not depend on the others')."""
+        if len(dist) != 1:
+            return self._search_rest(dist)
+        key = np.asarray(dist, float).tobytes()
+        out = self._rest.get(key)
+        if out is None:
+            if len(self._rest) >= _MEMO_STARTS:
+                self._rest.clear()
+            out = self._rest[key] = self._search_rest(dist)
+        return out.copy()
+
+    def _search_rest(self, dist: np.ndarray) -> np.ndarray:
+        """:meth:`_speeds_rest`, searched."""
         grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
         d = dist[:, None]
         ok = _rest_feasible(d, grid[None, :], self.limits)
@@ -282,7 +327,7 @@ class EngagementPlanner:
             moving[i] = run_ups
             # An arrival later than the slowest cannot be met whatever the earliest (t_best ≤ t_lo): no search.
             if not want[i] > t_los[i] + 1e-9:
-                v_his[i], t_his[i] = self._earliest(run_ups, grid, self._grid(run_ups, grid, first))
+                v_his[i], t_his[i] = self._earliest(run_ups)
         for i in range(n):
             v_lo, t_lo, t_hi = v_los[i], t_los[i], t_his[i]
             if want[i] < t_hi - 1e-9:
@@ -328,8 +373,8 @@ class EngagementPlanner:
             speeds[ids], clears[ids], stretched[ids] = v, t0[ids] + clear, slow
         jerks = jerks * direction[:, None]
         start_x = start_xi * direction[:, None]
-        traj = SleeveTrajectory(t0, start_x, durations, jerks)
-        return EngagementPlan(traj, t0 + np.cumsum(durations, axis=1)[:, _CRUISE], speeds, clears, stretched)
+        return EngagementPlan(t0 + np.cumsum(durations, axis=1)[:, _CRUISE], speeds, clears, stretched,
+                              (np.array(t0, float), start_x, durations, jerks))
 
 
 _CRUISE = 11
@@ -345,6 +390,10 @@ class _RunUps:
         self._start = tuple(float(x) for x in start)  # Python floats: the same arithmetic, without numpy's per-op cost
         self._planner, self._point_b_m = planner, point_b_m
         self._made: dict[float, tuple[float, bool]] = {}
+        self.slowest: tuple[np.ndarray, int] | None = None
+        """:meth:`EngagementPlanner._slowest` once searched ..."""
+        self.earliest: tuple[float, float] | None = None
+        """... and :meth:`EngagementPlanner._earliest`."""
 
     def _profile(self, v: float) -> tuple[float, bool]:
         """(run-up duration [s], moves forward only) at crossing speed v."""

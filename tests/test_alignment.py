@@ -529,3 +529,24 @@ def test_release_and_partial_plans():
     ctl.command(DT, 50.0, 0.15, 0.0)
     np.testing.assert_array_equal(ctl.status.mode, [AlignmentMode.IDLE, AlignmentMode.IDLE,
                                                     AlignmentMode.FIXED_TIME])
+
+
+def test_earliest_arrival_of_some_simulations_is_theirs_of_all_bit_for_bit():
+    # A planner asks for the simulations it re-plans only; each is computed on its own, so the same bits as in the
+    # whole batch: with lags, gains and a torque history (the lag model's decay) that differ per simulation.
+    n = 64
+    rng = np.random.default_rng(11)
+    ctl = AlignmentController(GAIN, T_MAX, DT, n, pitch_rad=PITCH, theta_aligned_rad=PITCH / 2,
+                              torque_time_constant_s=LAG, plan_torque_fraction=0.75, gain_reserve=0.95)
+    ctl.set_torque_time_constant(rng.uniform(0.0, 4e-3, n))
+    ctl.set_torque_gain(rng.uniform(0.7, 1.3, n))
+    ctl.plan(0.0, 0.1, initial_torque_n_m=rng.uniform(-T_MAX, T_MAX, n))
+    v, x = _random_states(12, n)
+    ctl.command(0.0, v, x, DISTURBANCE, delivered_torque_n_m=rng.uniform(-T_MAX, T_MAX, n))
+    t = rng.uniform(0.0, 0.02, n)
+    v, x = _random_states(13, n)
+    df = rng.uniform(-50.0, 50.0, n)
+    whole = ctl.earliest_arrival(t, v, x, df)
+    for ids in (np.arange(n), np.array([5]), np.array([63, 0, 17]), rng.permutation(n)[:40]):
+        np.testing.assert_array_equal(ctl.earliest_arrival(t[ids], v[ids], x[ids], df[ids], sims=ids), whole[ids])
+    assert ctl.earliest_arrival(t[:1], v[:1], x[:1], df[:1], sims=np.array([0])).shape == (1,)

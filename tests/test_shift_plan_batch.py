@@ -89,16 +89,16 @@ def _outcome(planner: EngagementPlanner, start: np.ndarray, t0: np.ndarray, arri
 
 def test_moving_starts_equal_the_plans_with_every_profile_made_afresh(monkeypatch):
     # A moving start's run-up profile per crossing speed is made once and reused by the admissibility test, the
-    # arrival and the searches; a request later than the slowest crossing is refused without searching for the
-    # earliest. Against ruckig called anew for every question (the reference), the same plans and refusals bit for
-    # bit: sleeve states along real re-plans (running, accelerating, braking, beyond the clear point, the one that
+    # arrival and the searches, and kept with the searches for the next request from that start; a request later
+    # than the slowest crossing is refused without searching for the earliest. Against ruckig called anew for every
+    # question by a new planner (the reference), the same plans and refusals bit for bit, asked once and again:
+    # sleeve states along real re-plans (running, accelerating, braking, beyond the clear point, the one that
     # cannot reach neutral forward), arrivals from before the earliest to after the latest.
-    planner = _planner()
     starts = [(-2.0e-3, 0.02, 0.0), (-1.5e-3, 0.01, 0.3), (-3.0e-3, 0.03, -0.5), (-0.2e-3, 0.005, 0.0),
               (-7.9e-4, 0.0274, -0.298)]
     later = np.array([-1e-3, 0.0, 1e-4, 2e-3, 0.02, 10.0])
 
-    def outcomes():
+    def outcomes(planner: EngagementPlanner):
         got = []
         for x in starts:
             start = np.tile(np.array(x), (len(later), 1))
@@ -114,17 +114,21 @@ def test_moving_starts_equal_the_plans_with_every_profile_made_afresh(monkeypatc
             got.append(_outcome(planner, start, t0, earliest + later))
         return got
 
-    fast = outcomes()
+    planner = _planner()
+    fast = outcomes(planner)
+    again = outcomes(planner)
 
     def afresh(self, v):
         d1, j1, t1 = self._planner.segments(tuple(self.start), (0.0, v, 0.0))
         return t1, shift_plan._min_velocity(self.start, d1, j1) >= -1e-9
 
     monkeypatch.setattr(shift_plan._RunUps, "_profile", afresh)
-    ref = outcomes()
+    monkeypatch.setattr(EngagementPlanner, "_moving",
+                        lambda self, start: shift_plan._RunUps(self._planner, start, self.point_b_m))
+    ref = outcomes(_planner())
     assert any(isinstance(o, str) and "latest" in o for o in ref) and any(isinstance(o, list) for o in ref)
     assert any(isinstance(o, str) and "no crossing speed reaches neutral" in o for o in ref)
-    for a, b in zip(fast, ref, strict=True):
+    for a, b in zip(fast + again, ref + ref, strict=True):
         if isinstance(b, list):
             for x, y in zip(a, b, strict=True):
                 np.testing.assert_array_equal(x, y)
@@ -181,3 +185,23 @@ def test_one_rows_crossing_time_equals_the_array_path_bit_for_bit():
                                       planner.clear_m)[0] for i in range(n)]
     assert batch[0] == 0.0 and batch[1] == np.inf and np.isfinite(batch[2:]).all()
     np.testing.assert_array_equal(one, batch)
+
+
+def test_a_start_asked_again_gives_a_new_planners_plan_bit_for_bit():
+    # A planner keeps the searches of the starts it was asked from (a re-plan asks two or three times from one, and
+    # re-plans from rest share theirs): asked again, from rest and moving, it gives what a new planner gives.
+    planner = _planner()
+    starts = [(-LAYOUT.engaged_m, 0.0, 0.0), (-LAYOUT.engaged_m - 4.8e-7, 0.0, 0.0), (-2.0e-3, 0.02, 0.0),
+              (-1.8e-3, 0.0308, 0.0122)]
+    for x in starts:
+        start, t0 = np.array([x]), np.full(1, 0.01)
+        earliest = _planner().earliest_arrival_s(start, t0)
+        for later in (0.0, 1e-4, 5e-3, 0.03, 0.04, 10.0):
+            for _ in range(2):
+                got, ref = (_outcome(p, start, t0, earliest + later) for p in (planner, _planner()))
+                if isinstance(ref, str):
+                    assert got == ref
+                else:
+                    for a, b in zip(got, ref, strict=True):
+                        np.testing.assert_array_equal(a, b)
+            np.testing.assert_array_equal(planner.earliest_arrival_s(start, t0), earliest)
