@@ -74,9 +74,10 @@ def backstepping_voltage(reference: np.ndarray, state: np.ndarray, disturbance: 
     if ref.ndim != 2 or ref.shape[1] != 4:
         raise ParameterError(f"reference has shape {ref.shape}; expected (nsim, 4)")
     nsim = ref.shape[0]
-    ref = batch_array("reference", ref, (nsim, 4))
-    x = batch_array("state", state, (nsim, 3))
-    d = batch_array("disturbance", disturbance, (nsim,))
+    x = np.asarray(state, dtype=float)
+    d = np.asarray(disturbance, dtype=float)
+    if x.shape != (nsim, 3) or d.shape != (nsim,):
+        x, d = batch_array("state", x, (nsim, 3)), batch_array("disturbance", d, (nsim,))  # the error
     l1, l2, l3 = gains.lambda1_per_s, gains.lambda2_per_s, gains.lambda3_per_s
     e = ref[:, 0] - x[:, 0]
     e_dot = ref[:, 1] - x[:, 1]
@@ -85,5 +86,10 @@ def backstepping_voltage(reference: np.ndarray, state: np.ndarray, disturbance: 
     eta = e + l1 * e_dot + l2 * delta + e_ddot
     u = (ref[:, 3] + (1 + l1 * l2) * e_dot + (l1 + l2) * e_ddot + delta + l3 * eta
          - model.a_per_s2 * x[:, 1] - model.b_per_s * x[:, 2] - d) / model.c_rad_per_v_s3
+    # Every input reaches u: a non-finite one makes it non-finite, so the inputs are checked only then.
+    if not np.isfinite(u).all():
+        batch_array("reference", ref, (nsim, 4))
+        batch_array("state", x, (nsim, 3))
+        batch_array("disturbance", d, (nsim,))
     lyapunov = 0.5 * (e**2 + delta**2 + eta**2)
     return np.clip(u, -voltage_limit_v, voltage_limit_v), lyapunov

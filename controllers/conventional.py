@@ -20,6 +20,10 @@ RELEASE_BEFORE_TIPS_M = 0.2e-3
 """The drive motor is released this far before the tips meet [m]."""
 
 
+_SYNCHRONIZE_I = int(ShiftPhase.SYNCHRONIZE)  # module constants: an Enum member's lookup costs a microsecond
+_ENGAGE, _ENGAGE_I = ShiftPhase.ENGAGE, int(ShiftPhase.ENGAGE)
+
+
 class ConventionalStrategy:
     """Speed threshold, then push (:class:`~nsamt_mj.controllers.strategy.ShiftStrategy`)."""
 
@@ -45,7 +49,7 @@ class ConventionalStrategy:
         t, xi, d_omega = tick.t, tick.xi, tick.d_omega
         # Speed loop: Δω' = −g·T + Δf, so T = (Δf + k·Δω)/g makes Δω decay at rate k (saturated: time-optimal).
         speed = (tick.d_f + SPEED_GAIN_PER_S * d_omega) / self.geo.accel_gain
-        sync = self.machine.phase == ShiftPhase.SYNCHRONIZE
+        sync = self.machine.phase == _SYNCHRONIZE_I
         demand = np.where(sync, speed, demand)
         at_neutral = xi >= -NEUTRAL_TOLERANCE_M
         ready = sync & (np.abs(d_omega) < sp.conventional_speed_threshold_rad_per_s) & at_neutral
@@ -55,8 +59,8 @@ class ConventionalStrategy:
             traj = plan_move(s * xi[ids], np.full(len(ids), s * self.geo.end_m), limits=self.tracker.limits,
                              start_time_s=t[ids])
             self.tracker.follow_rows(traj, ids)
-            self.machine.enter(ready, ShiftPhase.ENGAGE, t)
-        eng = self.machine.phase == ShiftPhase.ENGAGE
+            self.machine.enter(ready, _ENGAGE, t)
+        eng = self.machine.phase == _ENGAGE_I
         # Keep the speed until shortly before the tips meet, then release the motor so the chamfers can turn it.
         approach = eng & (xi < self.geo.tips_m - RELEASE_BEFORE_TIPS_M)
         demand = np.where(approach, speed, np.where(eng, 0.0, demand))

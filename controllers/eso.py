@@ -188,11 +188,18 @@ class ExtendedStateObserver:
 
         Returns the corrected estimate z (nsim, 4).
         """
-        y = batch_array("y", y, (self.nsim,))
-        u = batch_array("u", u, (self.nsim,))
+        y = np.asarray(y, dtype=float)
+        u = np.asarray(u, dtype=float)
+        if y.shape != (self.nsim,) or u.shape != (self.nsim,):
+            y, u = batch_array("y", y, (self.nsim,)), batch_array("u", u, (self.nsim,))  # the error
         # Row by row, not a matrix product: BLAS picks different kernels (and roundings) for one row and for many,
         # and a clash amplifies a 1e-16 difference, so a simulation must not depend on the size of its batch.
         z_pred = (self._z[:, None, :] * self.phi[None, :, :]).sum(axis=2) + u[:, None] * self.gamma
-        self._z = z_pred + (y - z_pred[:, 0])[:, None] * self.gain
-        return self.state
+        z = z_pred + (y - z_pred[:, 0])[:, None] * self.gain
+        # A non-finite y or u makes z non-finite (each reaches every state): check the inputs only then.
+        if not np.isfinite(z).all():
+            batch_array("y", y, (self.nsim,))
+            batch_array("u", u, (self.nsim,))
+        self._z = z
+        return z.copy()
 

@@ -31,6 +31,7 @@ arrays cost one call per tick; the tests check them against filterpy on one simu
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -71,27 +72,34 @@ GAIN_MODEL_ERROR = 0.02
 the weight of one second difference, so exact (ideal) samples do not make the fit overconfident."""
 
 
-def _transition(h: np.ndarray) -> np.ndarray:
-    """F(h) of (θ, ω, a) over h (n,) [s] → (n, 3, 3)."""
-    f = np.zeros((*h.shape, 3, 3))
-    f[..., 0, 0] = f[..., 1, 1] = f[..., 2, 2] = 1.0
-    f[..., 0, 1] = f[..., 1, 2] = h
-    f[..., 0, 2] = 0.5 * h * h
-    return f
+_EYE3 = np.eye(3)
+
+
+def _transition(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """F(h) of (θ, ω, a) over h (n,) [s] and its transpose, each (n, 3, 3) and contiguous (a product with a
+    transposed view costs twice as much)."""
+    f = np.empty((*h.shape, 3, 3))
+    f[...] = _EYE3
+    ft = f.copy()
+    half_h2 = 0.5 * h * h
+    f[..., 0, 1] = f[..., 1, 2] = ft[..., 1, 0] = ft[..., 2, 1] = h
+    f[..., 0, 2] = ft[..., 2, 0] = half_h2
+    return f, ft
 
 
 def white_jerk_covariance(h: np.ndarray, q: float) -> np.ndarray:
     r"""Q(h) of the continuous white-jerk model, :math:`q \int_0^h F(s) G G^T F(s)^T ds` (n, 3, 3)."""
     h = np.asarray(h, float)
-    c = np.zeros((*h.shape, 3, 3))
-    h2, h3, h4, h5 = h**2, h**3, h**4, h**5
-    c[..., 0, 0] = h5 / 20
-    c[..., 0, 1] = c[..., 1, 0] = h4 / 8
+    c = np.empty((*h.shape, 3, 3))
+    h3 = h**3
+    c[..., 0, 0] = h**5 / 20
+    c[..., 0, 1] = c[..., 1, 0] = h**4 / 8
     c[..., 0, 2] = c[..., 2, 0] = h3 / 6
     c[..., 1, 1] = h3 / 3
-    c[..., 1, 2] = c[..., 2, 1] = h2 / 2
+    c[..., 1, 2] = c[..., 2, 1] = h * h / 2
     c[..., 2, 2] = h
-    return q * c
+    c *= q
+    return c
 
 
 class KinematicFilter:
@@ -103,24 +111,56 @@ class KinematicFilter:
       x0: initial states (nsim, 3); p0: initial covariances (nsim, 3, 3) or (3, 3); time_s: their time (nsim,).
     """
 
+    SHARED_STEPS_KEPT = 64
+    """How many shared step lengths keep their F and Q (a filter clocked by one sensor sees a dozen)."""
+
     def __init__(self, nsim: int, jerk_density: float, x0: np.ndarray, p0: np.ndarray, time_s: np.ndarray) -> None:
         self.q = jerk_density
+        self.nsim = nsim
         self.x = np.array(x0, float).reshape(nsim, 3)
         self.p = np.broadcast_to(np.asarray(p0, float), (nsim, 3, 3)).copy()
         self.t = np.broadcast_to(np.asarray(time_s, float), (nsim,)).copy()
+        self._shared: dict[float, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
 
-    def propagate(self, x: np.ndarray, p: np.ndarray, h: np.ndarray, input_increment: np.ndarray | None = None
-                  ) -> tuple[np.ndarray, np.ndarray]:
-        """(x, P) carried h (nsim,) [s] ahead; ``input_increment`` (nsim, 3) adds a known input's effect."""
-        f = _transition(h)
-        x = np.einsum("nij,nj->ni", f, x)
+    def _shared_step(self, h: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """F broadcast to (nsim, 3, 3), F and Fᵀ (3, 3) and Q (3, 3) of one step h [s] that every filter takes:
+        the same numbers as the per-filter ones, computed once per distinct h."""
+        got = self._shared.get(h)
+        if got is None:
+            if len(self._shared) >= self.SHARED_STEPS_KEPT:
+                self._shared.clear()
+            one = np.array([h])
+            (f,), (ft,) = _transition(one)
+            got = np.broadcast_to(f, (self.nsim, 3, 3)), f, ft, white_jerk_covariance(one, self.q)[0]
+            self._shared[h] = got
+        return got
+
+    def propagate(self, x: np.ndarray, p: np.ndarray, h: np.ndarray | float,
+                  input_increment: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(x, P) carried h (nsim,) [s] ahead, or every filter by the one step h (a float); ``input_increment``
+        (nsim, 3) adds a known input's effect."""
+        if isinstance(h, float):
+            f_all, f, ft, q = self._shared_step(h)
+            x = np.einsum("nij,nj->ni", f_all, x)
+        else:
+            f, ft = _transition(h)
+            q = white_jerk_covariance(h, self.q)
+            x = np.einsum("nij,nj->ni", f, x)
         if input_increment is not None:
-            x = x + input_increment
-        p = f @ p @ np.swapaxes(f, 1, 2) + white_jerk_covariance(h, self.q)
+            x += input_increment
+        p = f @ p @ ft
+        p += q
         return x, p
 
-    def predict(self, time_s: np.ndarray, mask: np.ndarray, input_increment: np.ndarray | None = None) -> None:
-        """Advance the filters in ``mask`` to ``time_s`` (nsim,) (not backwards)."""
+    def predict(self, time_s: np.ndarray | float, mask: np.ndarray | None,
+                input_increment: np.ndarray | None = None) -> None:
+        """Advance the filters in ``mask`` (all if None) to ``time_s`` (nsim,) (not backwards)."""
+        if mask is None:
+            h = np.maximum(time_s - self.t, 0.0)
+            h0 = float(h[0])
+            self.x, self.p = self.propagate(self.x, self.p, h0 if (h == h0).all() else h, input_increment)
+            self.t = np.maximum(time_s, self.t)
+            return
         h = np.where(mask, np.maximum(time_s - self.t, 0.0), 0.0)
         inc = None if input_increment is None else np.where(mask[:, None], input_increment, 0.0)
         x, p = self.propagate(self.x, self.p, h, inc)
@@ -128,20 +168,28 @@ class KinematicFilter:
         self.p = np.where(mask[:, None, None], p, self.p)
         self.t = np.where(mask, np.maximum(time_s, self.t), self.t)
 
-    def update(self, row: int, z: np.ndarray, variance: np.ndarray | float, mask: np.ndarray) -> None:
-        """Measurement z (nsim,) of state component ``row`` with ``variance``, for the filters in ``mask``."""
-        s = self.p[:, row, row] + variance
-        k = self.p[:, :, row] / s[:, None]
-        innov = np.where(mask, z - self.x[:, row], 0.0)
-        self.x = self.x + np.where(mask[:, None], k * innov[:, None], 0.0)
+    def update(self, row: int, z: np.ndarray, variance: np.ndarray | float, mask: np.ndarray | None) -> None:
+        """Measurement z (nsim,) of state component ``row`` with ``variance``, for the filters in ``mask`` (all if
+        None)."""
+        p0 = self.p
+        s = p0[:, row, row] + variance
+        k = p0[:, :, row] / s[:, None]
+        innov = z - self.x[:, row]
+        if mask is None:
+            self.x = self.x + k * innov[:, None]
+        else:
+            innov = np.where(mask, innov, 0.0)
+            self.x = self.x + np.where(mask[:, None], k * innov[:, None], 0.0)
         # Joseph form: P = (I − K H) P (I − K H)^T + K R K^T stays symmetric and positive.
-        eye = np.eye(3)
-        kh = np.zeros_like(self.p)
-        kh[:, :, row] = k
-        a = eye - kh
-        p = a @ self.p @ np.swapaxes(a, 1, 2) + np.einsum("ni,nj->nij", k, k) * np.broadcast_to(variance, s.shape)[
-            :, None, None]
-        self.p = np.where(mask[:, None, None], p, self.p)
+        a = np.empty_like(p0)
+        a[...] = _EYE3
+        at = a.copy()
+        at[:, row] = a[:, :, row] = _EYE3[row] - k
+        krk = k[:, :, None] * k[:, None, :]
+        krk *= np.asarray(variance)[..., None, None]
+        p = a @ p0 @ at
+        p += krk
+        self.p = p if mask is None else np.where(mask[:, None, None], p, p0)
 
 
 @dataclass
@@ -271,7 +319,7 @@ class DrivelineEstimator:
 
     def _demand_at(self, t: float) -> tuple[np.ndarray, float]:
         """The demand in force at t and when it ends (the next tick), or the first one."""
-        j = int(np.searchsorted(self._demand_t, t, side="right")) - 1
+        j = bisect.bisect_right(self._demand_t, t) - 1
         if j < 0:
             return (self._demand[0] if self._demand else self._report), (self._demand_t[0] if self._demand_t
                                                                          else math.inf)
@@ -293,10 +341,13 @@ class DrivelineEstimator:
             tau = self.torque_lag_s
             e = np.exp(-seg / tau)
             gap = torque - demand
-            int1 = demand * seg + gap * tau * (1 - e)
-            int2 = demand * seg**2 / 2 + gap * tau * (seg - tau * (1 - e))
+            rise = 1 - e
+            gap_tau = gap * tau
+            int1 = demand * seg + gap_tau * rise
+            int2 = demand * seg**2 / 2 + gap_tau * (seg - tau * rise)
             rest = t_b - (t + seg)
-            second += int2 + int1 * rest
+            # rest is 0 in the last segment: int1·0 adds a zero, which leaves the sum's bits as they are
+            second += int2 + int1 * rest if rest != 0.0 else int2
             first += int1
             torque = demand + gap * e
             t += seg
@@ -329,8 +380,6 @@ class DrivelineEstimator:
             self._start(r)
             return
         assert self.output is not None
-        n = self.nsim
-        ones = np.ones(n, bool)
         # Motor side: carry the filter from its time to the new resolver sample with the torque believed delivered
         # over that span: from the last report through the nominal lag under the demands sent.
         t_m = float(r.motor_time_s[0])
@@ -338,15 +387,13 @@ class DrivelineEstimator:
         if t_m > t_f:
             torque_f = self._torque_from_report(t_f)
             i1, i2, _ = self._torque_integrals(t_f, t_m, torque_f)
-            gain = np.where(self._free, self.torque_gain, 1.0)
-            inc = np.stack([i2, i1, np.zeros(n)], axis=1) * (gain / self.j_in)[:, None]
-            self.motor.predict(np.full(n, t_m), ones, inc)
-            self.motor.update(0, r.motor_angle_rad, self.motor_var + IDEAL_NOISE**2, ones)
+            self.motor.predict(t_m, None, self._input_increment(i1, i2))
+            self.motor.update(0, r.motor_angle_rad, self.motor_var + IDEAL_NOISE**2, None)
             self._phi = self._phi + self._omega_int * (t_m - t_f) + i2
             self._omega_int = self._omega_int + i1
             self._fit_gain(t_m, r.motor_angle_rad)
             if self.ideal:
-                self.motor.update(1, r.motor_speed_rad_per_s, IDEAL_NOISE**2, ones)
+                self.motor.update(1, r.motor_speed_rad_per_s, IDEAL_NOISE**2, None)
         t_q = float(r.drive_torque_time_s[0])
         if t_q > self._report_t:
             if not self.ideal:
@@ -358,12 +405,19 @@ class DrivelineEstimator:
             valid = ~np.isnan(tj) & (tj >= self.output.t - 1e-12)
             if not valid.any():
                 continue
-            self.output.predict(np.where(valid, tj, self.output.t), valid)
+            if valid.all():  # the masks would select everything
+                self.output.predict(tj, None)
+                angle, speed, mask = r.output_angle_rad[:, j], r.output_speed_rad_per_s[:, j], None
+            else:
+                self.output.predict(np.where(valid, tj, self.output.t), valid)
+                angle = np.where(valid, r.output_angle_rad[:, j], 0.0)
+                speed, mask = r.output_speed_rad_per_s[:, j], valid
             w = np.abs(self.output.x[:, 1])
             var = self.edge_var + (w * self.timer_res) ** 2 / 12 + IDEAL_NOISE**2
-            self.output.update(0, np.where(valid, r.output_angle_rad[:, j], 0.0), var, valid)
+            self.output.update(0, angle, var, mask)
             if self.ideal:
-                self.output.update(1, np.where(valid, r.output_speed_rad_per_s[:, j], 0.0), IDEAL_NOISE**2, valid)
+                self.output.update(1, speed if mask is None else np.where(valid, speed, 0.0), IDEAL_NOISE**2,
+                                   mask)
 
     def _fit_lag(self, t_q: float, torque_q: np.ndarray) -> None:
         """Update the lag fit with the report (t_q, torque_q) after the previous one, under the demand sent
@@ -416,9 +470,17 @@ class DrivelineEstimator:
         torque_f = self._torque_from_report(t_f)
         i1, i2, torque_now = self._torque_integrals(t_f, time_s, torque_f) if time_s > t_f else (
             np.zeros(n), np.zeros(n), torque_f)
-        gain = np.where(self._free, self.torque_gain, 1.0)
-        xm, pm = self.motor.propagate(self.motor.x, self.motor.p, np.full(n, max(time_s - t_f, 0.0)),
-                                      np.stack([i2, i1, np.zeros(n)], axis=1) * (gain / self.j_in)[:, None])
+        xm, pm = self.motor.propagate(self.motor.x, self.motor.p, max(time_s - t_f, 0.0),
+                                      self._input_increment(i1, i2))
         xo, po = self.output.propagate(self.output.x, self.output.p, np.maximum(time_s - self.output.t, 0.0))
-        return Estimate(np.full(n, time_s), xm, np.sqrt(np.diagonal(pm, axis1=1, axis2=2)), xo,
-                        np.sqrt(np.diagonal(po, axis1=1, axis2=2)), pm, po, torque_now, self.j_out, self.j_in)
+        return Estimate(np.full(n, time_s), xm, np.sqrt(pm.diagonal(0, 1, 2)), xo, np.sqrt(po.diagonal(0, 1, 2)),
+                        pm, po, torque_now, self.j_out, self.j_in)
+
+    def _input_increment(self, i1: np.ndarray, i2: np.ndarray) -> np.ndarray:
+        """The drive torque's effect (∫∫T, ∫T, 0)·κ̂/J_in (nsim, 3) on the motor's (θ, ω, a), κ̂ where it is free."""
+        inc = np.empty((self.nsim, 3))
+        inc[:, 0] = i2
+        inc[:, 1] = i1
+        inc[:, 2] = 0.0
+        inc *= (np.where(self._free, self.torque_gain, 1.0) / self.j_in)[:, None]
+        return inc

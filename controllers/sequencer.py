@@ -26,6 +26,11 @@ from nsamt_mj.params import Params
 RECOVERED_TOLERANCE = 0.05
 """The torque counts as recovered within this fraction of the new gear's torque (of 1 N·m at least)."""
 
+# Module constants: an Enum member's lookup costs about a microsecond, and a tick compares phases a dozen times.
+_DRIVE, _TORQUE_REDUCTION, _DISENGAGE, _SYNCHRONIZE, _ENGAGE, _TORQUE_RECOVERY, _DONE, _FAILED = ShiftPhase
+_DRIVE_I, _TORQUE_REDUCTION_I, _DISENGAGE_I = int(_DRIVE), int(_TORQUE_REDUCTION), int(_DISENGAGE)
+_ENGAGE_I, _TORQUE_RECOVERY_I, _DONE_I, _FAILED_I = int(_ENGAGE), int(_TORQUE_RECOVERY), int(_DONE), int(_FAILED)
+
 _STRATEGIES: dict[Strategy, type] = {Strategy.ACTIVE: ActiveStrategy, Strategy.CONVENTIONAL: ConventionalStrategy}
 
 
@@ -134,7 +139,7 @@ class ShiftSequencer:
         if not self._started:
             self.tracker.reset(meas.shift_shaft_angle_rad, float(t[0]))
             self._started = True
-            times.on_phase(np.ones(self.nsim, bool), ShiftPhase.DRIVE, t)
+            times.on_phase(np.ones(self.nsim, bool), _DRIVE, t)
         road = -self.road_load_n_m * np.sign(meas.output_speed_rad_per_s)  # what the sequencer believes
         tick = self._tick(meas, road)
         xi = tick.xi
@@ -142,37 +147,38 @@ class ShiftSequencer:
         # DRIVE → TORQUE_REDUCTION at the command. The sleeve's plan starts with the ramp: its jerk-limited start
         # moves the sleeve 2 µm in the ramp's 10 ms (the flanks' friction under the falling torque at most delays
         # that), and the old ring is cleared 10 ms sooner. A shift the strategy refuses keeps driving in the old gear.
-        go = (machine.phase == ShiftPhase.DRIVE) & (t >= sp.command_time_s - 1e-12)
-        self._ramp_start[go] = t[go]
-        self._ramp_from[go] = self.drive_torque_old
-        machine.enter(go, ShiftPhase.TORQUE_REDUCTION, t)
+        go = (machine.phase == _DRIVE_I) & (t >= sp.command_time_s - 1e-12)
         if go.any():
+            self._ramp_start[go] = t[go]
+            self._ramp_from[go] = self.drive_torque_old
+            machine.enter(go, _TORQUE_REDUCTION, t)
             strategy.start_disengage(go, tick)
-            self._refused_in_gear |= go & (machine.phase == ShiftPhase.FAILED)
+            self._refused_in_gear |= go & (machine.phase == _FAILED_I)
 
         # TORQUE_REDUCTION → DISENGAGE when the ramp is over (the flanks unloaded)
         ramp = np.clip((t - self._ramp_start) / sp.torque_ramp_time_s, 0.0, 1.0)
-        off = (machine.phase == ShiftPhase.TORQUE_REDUCTION) & (ramp >= 1.0)
-        machine.enter(off, ShiftPhase.DISENGAGE, t)
-        times.mark("neutral_s", (xi >= 0.0) & (machine.phase >= ShiftPhase.DISENGAGE), t)
+        off = (machine.phase == _TORQUE_REDUCTION_I) & (ramp >= 1.0)
+        if off.any():
+            machine.enter(off, _DISENGAGE, t)
+        times.mark("neutral_s", (xi >= 0.0) & (machine.phase >= _DISENGAGE_I), t)
 
         # DISENGAGE → SYNCHRONIZE once the old ring is cleared
-        clear = (machine.phase == ShiftPhase.DISENGAGE) & (xi >= g.clear_m)
+        clear = (machine.phase == _DISENGAGE_I) & (xi >= g.clear_m)
         if clear.any():
-            machine.enter(clear, ShiftPhase.SYNCHRONIZE, t)
+            machine.enter(clear, _SYNCHRONIZE, t)
             strategy.start_synchronize(clear, tick)
 
-        demand = np.zeros(self.nsim)
         ph = machine.phase
-        demand[ph == ShiftPhase.DRIVE] = self.drive_torque_old
-        red = ph == ShiftPhase.TORQUE_REDUCTION
-        demand[red] = self._ramp_from[red] * (1.0 - ramp[red])
+        demand = np.where(ph == _DRIVE_I, self.drive_torque_old, 0.0)
+        red = ph == _TORQUE_REDUCTION_I
+        if red.any():
+            demand[red] = self._ramp_from[red] * (1.0 - ramp[red])
         demand = strategy.drive_torque(tick, demand)
         times.on_tips(tick.d_omega, tick.d_theta, tick.d_f, p.teeth)
         times.mark("flanks_s", xi >= g.flanks_m, t)
 
         # ENGAGE → TORQUE_RECOVERY once the flanks carry torque; blocked after the timeout
-        engaging = machine.phase == ShiftPhase.ENGAGE
+        engaging = machine.phase == _ENGAGE_I
         reached = engaging & (xi >= g.engaged_m)
         self._engaged |= reached
         times.mark("engaged_s", reached, t)
@@ -180,29 +186,32 @@ class ShiftSequencer:
         if eng.any():
             self._ramp_start[eng] = t[eng]
             self._ramp_from[eng] = np.clip(self._last_demand[eng], 0.0, None)
-            machine.enter(eng, ShiftPhase.TORQUE_RECOVERY, t)
+            machine.enter(eng, _TORQUE_RECOVERY, t)
             strategy.release(eng)
-        blocked = (machine.phase == ShiftPhase.ENGAGE) & (t - machine.entered_s > sp.engage_timeout_s)
+        blocked = (machine.phase == _ENGAGE_I) & (t - machine.entered_s > sp.engage_timeout_s)
         if blocked.any():
             machine.fail(blocked, t, f"blocked: the sleeve did not reach engagement within {sp.engage_timeout_s} s "
                                      f"(tooth butt on the tip lands or the chamfers)")
 
         # TORQUE_RECOVERY → DONE a settling time after the delivered torque is there
-        rec = machine.phase == ShiftPhase.TORQUE_RECOVERY
-        up = np.clip((t - self._ramp_start) / sp.torque_ramp_time_s, 0.0, 1.0)
-        # The ramp's demand leads by the motor's lag (a first-order lag follows a ramp plus lag × its rate exactly
-        # after a transient of that lag): the delivered torque is there when the ramp ends, not 3 lags later.
-        rate = (self.drive_torque_new - self._ramp_from) / sp.torque_ramp_time_s
-        lead = np.where(up < 1.0, self.motor_lag_s * rate, 0.0)
-        demand[rec] = self._ramp_from[rec] + (self.drive_torque_new - self._ramp_from[rec]) * up[rec] + lead[rec]
-        recovered = rec & (up >= 1.0) & np.isnan(self._recovered_s) & (
-            np.abs(meas.drive_torque_n_m - self.drive_torque_new)
-            <= RECOVERED_TOLERANCE * max(self.drive_torque_new, 1.0))
-        self._recovered_s[recovered] = t[recovered]
-        times.mark("torque_recovered_s", recovered, t)
-        finished = rec & (t - self._recovered_s >= sp.settle_time_s - 1e-12)
-        machine.enter(finished, ShiftPhase.DONE, t)
-        demand[machine.phase == ShiftPhase.DONE] = self.drive_torque_new
+        rec = machine.phase == _TORQUE_RECOVERY_I
+        if rec.any():  # (nothing below changes anything of the others)
+            up = np.clip((t - self._ramp_start) / sp.torque_ramp_time_s, 0.0, 1.0)
+            # The ramp's demand leads by the motor's lag (a first-order lag follows a ramp plus lag × its rate
+            # exactly after a transient of that lag): the delivered torque is there when the ramp ends, not 3 lags
+            # later.
+            rate = (self.drive_torque_new - self._ramp_from) / sp.torque_ramp_time_s
+            lead = np.where(up < 1.0, self.motor_lag_s * rate, 0.0)
+            demand[rec] = self._ramp_from[rec] + (self.drive_torque_new - self._ramp_from[rec]) * up[rec] + lead[rec]
+            recovered = rec & (up >= 1.0) & np.isnan(self._recovered_s) & (
+                np.abs(meas.drive_torque_n_m - self.drive_torque_new)
+                <= RECOVERED_TOLERANCE * max(self.drive_torque_new, 1.0))
+            self._recovered_s[recovered] = t[recovered]
+            times.mark("torque_recovered_s", recovered, t)
+            finished = rec & (t - self._recovered_s >= sp.settle_time_s - 1e-12)
+            if finished.any():
+                machine.enter(finished, _DONE, t)
+        demand[machine.phase == _DONE_I] = self.drive_torque_new
         demand[self._refused_in_gear] = self.drive_torque_old
         demand = np.clip(demand, -p.drive_motor.torque_limit_n_m, p.drive_motor.torque_limit_n_m)
         self._last_demand = demand
@@ -212,7 +221,7 @@ class ShiftSequencer:
         ph = machine.phase
         sig.update({
             "phase": ph.astype(float),
-            "tracking_active": ((ph >= ShiftPhase.DISENGAGE) & (ph <= ShiftPhase.TORQUE_RECOVERY)).astype(float),
+            "tracking_active": ((ph >= _DISENGAGE_I) & (ph <= _TORQUE_RECOVERY_I)).astype(float),
             "delta_omega_rad_per_s": tick.d_omega,
             "delta_theta_rad": geometry.wrap_relative_angle(tick.d_theta, p.teeth),
             "planned_arrival_s": times.planned_arrival_s.copy(),

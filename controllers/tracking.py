@@ -30,6 +30,9 @@ class TrackingLaw(enum.Enum):
     PID = "pid"
 
 
+_BACKSTEPPING = TrackingLaw.BACKSTEPPING  # a module constant: an Enum member's lookup costs a microsecond a tick
+
+
 def nominal_model(params: Params) -> NominalModel:
     """The controller's nominal model: the plant's constants times the configured parameter uncertainty."""
     c = params.control
@@ -140,7 +143,7 @@ class ShiftActuatorTracker:
         ref_x = self.trajectory.sample(time_s)
         ref = ref_x / self.finger_m
         z = self.eso.update(shaft_angle_rad, self._u)
-        if self.law is TrackingLaw.BACKSTEPPING:
+        if self.law is _BACKSTEPPING:
             u, self.lyapunov = backstepping_voltage(ref, z[:, :3], z[:, 3], self.model, self.gains,
                                                     self.voltage_limit_v)
         else:

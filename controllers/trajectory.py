@@ -23,6 +23,9 @@ if TYPE_CHECKING:  # the limits module plans with this one
     from nsamt_mj.controllers.nominal import NominalModel
     from nsamt_mj.controllers.sleeve_limits import SleeveLimits
 
+_SEGMENT_COLUMNS = 6
+"""x, ẋ, ẍ and ẍ/2 at a segment's start, its start time and its jerk."""
+
 # Planning tolerance on times [s]: ruckig solves its profiles to ~1e-12 s; a microsecond is far below the 1 ms tick.
 _TIME_TOL_S = 1e-9
 
@@ -64,7 +67,16 @@ class SleeveTrajectory:
         self._ends = np.cumsum(dur, axis=1)
         self._jerk = jerk
         self._states = states
-        for arr in (self._t0, self._dur, self._ends, self._jerk, self._states):
+        self._end = self._ends[:, -1].copy()
+        # What sample() reads of a segment, in one row: its start state, a/2, its start time and its jerk.
+        table = np.empty((nsim, nseg, _SEGMENT_COLUMNS))
+        table[:, :, :3] = states[:, :-1]
+        table[:, :, 3] = states[:, :-1, 2] / 2
+        table[:, :, 4] = self._ends - dur
+        table[:, :, 5] = jerk
+        self._segments = table
+        self._rows = np.arange(nsim)
+        for arr in (self._t0, self._dur, self._ends, self._jerk, self._states, self._end, self._segments):
             arr.setflags(write=False)
 
     @property
@@ -109,21 +121,30 @@ class SleeveTrajectory:
 
     def sample(self, t: np.ndarray) -> np.ndarray:
         """[x, ẋ, ẍ, x'''] (nsim, 4) [m, m/s, m/s², m/s³] of each trajectory at its own time t (nsim,) [s]."""
-        t = batch_array("t", t, (self.nsim,), copy=True)
+        t = np.array(t, dtype=float)
+        if t.shape != (self.nsim,) or not np.isfinite(t).all():
+            t = batch_array("t", t, (self.nsim,))  # the error
         tau = t - self._t0
-        rows = np.arange(self.nsim)
         # The active segment is the first one ending after tau; zero-length segments are skipped by construction.
-        idx = np.minimum(np.sum(self._ends <= tau[:, None], axis=1), self._dur.shape[1] - 1)
-        local = tau - (self._ends[rows, idx] - self._dur[rows, idx])
-        jerk = self._jerk[rows, idx]
+        idx = np.minimum((self._ends <= tau[:, None]).sum(axis=1), self._dur.shape[1] - 1)
+        seg = self._segments[self._rows, idx]
+        x, v, a, half_a, start, jerk = seg.T
+        # _integrate's polynomials, term for term
+        local = tau - start
+        local_jerk = local * jerk
         out = np.empty((self.nsim, 4))
-        out[:, :3] = _integrate(self._states[rows, idx], jerk, local)
+        out[:, 0] = x + local * (v + local * (half_a + local_jerk / 6))
+        out[:, 1] = v + local * (a + local_jerk / 2)
+        out[:, 2] = a + local_jerk
         out[:, 3] = jerk
         before = tau < 0
-        after = tau >= self._ends[:, -1]
-        out[before, :3] = self._states[before, 0]
-        out[after, :3] = self._states[after, -1]
-        out[before | after, 3] = 0.0
+        if before.any():
+            out[before, :3] = self._states[before, 0]
+            out[before, 3] = 0.0
+        after = tau >= self._end
+        if after.any():
+            out[after, :3] = self._states[after, -1]
+            out[after, 3] = 0.0
         return out
 
 

@@ -118,3 +118,15 @@ def test_bad_batch_input_raises() -> None:
     with pytest.raises(ParameterError, match="y"):
         eso.update(np.array([0.0, np.nan]), np.zeros(2))
     assert eso.state.shape == (2, 4)
+
+
+def test_a_non_finite_input_is_refused_before_the_estimate_changes() -> None:
+    """The inputs are checked from the estimate they make (one check a tick); a refused tick changes nothing."""
+    eso = ExtendedStateObserver(MODEL, 300.0, 1e-3, nsim=3)
+    eso.reset(np.array([0.1, 0.2, 0.3]))
+    eso.update(np.array([0.1, 0.21, 0.3]), np.array([1.0, -2.0, 0.5]))
+    before = eso.state
+    for y, u, name in ((np.array([0.1, np.inf, 0.3]), np.zeros(3), "y"), (np.zeros(3), np.array([np.nan, 0, 0]), "u")):
+        with pytest.raises(ParameterError, match=name):
+            eso.update(y, u)
+        np.testing.assert_array_equal(eso.state, before)

@@ -152,3 +152,69 @@ def test_no_gain_fit_in_gear():
     """Where the TCU has not said the motor is free (the vehicle on it), the gain stays at its prior 1."""
     err = _trajectory(P, ticks=40, gain=0.8)
     np.testing.assert_array_equal(err["gain"], 1.0)
+
+
+def _reference_propagate(q: float, x: np.ndarray, p: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The filter's prediction written plainly: F and Q element by element, P = F P Fᵀ + Q with a transposed view."""
+    n = len(h)
+    f = np.zeros((n, 3, 3))
+    f[:, 0, 0] = f[:, 1, 1] = f[:, 2, 2] = 1.0
+    f[:, 0, 1] = f[:, 1, 2] = h
+    f[:, 0, 2] = 0.5 * h * h
+    c = np.zeros((n, 3, 3))
+    c[:, 0, 0] = h**5 / 20
+    c[:, 0, 1] = c[:, 1, 0] = h**4 / 8
+    c[:, 0, 2] = c[:, 2, 0] = h**3 / 6
+    c[:, 1, 1] = h**3 / 3
+    c[:, 1, 2] = c[:, 2, 1] = h**2 / 2
+    c[:, 2, 2] = h
+    return np.einsum("nij,nj->ni", f, x), f @ p @ np.swapaxes(f, 1, 2) + q * c
+
+
+def _random_filter(rng: np.random.Generator, n: int) -> KinematicFilter:
+    a = rng.standard_normal((n, 3, 3)) * 10.0 ** rng.uniform(-4, 2, (n, 3, 1))
+    x = rng.standard_normal((n, 3)) * 10.0 ** rng.uniform(-2, 3, (n, 3))
+    return KinematicFilter(n, 2e7, x, a @ a.swapaxes(1, 2), np.zeros(n))
+
+
+@pytest.mark.parametrize("n", [1, 7, 64, 128])
+def test_prediction_is_bit_for_bit_the_plain_formula(n):
+    """The filter builds F, Fᵀ and Q with fewer array operations and caches them for a step shared by every
+    filter; the numbers stay those of the plain formula, per filter and shared."""
+    rng = np.random.default_rng(n)
+    for _ in range(20):
+        kf = _random_filter(rng, n)
+        h = rng.uniform(0.0, 2e-3, n)
+        h[::5] = 0.0
+        want_x, want_p = _reference_propagate(kf.q, kf.x, kf.p, h)
+        got_x, got_p = kf.propagate(kf.x, kf.p, h)
+        assert np.array_equal(got_x, want_x) and np.array_equal(got_p, want_p)
+        shared = float(rng.uniform(0.0, 2e-3))
+        want_x, want_p = _reference_propagate(kf.q, kf.x, kf.p, np.full(n, shared))
+        for _ in range(2):  # computed, then cached
+            got_x, got_p = kf.propagate(kf.x, kf.p, shared)
+            assert np.array_equal(got_x, want_x) and np.array_equal(got_p, want_p)
+
+
+def test_update_is_bit_for_bit_the_plain_joseph_form():
+    rng = np.random.default_rng(5)
+    for n in (1, 9, 64):
+        for row in (0, 1):
+            kf = _random_filter(rng, n)
+            x0, p0 = kf.x.copy(), kf.p.copy()
+            z = x0[:, row] + rng.standard_normal(n)
+            var = rng.uniform(1e-9, 1e-3, n)
+            mask = rng.uniform(size=n) < 0.7
+            s = p0[:, row, row] + var
+            k = p0[:, :, row] / s[:, None]
+            innov = np.where(mask, z - x0[:, row], 0.0)
+            kh = np.zeros_like(p0)
+            kh[:, :, row] = k
+            a = np.eye(3) - kh
+            want_p = a @ p0 @ np.swapaxes(a, 1, 2) + np.einsum("ni,nj->nij", k, k) * var[:, None, None]
+            kf.update(row, z, var, mask)
+            assert np.array_equal(kf.x, x0 + np.where(mask[:, None], k * innov[:, None], 0.0))
+            assert np.array_equal(kf.p, np.where(mask[:, None, None], want_p, p0))
+            every = KinematicFilter(n, 2e7, x0, p0, np.zeros(n))
+            every.update(row, z, var, None)
+            assert np.array_equal(every.x, x0 + k * (z - x0[:, row])[:, None]) and np.array_equal(every.p, want_p)

@@ -8,7 +8,7 @@ from ruckig import InputParameter, Ruckig, Trajectory
 
 from nsamt_mj.controllers.nominal import NominalModel
 from nsamt_mj.controllers.sleeve_limits import SleeveLimits, actuator_limits
-from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, plan_move, reachable_velocity
+from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, _integrate, plan_move, reachable_velocity
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 from nsamt_mj.params import ShiftActuatorParams
 
@@ -165,3 +165,39 @@ def test_bad_trajectory_input_raises() -> None:
     traj = plan_move(np.zeros(2), np.ones(2) * 0.001, limits=LIMITS)
     with pytest.raises(ParameterError, match="t has shape"):
         traj.sample(np.zeros(3))
+
+
+def _reference_sample(traj: SleeveTrajectory, t: np.ndarray) -> np.ndarray:
+    """Sampling written plainly: the active segment's start state integrated with _integrate, held before and
+    after."""
+    ends = np.cumsum(traj.durations_s, axis=1)
+    states = np.empty((traj.nsim, ends.shape[1] + 1, 3))
+    states[:, 0] = traj.start_state
+    for k in range(ends.shape[1]):
+        states[:, k + 1] = _integrate(states[:, k], traj.jerks_m_per_s3[:, k], traj.durations_s[:, k])
+    tau = t - traj.start_time_s
+    rows = np.arange(traj.nsim)
+    idx = np.minimum(np.sum(ends <= tau[:, None], axis=1), ends.shape[1] - 1)
+    local = tau - (ends[rows, idx] - traj.durations_s[rows, idx])
+    out = np.empty((traj.nsim, 4))
+    out[:, :3] = _integrate(states[rows, idx], traj.jerks_m_per_s3[rows, idx], local)
+    out[:, 3] = traj.jerks_m_per_s3[rows, idx]
+    before, after = tau < 0, tau >= ends[:, -1]
+    out[before, :3] = states[before, 0]
+    out[after, :3] = states[after, -1]
+    out[before | after, 3] = 0.0
+    return out
+
+
+def test_sampling_is_bit_for_bit_the_plain_formula():
+    """sample() reads a segment's start state, start time and jerk from one precomputed row; the numbers stay
+    those of integrating the segment's start state, before, inside and after every trajectory."""
+    rng = np.random.default_rng(11)
+    n = 40
+    x0 = rng.uniform(-X_END, X_END, n)
+    x0[::7] = -0.0
+    traj = plan_move(x0, rng.uniform(-X_END, X_END, n), limits=LIMITS, start_time_s=rng.uniform(0, 0.05, n))
+    end = traj.end_time_s.max()
+    for t in [*np.linspace(-0.01, end + 0.01, 200), *traj.end_time_s[:5], *traj.start_time_s[:5]]:
+        times = np.full(n, t) + rng.uniform(-1e-3, 1e-3, n) * (rng.uniform(size=n) < 0.5)
+        assert np.array_equal(traj.sample(times), _reference_sample(traj, times))
