@@ -170,10 +170,9 @@ class EngagementPlanner:
             return run_ups.arrival(v) if run_ups.feasible(v) else penalty
 
         # Refine the minimum between the grid neighbours (bounded Brent); keep the grid point if it is better.
-        found = scipy.optimize.minimize_scalar(arrival, bounds=(lo_v, hi_v), method="bounded",
-                                               options={"xatol": _SPEED_XTOL_REL * hi_v})
-        if found.fun < t_best:
-            v_best, t_best = float(found.x), float(found.fun)
+        x, fx = _bounded_minimum(arrival, float(lo_v), float(hi_v), _SPEED_XTOL_REL * float(hi_v))
+        if fx < t_best:
+            v_best, t_best = x, fx
         return v_best, t_best
 
     def _speeds(self, start: np.ndarray) -> tuple[float, float, float, float]:
@@ -514,6 +513,87 @@ def _falling_root(f, lo: np.ndarray, hi: np.ndarray, xtol: np.ndarray) -> np.nda
         hi, f_hi = np.where(live & ~below, x, hi), np.where(live & ~below, fx, f_hi)
         side = np.where(live, np.where(below, 1, -1), side)
     return x
+
+
+_BOUNDED_MAX_EVALUATIONS = 500
+"""Evaluations :func:`_bounded_minimum` makes at most (scipy's default for its bounded method)."""
+
+
+def _bounded_minimum(f, lo: float, hi: float, xatol: float) -> tuple[float, float]:
+    """(x, f(x)): the minimum of the scalar f on [lo, hi] by ``scipy.optimize.minimize_scalar(f, bounds=(lo, hi),
+    method="bounded", options={"xatol": xatol})``'s iteration (Brent's parabolic steps safeguarded by golden
+    sections), in Python floats: the same operations in the same order, so the same iterates and the same bits
+    (tests/test_shift_plan_batch.py), without scipy's per-call and numpy's per-operation cost."""
+    sqrt_eps = math.sqrt(2.2e-16)
+    golden_mean = 0.5 * (3.0 - math.sqrt(5.0))
+    a, b = lo, hi
+    fulc = a + golden_mean * (b - a)
+    nfc, xf = fulc, fulc
+    rat = e = 0.0
+    fx = f(xf)
+    num = 1
+    ffulc = fnfc = fx
+    xm = 0.5 * (a + b)
+    tol1 = sqrt_eps * abs(xf) + xatol / 3.0
+    tol2 = 2.0 * tol1
+    while abs(xf - xm) > (tol2 - 0.5 * (b - a)):
+        golden = True
+        if abs(e) > tol1:  # a parabola through the three best points
+            golden = False
+            r = (xf - nfc) * (fx - ffulc)
+            q = (xf - fulc) * (fx - fnfc)
+            p = (xf - fulc) * q - (xf - nfc) * r
+            q = 2.0 * (q - r)
+            if q > 0.0:
+                p = -p
+            q = abs(q)
+            r = e
+            e = rat
+            if abs(p) < abs(0.5 * q * r) and p > q * (a - xf) and p < q * (b - xf):
+                rat = (p + 0.0) / q
+                x = xf + rat
+                if (x - a) < tol2 or (b - x) < tol2:
+                    rat = tol1 * _sign_or_one(xm - xf)
+            else:
+                golden = True
+        if golden:
+            e = a - xf if xf >= xm else b - xf
+            rat = golden_mean * e
+        step = abs(rat)
+        x = xf + _sign_or_one(rat) * (step if step != step or step > tol1 else tol1)  # np.maximum, NaN and all
+        fu = f(x)
+        num += 1
+        if fu <= fx:
+            if x >= xf:
+                a = xf
+            else:
+                b = xf
+            fulc, ffulc = nfc, fnfc
+            nfc, fnfc = xf, fx
+            xf, fx = x, fu
+        else:
+            if x < xf:
+                a = x
+            else:
+                b = x
+            if fu <= fnfc or nfc == xf:
+                fulc, ffulc = nfc, fnfc
+                nfc, fnfc = x, fu
+            elif fu <= ffulc or fulc == xf or fulc == nfc:
+                fulc, ffulc = x, fu
+        xm = 0.5 * (a + b)
+        tol1 = sqrt_eps * abs(xf) + xatol / 3.0
+        tol2 = 2.0 * tol1
+        if num >= _BOUNDED_MAX_EVALUATIONS:
+            break
+    return xf, fx
+
+
+def _sign_or_one(x: float) -> float:
+    """numpy's ``sign(x) + (x == 0)``: ±1, 1 at zero, NaN at NaN."""
+    if x > 0.0 or x == 0.0:
+        return 1.0
+    return -1.0 if x < 0.0 else math.nan
 
 
 def _pulse_1(dv: float, a: float, j: float) -> tuple[float, float]:

@@ -1,8 +1,11 @@
 """The engagement planner's closed form from rest, all simulations at once, against its scalar ruckig path (the
 reference): the same plans within BATCH_TOLERANCE_S, the same refusals."""
 
+import math
+
 import numpy as np
 import pytest
+import scipy.optimize
 
 from nsamt_mj import geometry
 from nsamt_mj.controllers import shift_plan
@@ -205,3 +208,41 @@ def test_a_start_asked_again_gives_a_new_planners_plan_bit_for_bit():
                     for a, b in zip(got, ref, strict=True):
                         np.testing.assert_array_equal(a, b)
             np.testing.assert_array_equal(planner.earliest_arrival_s(start, t0), earliest)
+
+
+def test_bounded_minimum_is_scipys_bit_for_bit():
+    # The earliest arrival of a moving start is refined by scipy's bounded Brent iteration written out in Python
+    # floats: the same minimum, its value and its number of evaluations, on the planner's own arrival functions
+    # (with the penalty of infeasible speeds) and on smooth, kinked, flat and piecewise-constant ones.
+    planner = _planner()
+    cases = []
+    for x in [(-2.0e-3, 0.02, 0.0), (-1.5e-3, 0.01, 0.3), (-3.0e-3, 0.03, -0.5), (-1.8e-3, 0.0308, 0.0122),
+              (-1.3e-3, 0.0297, -0.148)]:
+        run_ups = planner._moving(np.array(x))
+        grid = np.geomspace(1e-4, planner.max_crossing_speed_m_per_s, 48)
+        for k in range(1, 47, 3):
+            penalty = 1.0 + max(run_ups.arrival(v) for v in grid[k - 1:k + 2])
+            cases.append((lambda v, r=run_ups, pen=penalty: r.arrival(v) if r.feasible(v) else pen,
+                          float(grid[k - 1]), float(grid[k + 1]), shift_plan._SPEED_XTOL_REL * float(grid[k + 1])))
+    rng = np.random.default_rng(9)
+    for _ in range(40):
+        c, lo = rng.uniform(-2.0, 2.0), rng.uniform(-3.0, 0.0)
+        hi, tol = lo + rng.uniform(1e-6, 5.0), 10.0 ** rng.uniform(-14, -2)
+        cases += [(lambda v, c=c: (v - c) ** 2, lo, hi, tol), (lambda v, c=c: abs(v - c) + 0.1 * v, lo, hi, tol),
+                  (lambda v, c=c: math.floor(8 * (v - c)) ** 2, lo, hi, tol), (lambda v: 1.0, lo, hi, tol),
+                  (lambda v, c=c: math.cos(3 * v + c), lo, hi, tol)]
+    evaluations = []
+    for f, lo, hi, tol in cases:
+        calls = []
+
+        def counted(v, f=f, calls=calls):
+            calls.append(v)
+            return f(v)
+
+        ref = scipy.optimize.minimize_scalar(counted, bounds=(lo, hi), method="bounded", options={"xatol": tol})
+        n_ref = len(calls)
+        got = shift_plan._bounded_minimum(counted, lo, hi, tol)
+        assert got == (ref.x, ref.fun)
+        assert calls[n_ref:] == calls[:n_ref]  # the same points, in the same order
+        evaluations.append(n_ref)
+    assert max(evaluations) > 20
