@@ -15,7 +15,7 @@ import numpy as np
 from nsamt_mj import geometry
 from nsamt_mj.controllers.alignment import AlignmentController, AlignmentMode
 from nsamt_mj.controllers.phases import PhaseMachine, ShiftPhase
-from nsamt_mj.controllers.shift_plan import EngagementPlanner
+from nsamt_mj.controllers.shift_plan import EngagementPlan, EngagementPlanner
 from nsamt_mj.controllers.shift_times import ShiftTimes
 from nsamt_mj.controllers.strategy import ShiftGeometry, ShiftTick
 from nsamt_mj.controllers.takeup import BacklashTakeup
@@ -266,7 +266,8 @@ class ActiveStrategy:
             return
         s = self.geo.direction.sign
         t = tick.t
-        refs = None  # the references, sampled once at the first re-plan: a re-plan replaces only its own row
+        refs = None  # the references, sampled once at the first re-plan: a re-plan replaces only its own row ...
+        kept: list[tuple[int, EngagementPlan]] = []  # ... so the tracker takes the tick's new plans at once
         for i, want in zip(ids[late], need[late], strict=True):
             if self._refused_plan[i] == self._plans[i] and want >= self._refused_need[i]:
                 continue
@@ -290,7 +291,7 @@ class ActiveStrategy:
                 self._refused_plan[i], self._refused_need[i] = self._plans[i], want
                 continue
             old = self.arrival_s[i]
-            self.tracker.follow_rows(plan.trajectory, one)
+            kept.append((i, plan))
             self._plan_arrival(one, plan.arrival_time_s)
             self._clear_s[i] = plan.clear_time_s[0]
             mask = np.zeros(self.nsim, bool)
@@ -298,6 +299,10 @@ class ActiveStrategy:
             self.machine.note(mask, t, [f"plan stretched by {1e3 * (plan.arrival_time_s[0] - old):.1f} ms before "
                                         f"the old ring was cleared: the drive motor's need grew to "
                                         f"{1e3 * (want - t[i]):.1f} ms from now"])
+        if kept:
+            rows = [plan.segments for _, plan in kept]
+            self.tracker.follow_rows(SleeveTrajectory(*(np.concatenate([r[k] for r in rows]) for k in range(4))),
+                                     np.array([i for i, _ in kept]))
 
     def start_synchronize(self, mask: np.ndarray, tick: ShiftTick) -> None:
         lim = self.params.drive_motor.torque_limit_n_m

@@ -96,6 +96,9 @@ class EngagementPlanner:
         self.clear_m, self.point_b_m, self.end_m = clear_m, point_b_m, end_m
         self._planner = SegmentPlanner(limits)
         self.max_crossing_speed_m_per_s = float(reachable_velocity(np.array([end_m - point_b_m]), limits)[0])
+        self._speed_grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
+        """the crossing speeds the searches for the slowest and the earliest start from."""
+        self._speed_grid.setflags(write=False)
         # The searches of the starts planned from lately, by the start's bytes: a re-plan asks two or three times
         # from one start, and re-plans from rest share theirs. They are functions of the start alone, so a search
         # kept is the search made again, bit for bit.
@@ -133,7 +136,7 @@ class EngagementPlanner:
         """
         if run_ups.slowest is not None:
             return run_ups.slowest
-        grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
+        grid = self._speed_grid
         for k, v in enumerate(grid):
             if run_ups.feasible(v):
                 run_ups.slowest = grid, k
@@ -195,10 +198,8 @@ class EngagementPlanner:
         return out[0], out[1], out[2], out[3]
 
     def _speeds_rest(self, dist: np.ndarray) -> np.ndarray:
-        """:meth:`_speeds` from rest ``dist`` (n,) before neutral, all rows at once: (4, n); one row's kept for
-        the next request from there (a row's speeds do not depend on the others')."""
-        if len(dist) != 1:
-            return self._search_rest(dist)
+        """:meth:`_speeds` from rest ``dist`` (n,) before neutral, all rows at once: (4, n), kept for the next
+        request from there."""
         key = np.asarray(dist, float).tobytes()
         out = self._rest.get(key)
         if out is None:
@@ -209,7 +210,7 @@ class EngagementPlanner:
 
     def _search_rest(self, dist: np.ndarray) -> np.ndarray:
         """:meth:`_speeds_rest`, searched."""
-        grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
+        grid = self._speed_grid
         d = dist[:, None]
         ok = _rest_feasible(d, grid[None, :], self.limits)
         none = ~ok.any(axis=1)
@@ -281,8 +282,8 @@ class EngagementPlanner:
 
         if late_by(v_lo) <= 0:
             return v_lo
-        grid = np.geomspace(v_lo, v_hi, _MOVING_GRID)
-        late = np.array([late_by(v) for v in grid])
+        grid, arrivals = run_ups.on_grid(v_lo, v_hi)
+        late = arrivals - want
         brackets = np.flatnonzero((late[:-1] >= 0) & (late[1:] <= 0))
         for k in brackets[::-1]:
             v = scipy.optimize.brentq(late_by, grid[k], grid[k + 1], xtol=_SPEED_XTOL_REL * grid[k],
@@ -389,6 +390,7 @@ class _RunUps:
         self._start = tuple(float(x) for x in start)  # Python floats: the same arithmetic, without numpy's per-op cost
         self._planner, self._point_b_m = planner, point_b_m
         self._made: dict[float, tuple[float, bool]] = {}
+        self._grids: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
         self.slowest: tuple[np.ndarray, int] | None = None
         """:meth:`EngagementPlanner._slowest` once searched ..."""
         self.earliest: tuple[float, float] | None = None
@@ -400,6 +402,16 @@ class _RunUps:
         if made is None:
             d1, j1, t1 = self._planner.segment_lists(self._start, (0.0, v, 0.0))
             made = self._made[v] = (t1, _min_velocity(self._start, d1, j1) >= -1e-9)
+        return made
+
+    def on_grid(self, v_lo: float, v_hi: float) -> tuple[np.ndarray, np.ndarray]:
+        """:data:`_MOVING_GRID` speeds from v_lo to v_hi (geometrically spaced) and the arrivals t_B − t0 there [s]
+        (NaN where not admissible), made once (the rounds of a re-plan search the same speeds)."""
+        made = self._grids.get((v_lo, v_hi))
+        if made is None:
+            grid = np.geomspace(v_lo, v_hi, _MOVING_GRID)
+            made = self._grids[v_lo, v_hi] = grid, np.array([self.arrival(v) if self.feasible(v) else math.nan
+                                                             for v in grid])
         return made
 
     def feasible(self, v: float) -> bool:
@@ -604,19 +616,26 @@ def _pulse_1(dv: float, a: float, j: float) -> tuple[float, float]:
     return a / j, dv / a - a / j
 
 
-def _pulse_distance_1(v_from: float, v_to: float, a: float, j: float) -> float:
-    """:func:`_pulse_distance` of one speed change, in Python floats."""
-    tj, ta = _pulse_1(v_to - v_from, a, j)
-    return 0.5 * (v_from + v_to) * (2 * tj + ta)
-
-
 def _rest_phases_1(dist: float, v: float, limits: SleeveLimits) -> tuple[float, ...]:
     """The seven phase durations of :func:`_rest_to_speed` for one row, in Python floats: the same operations in the
     same order (its peak found by :func:`_falling_root_1`), so the same bits (tests/test_shift_plan_batch.py)."""
     a, j, v_max = limits.max_acceleration_m_per_s2, limits.max_jerk_m_per_s3, limits.max_velocity_m_per_s
+    short, tj_a = a * a / j, a / j
 
     def cover(vp: float) -> float:
-        return _pulse_distance_1(0.0, vp, a, j) + _pulse_distance_1(vp, v, a, j)
+        # :func:`_pulse_distance` from 0 to vp and from vp to v, its :func:`_pulse_1` written out (the peak's search
+        # calls this thousands of times per chunk; the same operations)
+        up = abs(vp - 0.0)
+        if up <= short:
+            tj, ta = math.sqrt(up / j), 0.0
+        else:
+            tj, ta = tj_a, up / a - tj_a
+        down = abs(v - vp)
+        if down <= short:
+            tj_d, ta_d = math.sqrt(down / j), 0.0
+        else:
+            tj_d, ta_d = tj_a, down / a - tj_a
+        return 0.5 * (0.0 + vp) * (2 * tj + ta) + 0.5 * (vp + v) * (2 * tj_d + ta_d)
 
     top = cover(v_max) <= dist
     if top:
