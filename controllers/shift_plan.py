@@ -31,6 +31,7 @@ from functools import cached_property
 
 import numpy as np
 import scipy.optimize
+from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
 
 from nsamt_mj.controllers.sleeve_limits import SleeveLimits
 from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, reachable_velocity
@@ -95,6 +96,7 @@ class EngagementPlanner:
         self.limits = limits
         self.clear_m, self.point_b_m, self.end_m = clear_m, point_b_m, end_m
         self._planner = SegmentPlanner(limits)
+        self._solver = _RunUpSolver(limits)
         self.max_crossing_speed_m_per_s = float(reachable_velocity(np.array([end_m - point_b_m]), limits)[0])
         self._speed_grid = np.geomspace(_MIN_CROSSING_SPEED_M_PER_S, self.max_crossing_speed_m_per_s, 48)
         """the crossing speeds the searches for the slowest and the earliest start from."""
@@ -124,7 +126,7 @@ class EngagementPlanner:
         if run_ups is None:
             if len(self._run_ups) >= _MEMO_STARTS:
                 self._run_ups.clear()
-            run_ups = self._run_ups[key] = _RunUps(self._planner, start, self.point_b_m)
+            run_ups = self._run_ups[key] = _RunUps(self._solver, start, self.point_b_m)
         return run_ups
 
     def _slowest(self, run_ups: _RunUps) -> tuple[np.ndarray, int]:
@@ -381,14 +383,47 @@ _CRUISE = 11
 """Index of the cruise segment: after the 11 phases of ruckig's run-up profile."""
 
 
+class _RunUpSolver:
+    """ruckig's profiles from a start to neutral at a crossing speed v, as
+    :meth:`~nsamt_mj.controllers.trajectory.SegmentPlanner.segment_lists` makes them (the same request, so the same
+    profile), with the limits, the target's position and acceleration and the start set only when they change: a
+    search asks for hundreds of speeds from one start, and setting ruckig's inputs costs more than solving."""
+
+    def __init__(self, limits: SleeveLimits) -> None:
+        self._otg, self._inp, self._traj = Ruckig(1), InputParameter(1), Trajectory(1)
+        inp = self._inp
+        inp.max_velocity = [limits.max_velocity_m_per_s]
+        inp.max_acceleration = [limits.max_acceleration_m_per_s2]
+        inp.max_jerk = [limits.max_jerk_m_per_s3]
+        inp.target_position, inp.target_acceleration = [0.0], [0.0]
+        inp.minimum_duration = None
+        self._start: tuple[float, float, float] | None = None
+
+    def segment_lists(self, start: tuple[float, float, float], v: float) -> tuple[list[float], list[float], float]:
+        """Durations (11,) and jerks (11,) of the profile from ``start`` to (0, v, 0) and its duration [s]."""
+        inp = self._inp
+        if start is not self._start:  # the very tuple: (0.0, …) == (-0.0, …), which ruckig might tell apart
+            inp.current_position, inp.current_velocity, inp.current_acceleration = [start[0]], [start[1]], [start[2]]
+            self._start = start
+        inp.target_velocity = [v]
+        try:
+            result = self._otg.calculate(inp, self._traj)
+        except RuckigError as exc:
+            raise ParameterError(f"ruckig rejected the request {start} -> {(0.0, v, 0.0)}: {exc}") from None
+        if result not in (Result.Working, Result.Finished):
+            raise InfeasibleRequestError(f"ruckig found no trajectory {start} -> {(0.0, v, 0.0)}: {result}")
+        prof = self._traj.profiles[0][0]
+        return prof.brake.t + prof.t + prof.accel.t, prof.brake.j + prof.j + prof.accel.j, self._traj.duration
+
+
 class _RunUps:
     """The run-ups from one moving ξ-state to neutral at crossing speeds v, each speed's ruckig profile made once
     (its admissibility and its arrival both need it, and the searches ask for a speed more than once)."""
 
-    def __init__(self, planner: SegmentPlanner, start: np.ndarray, point_b_m: float) -> None:
+    def __init__(self, solver: _RunUpSolver, start: np.ndarray, point_b_m: float) -> None:
         self.start = start
         self._start = tuple(float(x) for x in start)  # Python floats: the same arithmetic, without numpy's per-op cost
-        self._planner, self._point_b_m = planner, point_b_m
+        self._solver, self._point_b_m = solver, point_b_m
         self._made: dict[float, tuple[float, bool]] = {}
         self._grids: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
         self.slowest: tuple[np.ndarray, int] | None = None
@@ -400,7 +435,7 @@ class _RunUps:
         """(run-up duration [s], moves forward only) at crossing speed v."""
         made = self._made.get(v)
         if made is None:
-            d1, j1, t1 = self._planner.segment_lists(self._start, (0.0, v, 0.0))
+            d1, j1, t1 = self._solver.segment_lists(self._start, v)
             made = self._made[v] = (t1, _min_velocity(self._start, d1, j1) >= -1e-9)
         return made
 

@@ -11,6 +11,7 @@ from nsamt_mj import geometry
 from nsamt_mj.controllers import shift_plan
 from nsamt_mj.controllers.shift_plan import BATCH_TOLERANCE_S, EngagementPlanner
 from nsamt_mj.controllers.tracking import sleeve_limits
+from nsamt_mj.controllers.trajectory import SegmentPlanner
 from nsamt_mj.errors import InfeasibleRequestError
 from nsamt_mj.params import Params
 
@@ -91,10 +92,11 @@ def _outcome(planner: EngagementPlanner, start: np.ndarray, t0: np.ndarray, arri
 
 
 def test_moving_starts_equal_the_plans_with_every_profile_made_afresh(monkeypatch):
-    # A moving start's run-up profile per crossing speed is made once and reused by the admissibility test, the
-    # arrival and the searches, and kept with the searches for the next request from that start; a request later
-    # than the slowest crossing is refused without searching for the earliest. Against ruckig called anew for every
-    # question by a new planner (the reference), the same plans and refusals bit for bit, asked once and again:
+    # A moving start's run-up profile per crossing speed is made once (by ruckig with only the crossing speed set
+    # anew) and reused by the admissibility test, the arrival and the searches, and kept with the searches for the
+    # next request from that start; a request later than the slowest crossing is refused without searching for the
+    # earliest. Against ruckig called anew for every question by a new planner (the reference), the same plans and
+    # refusals bit for bit, asked once and again:
     # sleeve states along real re-plans (running, accelerating, braking, beyond the clear point, the one that
     # cannot reach neutral forward), arrivals from before the earliest to after the latest.
     starts = [(-2.0e-3, 0.02, 0.0), (-1.5e-3, 0.01, 0.3), (-3.0e-3, 0.03, -0.5), (-0.2e-3, 0.005, 0.0),
@@ -121,13 +123,15 @@ def test_moving_starts_equal_the_plans_with_every_profile_made_afresh(monkeypatc
     fast = outcomes(planner)
     again = outcomes(planner)
 
+    segments = SegmentPlanner(planner.limits)
+
     def afresh(self, v):
-        d1, j1, t1 = self._planner.segments(tuple(self.start), (0.0, v, 0.0))
+        d1, j1, t1 = segments.segments(tuple(self.start), (0.0, v, 0.0))
         return t1, shift_plan._min_velocity(self.start, d1, j1) >= -1e-9
 
     monkeypatch.setattr(shift_plan._RunUps, "_profile", afresh)
     monkeypatch.setattr(EngagementPlanner, "_moving",
-                        lambda self, start: shift_plan._RunUps(self._planner, start, self.point_b_m))
+                        lambda self, start: shift_plan._RunUps(self._solver, start, self.point_b_m))
     ref = outcomes(_planner())
     assert any(isinstance(o, str) and "latest" in o for o in ref) and any(isinstance(o, list) for o in ref)
     assert any(isinstance(o, str) and "no crossing speed reaches neutral" in o for o in ref)
