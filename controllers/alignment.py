@@ -21,10 +21,11 @@ from nsamt_mj.controllers.bang_bang import (
     _best_gap,
     _fixed_time,
     _floats,
+    _least_peak,
+    _least_peak_gap,
     _mean_accel,
     _min_time,
     _nonneg,
-    _plan_fixed_time,
     _positive,
     wrap_angle,
 )
@@ -195,7 +196,7 @@ class AlignmentController:
         k = self._sim_array("gain", gain)
         if np.any(~(k > 0)):
             raise ParameterError(f"gain = {float(np.min(k))!r} is out of range; valid range (0, inf)")
-        self._gain = np.where(self._mask(sims), k, self._gain)
+        self._gain = k if sims is None else np.where(self._mask(sims), k, self._gain)
 
     @property
     def torque_gain(self) -> np.ndarray:
@@ -206,7 +207,9 @@ class AlignmentController:
         """``value`` as a float array of the n simulations (n: nsim unless given)."""
         n = self.nsim if n is None else n
         a = _floats(name, value)
-        if a.ndim > 1 or (a.ndim == 1 and a.shape[0] not in (1, n)):
+        if a.shape == (n,):
+            return a.astype(float)
+        if a.ndim > 1 or (a.ndim == 1 and a.shape[0] != 1):
             raise ParameterError(f"{name} has shape {a.shape}; expected () or ({n},)"
                                  + (" (nsim)" if n == self.nsim else " (one per simulation of sims)"))
         return np.broadcast_to(a, (n,)).astype(float)
@@ -225,8 +228,7 @@ class AlignmentController:
         tau = self._sim_array("tau_s", tau_s)
         if np.any(tau < 0):
             raise ParameterError(f"tau_s = {float(tau.min())!r} is out of range; valid range [0, inf)")
-        m = self._mask(sims)
-        self._tau = np.where(m, tau, self._tau)
+        self._tau = tau if sims is None else np.where(self._mask(sims), tau, self._tau)
 
     @property
     def torque_lag_s(self) -> np.ndarray:
@@ -368,27 +370,27 @@ class AlignmentController:
 
         best = _best_gap(z, y_abs, th, p, limit)
         tau_fixed = np.where(pre, tau_plan, h)  # a dummy horizon where no fixed-time plan is applied
-        least = _plan_fixed_time(z, y_abs, th, p, tau_fixed, limit)
+        least_gap = _least_peak_gap(z, y_abs, th, p, tau_fixed)  # (plan_fixed_time's gap)
+        least, least_feasible = _least_peak(z, y_abs - (th + least_gap * p), tau_fixed, limit)
+        least_k = least_gap.astype(np.int64)
         lock_now = active & ~self._locked
-        k_new = np.where(pre & least.feasible, least.k, best.k)
+        k_new = np.where(pre & least_feasible, least_k, best.k)
         # Of the two gaps either side of where a constant deceleration would end, the least-peak one may start with
         # a short arc that speeds the rings apart (a torque reversal at the start of the synchronisation); the
         # other one, when it is also feasible, brakes from the first tick: prefer it.
-        k_other = np.where(least.k * p + th > y_abs + 0.5 * z * tau_fixed, least.k - 1, least.k + 1)
-        other = _fixed_time(z, y_abs - (th + k_other * p), tau_fixed, limit)
-        least_sol = _fixed_time(z, y_abs - (th + least.k * p), tau_fixed, limit)
+        k_other = np.where(least_k * p + th > y_abs + 0.5 * z * tau_fixed, least_k - 1, least_k + 1)
+        other, other_feasible = _least_peak(z, y_abs - (th + k_other * p), tau_fixed, limit)
         # Only while synchronising (the rings move apart by more than a pitch over the horizon): near rest every
         # gap but the nearest lies beyond a tooth, which must not be crossed once the teeth overlap.
-        reverses = (least_sol.profile.first_sign * z > 0) & (least_sol.profile.switch_time_s > 0) & (
-            np.abs(z) * tau_fixed > p)
-        brakes = (other.profile.first_sign * z <= 0) & other.feasible
-        k_new = np.where(pre & least.feasible & reverses & brakes, k_other, k_new)
+        reverses = (least.first_sign * z > 0) & (least.switch_time_s > 0) & (np.abs(z) * tau_fixed > p)
+        brakes = (other.first_sign * z <= 0) & other_feasible
+        k_new = np.where(pre & least_feasible & reverses & brakes, k_other, k_new)
         k = np.where(lock_now, k_new, self._k)
         fixed = _fixed_time(z, y_abs - (th + k * p), tau_fixed, limit)
-        relock = pre & self._locked & ~fixed.feasible & least.feasible
-        k = np.where(relock, least.k, k)
+        relock = pre & self._locked & ~fixed.feasible & least_feasible
+        k = np.where(relock, least_k, k)
         fixed = FixedTimeSolution(
-            BangBangProfile(*(np.where(relock, a, b) for a, b in zip(least.profile, fixed.profile, strict=True))),
+            BangBangProfile(*(np.where(relock, a, b) for a, b in zip(least, fixed.profile, strict=True))),
             fixed.feasible | relock, fixed.min_time_s)
         target = th + k * p
         y = y_abs - target

@@ -302,6 +302,12 @@ class FixedTimeSolution(NamedTuple):
 
 
 def _fixed_time(v: np.ndarray, x: np.ndarray, tau: np.ndarray, a: np.ndarray) -> FixedTimeSolution:
+    profile, feasible = _least_peak(v, x, tau, a)
+    return FixedTimeSolution(profile, feasible, _min_time(v, x, a).time_s)
+
+
+def _least_peak(v: np.ndarray, x: np.ndarray, tau: np.ndarray, a: np.ndarray) -> tuple[BangBangProfile, np.ndarray]:
+    """:func:`_fixed_time`'s profile and feasibility, without the minimum time."""
     # Two arcs ±A of durations t1 + t2 = τ: Δω gives σA(t1 − t2) = −v0, Δθ gives x0 + v0τ/2 + σAτ²/4 − v0²/(4σA) = 0,
     # i.e. τ²(σA)² + 2b(σA) − v0² = 0 with b = 2x0 + v0τ. The roots have opposite signs and |product| = v0²/τ²; only
     # the larger one has |v0|/A ≤ τ (arcs of nonnegative length): A* = (|b| + √(b² + v0²τ²))/τ², σ = −sign(b).
@@ -313,8 +319,7 @@ def _fixed_time(v: np.ndarray, x: np.ndarray, tau: np.ndarray, a: np.ndarray) ->
         peak = np.where(moving & (tau <= 0), np.inf, peak)
         lead = np.where(moving & (tau > 0), v / (sign * peak), 0.0)
     switch = np.clip(0.5 * (tau - lead), 0.0, tau)
-    feasible = peak <= a * (1.0 + _FEASIBLE_RTOL)
-    return FixedTimeSolution(BangBangProfile(sign, peak, switch, tau), feasible, _min_time(v, x, a).time_s)
+    return BangBangProfile(sign, peak, switch, tau), peak <= a * (1.0 + _FEASIBLE_RTOL)
 
 
 def fixed_time_to_target(omega0: ArrayLike, theta_err0: ArrayLike, remaining_time: ArrayLike,
@@ -351,11 +356,16 @@ class GapPlan(NamedTuple):
     """earliest time any gap can be reached [s] (:func:`earliest_arrival`): the least feasible remaining time."""
 
 
-def _plan_fixed_time(v: np.ndarray, d: np.ndarray, th: np.ndarray, p: np.ndarray, tau: np.ndarray,
-                     a: np.ndarray) -> GapPlan:
+def _least_peak_gap(v: np.ndarray, d: np.ndarray, th: np.ndarray, p: np.ndarray, tau: np.ndarray) -> np.ndarray:
+    """The index (float) of the gap reached at τ with the least peak (:func:`plan_fixed_time`)."""
     # A* rises strictly with |b| = 2|d + vτ/2 − target|, so the least-peak gap is the one nearest to d + vτ/2 (where
     # a constant deceleration to Δω = 0 in τ would end); ties (exactly half a pitch) go to the upper gap.
-    k = np.floor((d + 0.5 * v * tau - th) / p + 0.5)
+    return np.floor((d + 0.5 * v * tau - th) / p + 0.5)
+
+
+def _plan_fixed_time(v: np.ndarray, d: np.ndarray, th: np.ndarray, p: np.ndarray, tau: np.ndarray,
+                     a: np.ndarray) -> GapPlan:
+    k = _least_peak_gap(v, d, th, p, tau)
     target = th + k * p
     sol = _fixed_time(v, d - target, tau, a)
     return GapPlan(k.astype(np.int64), target, sol.profile, sol.feasible, _best_gap(v, d, th, p, a).time_s)
