@@ -35,6 +35,8 @@ from nsamt_mj.params import Params, SensorParams
 
 _MASK64 = np.uint64(0xFFFFFFFFFFFFFFFF)
 _CHANNELS = {"resolver": 1, "torque": 2, "shift_angle": 3, "tone_pitch": 4}
+_TICK_CHANNELS = ("resolver", "torque", "shift_angle")
+"""The channels drawn every tick, in the order of the rows of :class:`_TickNoise`."""
 
 
 def _splitmix64(x: np.ndarray) -> np.ndarray:
@@ -58,12 +60,13 @@ def standard_normal(seed: int, sim_ids: np.ndarray, channel: int, counter: np.nd
 class NoiseStream:
     """:func:`standard_normal` of one seed, channel and set of simulation ids, their stream keys hashed once (the
     samplers draw every tick): ``NoiseStream(seed, ids, channel).draw(k)`` is ``standard_normal(seed, ids,
-    channel, k)`` bit for bit."""
+    channel, k)`` bit for bit. ``channel`` may be an array broadcast against ``sim_ids`` (several channels' streams
+    at once)."""
 
-    def __init__(self, seed: int, sim_ids: np.ndarray, channel: int) -> None:
+    def __init__(self, seed: int, sim_ids: np.ndarray, channel: int | np.ndarray) -> None:
         ids = np.asarray(sim_ids, dtype=np.uint64)
         with np.errstate(over="ignore"):
-            key = _splitmix64(np.uint64(seed) * np.uint64(0x100000001B3) + np.uint64(channel))
+            key = _splitmix64(np.uint64(seed) * np.uint64(0x100000001B3) + np.asarray(channel, dtype=np.uint64))
             self._base = _splitmix64(key ^ (ids * np.uint64(0xD1B54A32D192ED03)))
 
     def draw(self, counter: np.ndarray | int) -> np.ndarray:
@@ -87,23 +90,23 @@ short run draws little that it never reads."""
 
 
 class _TickNoise:
-    """The noise of one channel at the tick counters 0, 1, 2, … read in order: ``at(k)`` (nsim,) is
-    ``NoiseStream(seed, ids, channel).draw(k)`` bit for bit (tested).
+    """The noise of some channels at the tick counters 0, 1, 2, … read in order: ``at(k)`` (channels, nsim), its row
+    c ``NoiseStream(seed, ids, channels[c]).draw(k)`` bit for bit (tested).
 
-    ``block`` ticks are drawn ahead in one call, the same elementwise operations on a (block, nsim) array, so that a
-    tick's samples are one contiguous row.
+    ``block`` ticks are drawn ahead in one call, the same elementwise operations on a (block, channels, nsim) array,
+    so that a tick's samples are contiguous.
     """
 
-    def __init__(self, seed: int, sim_ids: np.ndarray, channel: int, *, block: int) -> None:
+    def __init__(self, seed: int, sim_ids: np.ndarray, channels: tuple[int, ...], *, block: int) -> None:
         self.block = block
-        self._stream = NoiseStream(seed, sim_ids[None, :], channel)
+        self._stream = NoiseStream(seed, sim_ids[None, None, :], np.asarray(channels)[None, :, None])
         self._k0 = 0
         self._values: np.ndarray | None = None
 
     def at(self, k: int) -> np.ndarray:
         if self._values is None or not self._k0 <= k < self._k0 + self.block:
             self._k0 = k
-            self._values = self._stream.draw(np.arange(k, k + self.block)[:, None])
+            self._values = self._stream.draw(np.arange(k, k + self.block)[:, None, None])
         return self._values[k - self._k0]
 
 
@@ -162,13 +165,14 @@ class _History:
     linearly interpolated.
 
     The samples live in a buffer of four times that length, appended at its end and moved back to its start only when
-    it is full, so an append copies the new samples, not the whole history.
+    it is full, so an append copies the new samples, not the whole history. The buffer is time-major, (time,
+    channels, nsim): the two samples an interpolation reads are two contiguous rows.
     """
 
     def __init__(self, channels: int, nsim: int, keep: int) -> None:
         self.keep = keep
         self._times = np.full(4 * keep, -np.inf)
-        self._values = np.zeros((channels, nsim, 4 * keep))
+        self._values = np.zeros((4 * keep, channels, nsim))
         self._end = keep
 
     @property
@@ -177,7 +181,7 @@ class _History:
 
     @property
     def values(self) -> np.ndarray:
-        return self._values[:, :, self._end - self.keep:self._end]
+        return self._values[self._end - self.keep:self._end].transpose(1, 2, 0)
 
     def reset(self, time_s: float, value: np.ndarray, rate: np.ndarray, step_s: float) -> None:
         """A history of ``value`` changing at ``rate`` (channels, nsim) up to ``time_s``, one sample per ``step_s``."""
@@ -192,29 +196,40 @@ class _History:
             self._end = keep
             self.times[:] = times[-keep:]
             for c, v in enumerate(values):
-                self._values[c, :, :keep] = v[:, -keep:]
+                self._values[:keep, c] = v[:, -keep:].T
             return
         if self._end + n > len(self._times):
             self._times[:keep - n] = self._times[self._end - keep + n:self._end]
-            self._values[:, :, :keep - n] = self._values[:, :, self._end - keep + n:self._end]
+            self._values[:keep - n] = self._values[self._end - keep + n:self._end]
             self._end = keep - n
         end = self._end
         self._times[end:end + n] = times
         for c, v in enumerate(values):
-            self._values[c, :, end:end + n] = v
+            self._values[end:end + n, c] = v.T
         self._end = end + n
+
+    def push(self, time_s: float, values: np.ndarray) -> None:
+        """One sample of every channel, (channels, nsim), at ``time_s``."""
+        if self._end == len(self._times):
+            keep = self.keep
+            self._times[:keep - 1] = self._times[self._end - keep + 1:]
+            self._values[:keep - 1] = self._values[self._end - keep + 1:]
+            self._end = keep - 1
+        self._times[self._end] = time_s
+        self._values[self._end] = values
+        self._end += 1
 
     def at(self, t: float) -> np.ndarray:
         """Values at time t (clamped to the kept span) (channels, nsim)."""
         start, end = self._end - self.keep, self._end
         j = int(self._times[start:end].searchsorted(t, side="right"))
         if j <= 0:
-            return self._values[:, :, start].copy()
+            return self._values[start].copy()
         if j >= self.keep:
-            return self._values[:, :, end - 1].copy()
+            return self._values[end - 1].copy()
         t0, t1 = self._times[start + j - 1], self._times[start + j]
         w = 0.0 if t1 <= t0 else (t - t0) / (t1 - t0)
-        v0, v1 = self._values[:, :, start + j - 1], self._values[:, :, start + j]
+        v0, v1 = self._values[start + j - 1], self._values[start + j]
         return v0 + w * (v1 - v0)
 
 
@@ -250,8 +265,12 @@ class SensorModels:
         self._tooth_error = p.tone_wheel_pitch_error_rad * standard_normal(
             p.seed, self.sim_ids[:, None], _CHANNELS["tone_pitch"], np.arange(n)[None, :])
         block = min(TICK_NOISE_BLOCK, max(1, NOISE_BLOCK_SAMPLES // nsim))
-        self._noise = {name: _TickNoise(p.seed, self.sim_ids, _CHANNELS[name], block=block)
-                       for name in ("resolver", "torque", "shift_angle")}
+        self._noise = _TickNoise(p.seed, self.sim_ids, tuple(_CHANNELS[c] for c in _TICK_CHANNELS), block=block)
+        # The inverter's two channels in one expression, value / gain + noise: the resolver angle's gain is 1, which
+        # leaves it exactly as it is.
+        self._inverter_gain = np.array([[1.0], [self.torque_gain]])
+        self._inverter_noise = np.array([[p.resolver_noise_electrical_rad / p.resolver_pole_pairs],
+                                         [p.torque_estimate_noise_n_m]])
         self._edges = _Edges.none()
         self._last_out = np.zeros(nsim)
         self._last_out_t = 0.0
@@ -261,7 +280,6 @@ class SensorModels:
         self._can: deque[tuple[np.ndarray, ...]] = deque()
         self._local: deque[tuple[np.ndarray, ...]] = deque()
         self._started = False
-        self._now = np.zeros(1)
 
     # ------------------------------------------------------------------------------------------ feeding
     def reset(self, truth: Truth) -> None:
@@ -277,11 +295,16 @@ class SensorModels:
         self._started = True
 
     def observe(self, steps: StepAngles) -> None:
-        """Take in the per-step samples of the tick that just ran (times increasing, after the last ones)."""
+        """Take in the per-step samples of the tick that just ran (times increasing, after the last ones; the next
+        read is at or after the last of them)."""
         if not self._started:
             raise ParameterError("SensorModels.observe before reset: call reset with the initial truth first")
-        self._inverter.append(steps.time_s, steps.motor_angle_rad, steps.drive_torque_n_m)
-        self._add_edges(steps.time_s, steps.output_angle_rad)
+        times = steps.time_s
+        # A read comes at or after the last sample and interpolates resolver_latency_s before it: of this tick's
+        # samples it can use only the last one at or before (last − latency) and those after it.
+        first = max(int(times.searchsorted(times[-1] - self.p.resolver_latency_s, side="right")) - 1, 0)
+        self._inverter.append(times[first:], steps.motor_angle_rad[:, first:], steps.drive_torque_n_m[:, first:])
+        self._add_edges(times, steps.output_angle_rad)
 
     def _add_edges(self, times: np.ndarray, angles: np.ndarray) -> None:
         """Tone-wheel edges between the last sample and ``angles`` (nsim, S) at ``times`` (S,)."""
@@ -310,8 +333,9 @@ class SensorModels:
         sims, steps = np.divmod(first, w)
         after = first + 1
         k0, k1 = k[first], k[after]
-        tooth = np.where(k1 > k0, k0 + 1, k0)
-        edge_angle = tooth * self._pitch
+        tooth = np.add(k0, 1.0, out=k0, where=k1 > k0)  # the tooth ahead when turning forward, else its own
+        edges = np.empty((2, len(first)))  # (time, nominal angle) of each edge
+        edge_angle = np.multiply(tooth, self._pitch, out=edges[1])
         a0 = a[first]
         da = a[after] - a0
         ta = t[steps]
@@ -324,8 +348,10 @@ class SensorModels:
         t_edge = ta + frac * span_s + err / speed
         res = self.p.tone_wheel_timer_resolution_s
         if res > 0:
-            t_edge = np.floor(t_edge / res + 1e-9) * res
-        self._edges = self._edges.add(sims, t_edge, edge_angle)
+            np.multiply(np.floor(t_edge / res + 1e-9), res, out=edges[0])
+        else:
+            edges[0] = t_edge
+        self._edges = self._edges.add(sims, edges)
 
     # ------------------------------------------------------------------------------------------ reading
     def read(self, truth: Truth) -> Readings:
@@ -344,20 +370,17 @@ class SensorModels:
         p = self.p
         k = self._tick
         self._tick += 1
-        self._now[0] = t
-        self._inverter.append(self._now, truth.motor_angle_rad[:, None], truth.drive_torque_n_m[:, None])
+        self._inverter.push(t, (truth.motor_angle_rad, truth.drive_torque_n_m))
         # Inverter: resolver and torque estimate, sampled resolver_latency_s before the message.
         t_res = t - p.resolver_latency_s
-        theta_m, torque = self._inverter.at(t_res)
-        noise = p.resolver_noise_electrical_rad / p.resolver_pole_pairs
-        theta_m = quantise(theta_m + noise * self._noise["resolver"].at(k), resolver_step_rad(p))
-        torque = torque / self.torque_gain + p.torque_estimate_noise_n_m * self._noise["torque"].at(k)
-        inverter = (theta_m, np.full(n, t_res), torque, np.full(n, t_res))
+        noise = self._noise.at(k)
+        estimate = self._inverter.at(t_res) / self._inverter_gain + self._inverter_noise * noise[:2]
+        theta_m = quantise(estimate[0], resolver_step_rad(p))
+        inverter = (theta_m, np.full(n, t_res), estimate[1], np.full(n, t_res))
         # TCU inputs: the edges that have reached it, the shift-shaft angle now.
         delivered, self._edges = self._edges.split(t - p.tone_wheel_latency_s + 1e-12)
         edge_t, edge_a = delivered.dense(n)
-        shift = quantise(truth.shift_shaft_angle_rad + p.shift_angle_noise_rad * self._noise["shift_angle"].at(k),
-                         shift_angle_step_rad(p))
+        shift = quantise(truth.shift_shaft_angle_rad + p.shift_angle_noise_rad * noise[2], shift_angle_step_rad(p))
         local = (edge_a, edge_t, shift, full)
         theta_m, t_m, torque, t_tq = _delay(self._can, inverter, p.can_delay_ticks)
         edge_a, edge_t, shift, t_s = _delay(self._local, local, p.local_delay_ticks, edges=(0, 1))
@@ -367,35 +390,32 @@ class SensorModels:
 
 @dataclass(frozen=True)
 class _Edges:
-    """Tone-wheel edges waiting for the TCU, flat: simulation (m,), time [s] (m,), nominal angle [rad] (m,), in the
+    """Tone-wheel edges waiting for the TCU, flat: simulation (m,) and (time [s], nominal angle [rad]) (2, m), in the
     order (simulation, time), equal times in the order they were found."""
 
     sims: np.ndarray
-    times: np.ndarray
-    angles: np.ndarray
+    values: np.ndarray
 
     @staticmethod
     def none() -> _Edges:
-        return _Edges(np.zeros(0, np.intp), np.zeros(0), np.zeros(0))
+        return _Edges(np.zeros(0, np.intp), np.zeros((2, 0)))
 
-    def add(self, sims: np.ndarray, times: np.ndarray, angles: np.ndarray) -> _Edges:
+    def add(self, sims: np.ndarray, values: np.ndarray) -> _Edges:
         """These edges and new ones (simulations non-decreasing, each simulation's in the order found)."""
         if len(self.sims):
             sims = np.concatenate([self.sims, sims])
-            times = np.concatenate([self.times, times])
-            angles = np.concatenate([self.angles, angles])
+            values = np.concatenate([self.values, values], axis=1)
         # lexsort is stable: a tie keeps the waiting edge first, then the order found.
-        order = np.lexsort((times, sims))
-        return _Edges(sims[order], times[order], angles[order])
+        order = np.lexsort((values[0], sims))
+        return _Edges(sims[order], values[:, order])
 
     def split(self, time_s: float) -> tuple[_Edges, _Edges]:
         """(the edges at or before ``time_s``, the others), each in the same order."""
-        ready = self.times <= time_s
-        if ready.all():
+        if not len(self.sims) or self.values[0].max() <= time_s:  # all of them (a NaN time never is)
             return self, _Edges.none()
+        ready = self.values[0] <= time_s
         wait = ~ready
-        return (_Edges(self.sims[ready], self.times[ready], self.angles[ready]),
-                _Edges(self.sims[wait], self.times[wait], self.angles[wait]))
+        return _Edges(self.sims[ready], self.values[:, ready]), _Edges(self.sims[wait], self.values[:, wait])
 
     def dense(self, nsim: int) -> tuple[np.ndarray, np.ndarray]:
         """(times, angles) (nsim, E): each simulation's edges from the left in order, NaN after them; E is the most
@@ -404,12 +424,9 @@ class _Edges:
         if m == 0:
             return np.full((nsim, 1), np.nan), np.full((nsim, 1), np.nan)
         cols = np.arange(m) - self.sims.searchsorted(self.sims)  # place in its simulation's row
-        width = int(cols.max()) + 1
-        t = np.full((nsim, width), np.nan)
-        a = np.full((nsim, width), np.nan)
-        t[self.sims, cols] = self.times
-        a[self.sims, cols] = self.angles
-        return t, a
+        out = np.full((2, nsim, int(cols.max()) + 1), np.nan)
+        out[:, self.sims, cols] = self.values
+        return out[0], out[1]
 
 
 def _delay(queue: deque, sample: tuple[np.ndarray, ...], ticks: int, *, edges: tuple[int, ...] = ()

@@ -74,11 +74,14 @@ def test_the_history_keeps_the_last_samples_as_a_shifted_window_would():
     fast.append(np.arange(-keep + 1, 1) * 1e-3, np.zeros((nsim, keep)), np.zeros((nsim, keep)))
     for h in slow:  # filled, as after SensorModels.reset
         h.append(np.arange(-keep + 1, 1) * 1e-3, np.zeros((nsim, keep)))
-    for n in [1, 5, 1, 1, 10, 3, 11, 12, 1, 7, 7, 7, 2, 1, 1, 1, 9] * 3:
+    for i, n in enumerate([1, 5, 1, 1, 10, 3, 11, 12, 1, 7, 7, 7, 2, 1, 1, 1, 9] * 3):
         times = t + np.arange(1, n + 1) * 1e-3
         t = float(times[-1])
         values = rng.normal(size=(2, nsim, n))
-        fast.append(times, *values)
+        if n == 1 and i % 2:
+            fast.push(t, values[:, :, 0])
+        else:
+            fast.append(times, *values)
         for h, v in zip(slow, values, strict=True):
             h.append(times, v)
         for c, h in enumerate(slow):
@@ -100,10 +103,13 @@ def test_the_history_keeps_the_last_samples_as_a_shifted_window_would():
 @pytest.mark.parametrize("ids", [[4], [0, 3, 7, 2**40]])
 def test_tick_noise_drawn_in_blocks_is_the_streams_draw_bit_for_bit(ids):
     ids = np.array(ids, np.uint64)
-    stream = NoiseStream(11, ids, 3)
-    block = _TickNoise(11, ids, 3, block=16)
+    channels = (1, 3, 2)
+    streams = [NoiseStream(11, ids, c) for c in channels]
+    block = _TickNoise(11, ids, channels, block=16)
     for k in [*range(40), 0, 1, 100]:  # in order, then a restart and a jump
-        np.testing.assert_array_equal(block.at(k), stream.draw(k))
+        got = block.at(k)
+        for row, stream in zip(got, streams, strict=True):
+            np.testing.assert_array_equal(row, stream.draw(k))
 
 
 def test_quantise_rounds_as_np_round_does():
@@ -149,7 +155,7 @@ def test_waiting_edges_are_delivered_as_per_simulation_sorted_lists_would():
         times = np.round(tick * 1e-3 + rng.normal(scale=1e-3, size=m), 4)
         angles = rng.normal(size=m)
         if m:
-            fast = fast.add(sims, times, angles)
+            fast = fast.add(sims, np.stack([times, angles]))
             slow.add(sims, times, angles)
         delivered, fast = fast.split(tick * 1e-3 - 0.5e-3)
         got, want = delivered.dense(nsim), slow.take(tick * 1e-3 - 0.5e-3)
@@ -204,6 +210,66 @@ def test_tone_wheel_edges_are_found_as_on_shifted_sample_arrays():
         order = np.lexsort((want[1], want[0]))
         sm.observe(StepAngles(times, angles, np.zeros((nsim, s)), np.zeros((nsim, s))))
         got, sm._edges = sm._edges.split(np.inf)
-        for g, w in zip((got.sims, got.times, got.angles), want, strict=True):
+        for g, w in zip((got.sims, *got.values), want, strict=True):
             np.testing.assert_array_equal(np.asarray(g).view(np.uint64), np.asarray(w)[order].view(np.uint64))
         last, last_t = angles[:, -1], float(times[-1])
+
+
+@pytest.mark.parametrize("latency_s", [0.0, 1e-4, 3.3e-4, 2.5e-3])
+@pytest.mark.parametrize("first_step", [0, 1])
+def test_the_inverter_reads_its_formulas_on_every_sample(latency_s, first_step):
+    """The resolver angle and torque estimate: the exact samples (every step's and every tick's truth) interpolated
+    resolver_latency_s back, noise of their channels' streams, quantised / divided by the plant's gain; the history
+    keeping only the samples a read can use changes no bit. The steps' samples at their starts (as the closed loop
+    gives them) or at their ends (the last one at the next read's time)."""
+    p = Params().replace(sensors={"resolver_latency_s": latency_s, "can_delay_ticks": 0, "seed": 9},
+                         drive_motor={"true_torque_gain": 0.9})
+    dt, s, period = p.simulation.timestep_s, p.simulation.substeps, p.simulation.control_period_s
+    nsim = 3
+    ids = np.array([5, 0, 17])
+    sm = SensorModels(p, nsim, sim_ids=ids)
+    w = np.array([300.0, -120.0, 40.0])
+
+    def motor(t):
+        return w[:, None] * t + 0.3 * np.sin(200.0 * t + np.arange(nsim)[:, None])
+
+    def torque(t):
+        return 50.0 * np.cos(90.0 * t + np.arange(nsim)[:, None])
+
+    z = np.zeros(nsim)
+    sm.reset(Truth(0.0, z, z, motor(np.zeros(1))[:, 0], w.copy(), z, torque(np.zeros(1))[:, 0]))
+    all_t, all_m, all_q = [], [], []
+    for k in range(12):
+        t = k * period
+        now = np.array([t])
+        truth = Truth(t, z, z, motor(now)[:, 0], w.copy(), z, torque(now)[:, 0])
+        all_t.append(now)
+        all_m.append(motor(now))
+        all_q.append(torque(now))
+        r = sm.read(truth)
+        times = np.concatenate(all_t)
+        t_res = t - latency_s
+        if k >= 4:
+            j = int(np.searchsorted(times, t_res, side="right"))
+            if j >= len(times):
+                m_ref, q_ref = np.concatenate(all_m, axis=1)[:, -1], np.concatenate(all_q, axis=1)[:, -1]
+            else:
+                t0, t1 = times[j - 1], times[j]
+                wt = 0.0 if t1 <= t0 else (t_res - t0) / (t1 - t0)
+                m, q = np.concatenate(all_m, axis=1), np.concatenate(all_q, axis=1)
+                m_ref = m[:, j - 1] + wt * (m[:, j] - m[:, j - 1])
+                q_ref = q[:, j - 1] + wt * (q[:, j] - q[:, j - 1])
+            sp = p.sensors
+            theta = quantise(m_ref + sp.resolver_noise_electrical_rad / sp.resolver_pole_pairs
+                             * standard_normal(sp.seed, ids, 1, k), sp.resolver_step_rad)
+            tq = q_ref / 0.9 + sp.torque_estimate_noise_n_m * standard_normal(sp.seed, ids, 2, k)
+            np.testing.assert_array_equal(r.motor_angle_rad, theta)
+            np.testing.assert_array_equal(r.drive_torque_n_m, tq)
+            np.testing.assert_array_equal(r.motor_time_s, np.full(nsim, t_res))
+        ts = t + dt * np.arange(first_step, s + first_step)
+        if first_step:
+            ts[-1] = (k + 1) * period  # the next read's time exactly, not an ulp after it
+        sm.observe(StepAngles(ts, np.zeros((nsim, s)), motor(ts), torque(ts)))
+        all_t.append(ts)
+        all_m.append(motor(ts))
+        all_q.append(torque(ts))
