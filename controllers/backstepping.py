@@ -87,9 +87,9 @@ def backstepping_voltage(reference: np.ndarray, state: np.ndarray, disturbance: 
     u = (ref[:, 3] + (1 + l1 * l2) * e_dot + (l1 + l2) * e_ddot + delta + l3 * eta
          - model.a_per_s2 * x[:, 1] - model.b_per_s * x[:, 2] - d) / model.c_rad_per_v_s3
     # Every input reaches u: a non-finite one makes it non-finite, so the inputs are checked only then.
-    if not np.isfinite(u).all():
+    if np.count_nonzero(np.isfinite(u)) != nsim:
         batch_array("reference", ref, (nsim, 4))
         batch_array("state", x, (nsim, 3))
         batch_array("disturbance", d, (nsim,))
     lyapunov = 0.5 * (e**2 + delta**2 + eta**2)
-    return np.clip(u, -voltage_limit_v, voltage_limit_v), lyapunov
+    return u.clip(-voltage_limit_v, voltage_limit_v), lyapunov

@@ -53,7 +53,7 @@ class ConventionalStrategy:
         demand = np.where(sync, speed, demand)
         at_neutral = xi >= -NEUTRAL_TOLERANCE_M
         ready = sync & (np.abs(d_omega) < sp.conventional_speed_threshold_rad_per_s) & at_neutral
-        if ready.any():
+        if np.count_nonzero(ready):
             ids = np.flatnonzero(ready)
             s = self.geo.direction.sign
             traj = plan_move(s * xi[ids], np.full(len(ids), s * self.geo.end_m), limits=self.tracker.limits,

@@ -197,7 +197,7 @@ class ExtendedStateObserver:
         z_pred = (self._z[:, None, :] * self.phi[None, :, :]).sum(axis=2) + u[:, None] * self.gamma
         z = z_pred + (y - z_pred[:, 0])[:, None] * self.gain
         # A non-finite y or u makes z non-finite (each reaches every state): check the inputs only then.
-        if not np.isfinite(z).all():
+        if np.count_nonzero(np.isfinite(z)) != z.size:
             batch_array("y", y, (self.nsim,))
             batch_array("u", u, (self.nsim,))
         self._z = z

@@ -73,6 +73,9 @@ the weight of one second difference, so exact (ideal) samples do not make the fi
 
 
 _EYE3 = np.eye(3)
+# Q(h) = q·h^k/d elementwise; the h² and h entries are set apart (h·h and h exactly, as the power would not be).
+_Q_POWER = np.array([[5.0, 4.0, 3.0], [4.0, 3.0, 1.0], [3.0, 1.0, 1.0]])
+_Q_DIVISOR = np.array([[20.0, 8.0, 6.0], [8.0, 3.0, 1.0], [6.0, 1.0, 1.0]])
 
 
 def _transition(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -81,21 +84,16 @@ def _transition(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     f = np.empty((*h.shape, 3, 3))
     f[...] = _EYE3
     ft = f.copy()
-    half_h2 = 0.5 * h * h
     f[..., 0, 1] = f[..., 1, 2] = ft[..., 1, 0] = ft[..., 2, 1] = h
-    f[..., 0, 2] = ft[..., 2, 0] = half_h2
+    f[..., 0, 2] = ft[..., 2, 0] = 0.5 * h * h
     return f, ft
 
 
 def white_jerk_covariance(h: np.ndarray, q: float) -> np.ndarray:
     r"""Q(h) of the continuous white-jerk model, :math:`q \int_0^h F(s) G G^T F(s)^T ds` (n, 3, 3)."""
     h = np.asarray(h, float)
-    c = np.empty((*h.shape, 3, 3))
-    h3 = h**3
-    c[..., 0, 0] = h**5 / 20
-    c[..., 0, 1] = c[..., 1, 0] = h**4 / 8
-    c[..., 0, 2] = c[..., 2, 0] = h3 / 6
-    c[..., 1, 1] = h3 / 3
+    c = h[..., None, None] ** _Q_POWER
+    c /= _Q_DIVISOR
     c[..., 1, 2] = c[..., 2, 1] = h * h / 2
     c[..., 2, 2] = h
     c *= q
@@ -158,7 +156,8 @@ class KinematicFilter:
         if mask is None:
             h = np.maximum(time_s - self.t, 0.0)
             h0 = float(h[0])
-            self.x, self.p = self.propagate(self.x, self.p, h0 if (h == h0).all() else h, input_increment)
+            shared = np.count_nonzero(h == h0) == self.nsim
+            self.x, self.p = self.propagate(self.x, self.p, h0 if shared else h, input_increment)
             self.t = np.maximum(time_s, self.t)
             return
         h = np.where(mask, np.maximum(time_s - self.t, 0.0), 0.0)
@@ -291,6 +290,8 @@ class DrivelineEstimator:
         # Least squares of the one-report decay a = exp(−h/τ): sums of x·y and x² (prior: the nominal lag).
         self._lag_sxx = np.full(nsim, LAG_MIN_GAP_N_M**2 * 4)
         self._lag_sxy = self._lag_sxx * math.exp(-self.period / self.tau)
+        self._lag_log_a: np.ndarray | None = None
+        """log of the fitted one-report decay, kept while no report adds to the sums."""
         self.torque_gain = np.ones(nsim)
         """the motor's real torque gain κ̂ fitted to its acceleration (module docstring) [-] (nsim,)."""
         self._free = np.zeros(nsim, bool)
@@ -403,9 +404,10 @@ class DrivelineEstimator:
         for j in range(r.output_time_s.shape[1]):
             tj = r.output_time_s[:, j]
             valid = ~np.isnan(tj) & (tj >= self.output.t - 1e-12)
-            if not valid.any():
+            count = np.count_nonzero(valid)
+            if not count:
                 continue
-            if valid.all():  # the masks would select everything
+            if count == self.nsim:  # the masks would select everything
                 self.output.predict(tj, None)
                 angle, speed, mask = r.output_angle_rad[:, j], r.output_speed_rad_per_s[:, j], None
             else:
@@ -429,12 +431,13 @@ class DrivelineEstimator:
         x = self._report - demand
         y = torque_q - demand
         use = np.abs(x) > LAG_MIN_GAP_N_M
-        lam = LAG_FORGETTING
-        self._lag_sxx = np.where(use, lam * self._lag_sxx + x * x, self._lag_sxx)
-        self._lag_sxy = np.where(use, lam * self._lag_sxy + x * y, self._lag_sxy)
-        a = np.clip(self._lag_sxy / self._lag_sxx, 1e-6, 1 - 1e-6)
+        if self._lag_log_a is None or np.count_nonzero(use):  # (else the sums, hence log a, are as they were)
+            lam = LAG_FORGETTING
+            self._lag_sxx = np.where(use, lam * self._lag_sxx + x * x, self._lag_sxx)
+            self._lag_sxy = np.where(use, lam * self._lag_sxy + x * y, self._lag_sxy)
+            self._lag_log_a = np.log((self._lag_sxy / self._lag_sxx).clip(1e-6, 1 - 1e-6))
         lo, hi = LAG_RANGE
-        self.torque_lag_s = np.clip(-h / np.log(a), lo * self.tau, hi * self.tau)
+        self.torque_lag_s = (-h / self._lag_log_a).clip(lo * self.tau, hi * self.tau)
 
     def _fit_gain(self, t_m: float, theta: np.ndarray) -> None:
         """Add the second divided difference ending at the resolver sample (t_m, θ) to the torque-gain fit."""
@@ -445,15 +448,22 @@ class DrivelineEstimator:
         if len(self._gain_samples) < 2 * span + 1:
             return
         (t0, th0, ph0, f0), (t1, th1, ph1, f1), (t2, th2, ph2, f2) = self._gain_samples[::span]
+        use = f0 & f1 & f2
+        count = np.count_nonzero(use)
+        if not count:  # the sums stay, and the gain is already theirs
+            return
         w = (1.0 / ((t0 - t1) * (t0 - t2)), 1.0 / ((t1 - t0) * (t1 - t2)), 1.0 / ((t2 - t0) * (t2 - t1)))
         # Angles differenced relative to the middle sample: the large absolute angle cancels before rounding.
         y = w[0] * (th0 - th1) + w[2] * (th2 - th1)
         x = (w[0] * (ph0 - ph1) + w[2] * (ph2 - ph1)) / self.j_in
         var = (self.motor_var + IDEAL_NOISE**2) * sum(wi * wi for wi in w) + (GAIN_MODEL_ERROR * x) ** 2
-        use = f0 & f1 & f2
-        self._gain_sxx = np.where(use, self._gain_sxx + x * x / var, self._gain_sxx)
-        self._gain_sxy = np.where(use, self._gain_sxy + x * y / var, self._gain_sxy)
-        self.torque_gain = np.clip(self._gain_sxy / self._gain_sxx, *GAIN_RANGE)
+        if count == self.nsim:
+            self._gain_sxx = self._gain_sxx + x * x / var
+            self._gain_sxy = self._gain_sxy + x * y / var
+        else:
+            self._gain_sxx = np.where(use, self._gain_sxx + x * x / var, self._gain_sxx)
+            self._gain_sxy = np.where(use, self._gain_sxy + x * y / var, self._gain_sxy)
+        self.torque_gain = (self._gain_sxy / self._gain_sxx).clip(*GAIN_RANGE)
 
     def _torque_from_report(self, t: float) -> np.ndarray:
         """The delivered torque at t ≥ the last report's time, from that report through the nominal lag."""

@@ -83,6 +83,9 @@ class ShiftSequencer:
         self._started = False
         self._refused_in_gear = np.zeros(nsim, bool)
         """refused at the command: the sleeve stays in the old gear and the motor keeps its torque."""
+        self._hooks = tuple(getattr(self.strategy_impl, name, None)
+                            for name in ("set_motor_lag", "set_motor_gain", "set_estimate_uncertainty"))
+        """the strategy's optional hooks (looked up once: a missing attribute costs a microsecond)."""
         self.motor_lag_s = np.full(nsim, params.drive_motor.torque_time_constant_s)
         """the drive motor's torque lag the recovery ramp leads by [s] (nsim,): the calibrated nominal one until
         :meth:`set_motor_model` gives the TCU's measurement."""
@@ -91,16 +94,17 @@ class ShiftSequencer:
         """The drive motor as the TCU has measured it: its torque lag [s] and real torque gain [-] (nsim,), for the
         recovery ramp and the strategy (where it uses them)."""
         self.motor_lag_s = np.asarray(lag_s, float).copy()
-        for hook, value in (("set_motor_lag", lag_s), ("set_motor_gain", torque_gain)):
-            fn = getattr(self.strategy_impl, hook, None)
-            if fn is not None:
-                fn(value)
+        lag_hook, gain_hook, _ = self._hooks
+        if lag_hook is not None:
+            lag_hook(lag_s)
+        if gain_hook is not None:
+            gain_hook(torque_gain)
 
     def set_estimate_uncertainty(self, delta_theta_std_rad: np.ndarray, delta_omega_std_rad_per_s: np.ndarray
                                  ) -> None:
         """The state estimator's standard deviations of Δθ [rad] and Δω [rad/s] to the target ring (nsim,), for a
         strategy whose margins depend on them."""
-        fn = getattr(self.strategy_impl, "set_estimate_uncertainty", None)
+        fn = self._hooks[2]
         if fn is not None:
             fn(delta_theta_std_rad, delta_omega_std_rad_per_s)
 
@@ -148,7 +152,7 @@ class ShiftSequencer:
         # moves the sleeve 2 µm in the ramp's 10 ms (the flanks' friction under the falling torque at most delays
         # that), and the old ring is cleared 10 ms sooner. A shift the strategy refuses keeps driving in the old gear.
         go = (machine.phase == _DRIVE_I) & (t >= sp.command_time_s - 1e-12)
-        if go.any():
+        if np.count_nonzero(go):
             self._ramp_start[go] = t[go]
             self._ramp_from[go] = self.drive_torque_old
             machine.enter(go, _TORQUE_REDUCTION, t)
@@ -156,22 +160,25 @@ class ShiftSequencer:
             self._refused_in_gear |= go & (machine.phase == _FAILED_I)
 
         # TORQUE_REDUCTION → DISENGAGE when the ramp is over (the flanks unloaded)
-        ramp = np.clip((t - self._ramp_start) / sp.torque_ramp_time_s, 0.0, 1.0)
-        off = (machine.phase == _TORQUE_REDUCTION_I) & (ramp >= 1.0)
-        if off.any():
-            machine.enter(off, _DISENGAGE, t)
+        reducing = machine.phase == _TORQUE_REDUCTION_I
+        ramp = None
+        if np.count_nonzero(reducing):  # (the ramp is read in this phase only)
+            ramp = ((t - self._ramp_start) / sp.torque_ramp_time_s).clip(0.0, 1.0)
+            off = reducing & (ramp >= 1.0)
+            if np.count_nonzero(off):
+                machine.enter(off, _DISENGAGE, t)
         times.mark("neutral_s", (xi >= 0.0) & (machine.phase >= _DISENGAGE_I), t)
 
         # DISENGAGE → SYNCHRONIZE once the old ring is cleared
         clear = (machine.phase == _DISENGAGE_I) & (xi >= g.clear_m)
-        if clear.any():
+        if np.count_nonzero(clear):
             machine.enter(clear, _SYNCHRONIZE, t)
             strategy.start_synchronize(clear, tick)
 
         ph = machine.phase
         demand = np.where(ph == _DRIVE_I, self.drive_torque_old, 0.0)
         red = ph == _TORQUE_REDUCTION_I
-        if red.any():
+        if ramp is not None and np.count_nonzero(red):  # (only simulations that were reducing still are)
             demand[red] = self._ramp_from[red] * (1.0 - ramp[red])
         demand = strategy.drive_torque(tick, demand)
         times.on_tips(tick.d_omega, tick.d_theta, tick.d_f, p.teeth)
@@ -183,20 +190,20 @@ class ShiftSequencer:
         self._engaged |= reached
         times.mark("engaged_s", reached, t)
         eng = engaging & self._engaged & strategy.ready_to_recover()
-        if eng.any():
+        if np.count_nonzero(eng):
             self._ramp_start[eng] = t[eng]
-            self._ramp_from[eng] = np.clip(self._last_demand[eng], 0.0, None)
+            self._ramp_from[eng] = self._last_demand[eng].clip(0.0, None)
             machine.enter(eng, _TORQUE_RECOVERY, t)
             strategy.release(eng)
         blocked = (machine.phase == _ENGAGE_I) & (t - machine.entered_s > sp.engage_timeout_s)
-        if blocked.any():
+        if np.count_nonzero(blocked):
             machine.fail(blocked, t, f"blocked: the sleeve did not reach engagement within {sp.engage_timeout_s} s "
                                      f"(tooth butt on the tip lands or the chamfers)")
 
         # TORQUE_RECOVERY → DONE a settling time after the delivered torque is there
         rec = machine.phase == _TORQUE_RECOVERY_I
-        if rec.any():  # (nothing below changes anything of the others)
-            up = np.clip((t - self._ramp_start) / sp.torque_ramp_time_s, 0.0, 1.0)
+        if np.count_nonzero(rec):  # (nothing below changes anything of the others)
+            up = ((t - self._ramp_start) / sp.torque_ramp_time_s).clip(0.0, 1.0)
             # The ramp's demand leads by the motor's lag (a first-order lag follows a ramp plus lag × its rate
             # exactly after a transient of that lag): the delivered torque is there when the ramp ends, not 3 lags
             # later.
@@ -209,11 +216,11 @@ class ShiftSequencer:
             self._recovered_s[recovered] = t[recovered]
             times.mark("torque_recovered_s", recovered, t)
             finished = rec & (t - self._recovered_s >= sp.settle_time_s - 1e-12)
-            if finished.any():
+            if np.count_nonzero(finished):
                 machine.enter(finished, _DONE, t)
         demand[machine.phase == _DONE_I] = self.drive_torque_new
         demand[self._refused_in_gear] = self.drive_torque_old
-        demand = np.clip(demand, -p.drive_motor.torque_limit_n_m, p.drive_motor.torque_limit_n_m)
+        demand = demand.clip(-p.drive_motor.torque_limit_n_m, p.drive_motor.torque_limit_n_m)
         self._last_demand = demand
 
         u = self.tracker.step(t, meas.shift_shaft_angle_rad)

@@ -66,7 +66,7 @@ class ShiftTimes:
 
     def mark(self, name: str, mask: np.ndarray, t: np.ndarray) -> None:
         """Record the first time of event ``name`` (a field of this class) for the simulations of ``mask``."""
-        if not mask.any():
+        if not np.count_nonzero(mask):
             return
         times = getattr(self, name)
         first = mask & np.isnan(times)
@@ -75,7 +75,7 @@ class ShiftTimes:
     def on_tips(self, d_omega: np.ndarray, d_theta: np.ndarray, d_f: np.ndarray, teeth: TeethParams) -> None:
         """The relative state of the simulations whose tips met at this tick (recorded once)."""
         newly = ~np.isnan(self.tips_meet_s) & np.isnan(self.tips_delta_omega_rad_per_s)
-        if not newly.any():
+        if not np.count_nonzero(newly):
             return
         self.tips_delta_omega_rad_per_s[newly] = d_omega[newly]
         self.tips_delta_theta_rad[newly] = geometry.wrap_relative_angle(d_theta[newly], teeth)

@@ -68,16 +68,22 @@ def hold_trajectory(position_m: np.ndarray, time_s: np.ndarray) -> SleeveTraject
 
 def merge_trajectories(old: SleeveTrajectory, new: SleeveTrajectory, mask: np.ndarray) -> SleeveTrajectory:
     """Rows of ``new`` where ``mask`` (nsim,) is set, of ``old`` elsewhere (segments padded with empty ones)."""
-    nseg = max(old.durations_s.shape[1], new.durations_s.shape[1])
+    return _merge(old, new.start_time_s, new.start_state, new.durations_s, new.jerks_m_per_s3, mask)
+
+
+def _merge(old: SleeveTrajectory, start_time_s: np.ndarray, start_state: np.ndarray, durations_s: np.ndarray,
+           jerks_m_per_s3: np.ndarray, mask: np.ndarray) -> SleeveTrajectory:
+    """:func:`merge_trajectories` with the new rows' arrays (nsim, ...) as they are, not made a trajectory first."""
+    nseg = max(old.durations_s.shape[1], durations_s.shape[1])
 
     def pad(a: np.ndarray) -> np.ndarray:
         return np.pad(a, ((0, 0), (0, nseg - a.shape[1])))
 
     m = np.asarray(mask, bool)
     pick = lambda a, b: np.where(m.reshape(-1, *([1] * (a.ndim - 1))), b, a)  # noqa: E731
-    return SleeveTrajectory(pick(old.start_time_s, new.start_time_s), pick(old.start_state, new.start_state),
-                            pick(pad(old.durations_s), pad(new.durations_s)),
-                            pick(pad(old.jerks_m_per_s3), pad(new.jerks_m_per_s3)))
+    return SleeveTrajectory(pick(old.start_time_s, start_time_s), pick(old.start_state, start_state),
+                            pick(pad(old.durations_s), pad(durations_s)),
+                            pick(pad(old.jerks_m_per_s3), pad(jerks_m_per_s3)))
 
 
 class ShiftActuatorTracker:
@@ -136,7 +142,7 @@ class ShiftActuatorTracker:
         if mask is None:
             mask = np.zeros(self.nsim, bool)
             mask[ids] = True
-        self.follow(SleeveTrajectory(t0, st, dur, jerk), mask)
+        self.trajectory = _merge(base, t0, st, dur, jerk, np.asarray(mask, bool))
 
     def step(self, time_s: np.ndarray, shaft_angle_rad: np.ndarray) -> np.ndarray:
         """Voltage (nsim,) [V] for the tick starting at ``time_s`` (nsim,) from the measured shaft angle."""

@@ -60,8 +60,13 @@ class SleeveTrajectory:
             raise ParameterError("durations_s has negative entries; valid range [0, inf)")
         states = np.empty((nsim, nseg + 1, 3))
         states[:, 0] = s0
-        for k in range(nseg):  # a loop over segments, each step vectorized over the batch
-            states[:, k + 1] = _integrate(states[:, k], jerk[:, k], dur[:, k])
+        for k in range(nseg):  # a loop over segments, each step vectorized over the batch: _integrate term for term
+            (x, v, a), tau = states[:, k].T, dur[:, k]
+            tau_jerk = tau * jerk[:, k]
+            nxt = states[:, k + 1]
+            nxt[:, 0] = x + tau * (v + tau * (a / 2 + tau_jerk / 6))
+            nxt[:, 1] = v + tau * (a + tau_jerk / 2)
+            nxt[:, 2] = a + tau_jerk
         self._t0 = t0
         self._dur = dur
         self._ends = np.cumsum(dur, axis=1)
@@ -122,7 +127,7 @@ class SleeveTrajectory:
     def sample(self, t: np.ndarray) -> np.ndarray:
         """[x, ẋ, ẍ, x'''] (nsim, 4) [m, m/s, m/s², m/s³] of each trajectory at its own time t (nsim,) [s]."""
         t = np.array(t, dtype=float)
-        if t.shape != (self.nsim,) or not np.isfinite(t).all():
+        if t.shape != (self.nsim,) or np.count_nonzero(np.isfinite(t)) != self.nsim:
             t = batch_array("t", t, (self.nsim,))  # the error
         tau = t - self._t0
         # The active segment is the first one ending after tau; zero-length segments are skipped by construction.
@@ -138,11 +143,11 @@ class SleeveTrajectory:
         out[:, 2] = a + local_jerk
         out[:, 3] = jerk
         before = tau < 0
-        if before.any():
+        if np.count_nonzero(before):
             out[before, :3] = self._states[before, 0]
             out[before, 3] = 0.0
         after = tau >= self._end
-        if after.any():
+        if np.count_nonzero(after):
             out[after, :3] = self._states[after, -1]
             out[after, 3] = 0.0
         return out
