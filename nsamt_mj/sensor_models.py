@@ -271,10 +271,10 @@ class SensorModels:
         self._inverter_gain = np.array([[1.0], [self.torque_gain]])
         self._inverter_noise = np.array([[p.resolver_noise_electrical_rad / p.resolver_pole_pairs],
                                          [p.torque_estimate_noise_n_m]])
-        self._edges = _Edges.none()
+        self._edges = _NO_EDGES
         self._last_out = np.zeros(nsim)
         self._last_out_t = 0.0
-        self._tick_angles = np.empty((nsim, 0))  # the samples of a tick and its times: buffers for _add_edges
+        self._tick_samples = np.empty((2, nsim, 0))  # a tick's samples and times: buffers for _add_edges
         self._tick_times = np.empty(0)
         self._tick = 0
         self._can: deque[tuple[np.ndarray, ...]] = deque()
@@ -288,7 +288,7 @@ class SensorModels:
                              np.stack([truth.motor_speed_rad_per_s, np.zeros(self.nsim)]), self.dt)
         self._last_out = truth.output_angle_rad.astype(float).copy()
         self._last_out_t = truth.time_s
-        self._edges = _Edges.none()
+        self._edges = _NO_EDGES
         self._tick = 0
         self._can.clear()
         self._local.clear()
@@ -310,36 +310,37 @@ class SensorModels:
         """Tone-wheel edges between the last sample and ``angles`` (nsim, S) at ``times`` (S,)."""
         s = angles.shape[1]
         w = s + 1
-        if self._tick_angles.shape[1] != w:
-            self._tick_angles = np.empty((self.nsim, w))
+        if self._tick_samples.shape[2] != w:
+            self._tick_samples = np.empty((2, self.nsim, w))
             self._tick_times = np.empty(w)
-        # The last sample of the previous tick, then this tick's, one row per simulation: an edge lies between
-        # neighbouring samples of a row whose tooth numbers differ.
-        a, t = self._tick_angles, self._tick_times
-        a[:, 0] = self._last_out
-        a[:, 1:] = angles
+            # simulation and step of each flat sample, looked up (cheaper than a division)
+            self._sample_sim = np.repeat(np.arange(self.nsim), w)
+            self._sample_step = np.tile(np.arange(w), self.nsim)
+        # The last sample of the previous tick, then this tick's, one row per simulation, and their tooth numbers:
+        # an edge lies between neighbouring samples of a row whose tooth numbers differ.
+        samples, t = self._tick_samples, self._tick_times
+        samples[0, :, 0] = self._last_out
+        samples[0, :, 1:] = angles
         t[0] = self._last_out_t
         t[1:] = times
-        self._last_out = a[:, s]  # read before the next tick overwrites it
+        self._last_out = samples[0, :, s]  # read before the next tick overwrites it
         self._last_out_t = float(times[-1])
-        a = a.ravel()
-        k = np.floor(a / self._pitch)
+        flat = samples.reshape(2, -1)  # (angle, tooth number) of each sample
+        k = np.floor(np.divide(flat[0], self._pitch, out=flat[1]), out=flat[1])
         # Neighbours compared in the flat array (one contiguous pass), the pairs across two rows taken out.
         cross = k[1:] != k[:-1]
         cross[s::w] = False
         first = np.flatnonzero(cross)  # flat index of each crossing's earlier sample, in (simulation, step) order
         if len(first) == 0:
             return
-        sims, steps = np.divmod(first, w)
-        after = first + 1
-        k0, k1 = k[first], k[after]
+        sims, steps = self._sample_sim[first], self._sample_step[first]
+        (a0, k0), (a1, k1) = flat[:, first], flat[:, first + 1]
         tooth = np.add(k0, 1.0, out=k0, where=k1 > k0)  # the tooth ahead when turning forward, else its own
         edges = np.empty((2, len(first)))  # (time, nominal angle) of each edge
         edge_angle = np.multiply(tooth, self._pitch, out=edges[1])
-        a0 = a[first]
-        da = a[after] - a0
+        da = a1 - a0
         ta = t[steps]
-        span_s = t[steps + 1] - ta
+        span_s = np.subtract(t[1:], t[:-1])[steps]
         frac = (edge_angle - a0) / da
         speed = da / span_s
         # The tooth's real edge is off its nominal angle by its manufacturing error: it passes the sensor that much
@@ -396,15 +397,15 @@ class _Edges:
     sims: np.ndarray
     values: np.ndarray
 
-    @staticmethod
-    def none() -> _Edges:
-        return _Edges(np.zeros(0, np.intp), np.zeros((2, 0)))
-
     def add(self, sims: np.ndarray, values: np.ndarray) -> _Edges:
         """These edges and new ones (simulations non-decreasing, each simulation's in the order found)."""
         if len(self.sims):
             sims = np.concatenate([self.sims, sims])
             values = np.concatenate([self.values, values], axis=1)
+        elif not ((values[0, 1:] < values[0, :-1]) & (sims[1:] == sims[:-1])).any():
+            # Already in order (the common tick: nothing waiting, each simulation's edge times increasing), as the
+            # stable sort below would leave them. Edge times are never NaN (a NaN angle stops at the tooth lookup).
+            return _Edges(sims, values)
         # lexsort is stable: a tie keeps the waiting edge first, then the order found.
         order = np.lexsort((values[0], sims))
         return _Edges(sims[order], values[:, order])
@@ -412,7 +413,7 @@ class _Edges:
     def split(self, time_s: float) -> tuple[_Edges, _Edges]:
         """(the edges at or before ``time_s``, the others), each in the same order."""
         if not len(self.sims) or self.values[0].max() <= time_s:  # all of them (a NaN time never is)
-            return self, _Edges.none()
+            return self, _NO_EDGES
         ready = self.values[0] <= time_s
         wait = ~ready
         return _Edges(self.sims[ready], self.values[:, ready]), _Edges(self.sims[wait], self.values[:, wait])
@@ -427,6 +428,10 @@ class _Edges:
         out = np.full((2, nsim, int(cols.max()) + 1), np.nan)
         out[:, self.sims, cols] = self.values
         return out[0], out[1]
+
+
+_NO_EDGES = _Edges(np.zeros(0, np.intp), np.zeros((2, 0)))
+"""No edge waiting (shared: an _Edges is never changed in place)."""
 
 
 def _delay(queue: deque, sample: tuple[np.ndarray, ...], ticks: int, *, edges: tuple[int, ...] = ()

@@ -9,11 +9,11 @@ import pytest
 
 from nsamt_mj.params import Params
 from nsamt_mj.sensor_models import (
+    _NO_EDGES,
     NoiseStream,
     SensorModels,
     StepAngles,
     Truth,
-    _Edges,
     _History,
     _splitmix64,
     _TickNoise,
@@ -147,7 +147,7 @@ class _PerSimulationEdges:
 def test_waiting_edges_are_delivered_as_per_simulation_sorted_lists_would():
     rng = np.random.default_rng(3)
     nsim = 5
-    fast, slow = _Edges.none(), _PerSimulationEdges(nsim)
+    fast, slow = _NO_EDGES, _PerSimulationEdges(nsim)
     for tick in range(200):
         m = int(rng.integers(0, 12))
         sims = np.sort(rng.integers(0, nsim, m))
