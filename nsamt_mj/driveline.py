@@ -13,6 +13,13 @@ import math
 import numpy as np
 from scipy.signal import lfilter
 
+try:
+    # The C loop scipy's lfilter runs for a denominator of more than one coefficient, after checks that cost more
+    # than the filtering itself at a tick's block size (≈ 45 µs a tick on a cache cold from the physics step).
+    from scipy.signal._sigtools import _linear_filter
+except ImportError:  # a scipy laid out otherwise: lfilter itself
+    _linear_filter = None
+
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import DrivelineParams, Params, ShiftActuatorParams, TeethParams
 
@@ -195,3 +202,33 @@ class JerkFilter:
             zi[act] = zf[act]
             out.append(y)
         return out[0], out[1]
+
+    def step_rows(self, acceleration: np.ndarray, rows: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`step` of the rows ``rows`` alone (an index array or a slice of the batch), acceleration
+        (len(rows), nstep); the other rows keep their state. Each row is filtered on its own, so a row's numbers do
+        not depend on the rows filtered with it."""
+        acc = np.asarray(acceleration, float)
+        started = self._started[rows]
+        if not started.all():
+            first = ~started
+            ids = np.arange(len(self._started))[rows][first]
+            for zi, rest in zip(self._zi, self._rest, strict=True):
+                zi[ids] = acc[first, :1] * rest
+            self._started[ids] = True
+        out = []
+        for zi, num in zip(self._zi, self._num, strict=True):
+            y, zi[rows] = _filter(num, self._den, acc, zi[rows])
+            out.append(y)
+        return out[0], out[1]
+
+
+def _filter(num: np.ndarray, den: np.ndarray, x: np.ndarray, zi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``lfilter(num, den, x, axis=1, zi=zi)`` for float arrays (y, zf), through its C loop where this scipy has
+    it under the name lfilter calls (the same numbers: lfilter only checks and converts before it)."""
+    global _linear_filter
+    if _linear_filter is not None:
+        try:
+            return _linear_filter(num, den, x, 1, zi)
+        except TypeError:  # a scipy whose C loop takes other arguments: lfilter from now on
+            _linear_filter = None
+    return lfilter(num, den, x, axis=1, zi=zi)

@@ -40,9 +40,11 @@ import numpy as np
 
 from nsamt_mj import geometry
 from nsamt_mj.driveline import JerkFilter, VehicleCoefficients, output_inertia_kg_m2, tracking_error_m
+from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import TickRecord
 from nsamt_mj.params import Params
-from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, contact_wrench, reference_between_ticks, vehicle_columns
+from nsamt_mj.sensors import NET_CONTACT
+from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, net_contact_wrench, reference_between_ticks, vehicle_motion
 
 CLASH_QUIET_S = 0.002
 """Time below the clash threshold that ends a clash episode [s]."""
@@ -96,6 +98,14 @@ class ContactMetrics:
     coasting, the drive motor's own torque left out (Eq. 20's Δf)."""
 
 
+def _update(ufunc: np.ufunc, state: np.ndarray, rows: np.ndarray | slice, values: np.ndarray | float) -> None:
+    """state[rows] = ufunc(state[rows], values), in place when ``rows`` is a slice."""
+    if isinstance(rows, slice):
+        ufunc(state[rows], values, out=state[rows])
+    else:
+        state[rows] = ufunc(state[rows], values)
+
+
 class ContactMetricsRecorder:
     """Observer accumulating :class:`ContactMetrics` of ring ``target_ring`` at every physics step.
 
@@ -106,6 +116,8 @@ class ContactMetricsRecorder:
 
     def __init__(self, loop: ClosedLoop, params: Params, target_ring: int, *, clash_threshold_n: float,
                  engaged_m: float | None = None) -> None:
+        if not clash_threshold_n >= 0.0:
+            raise ParameterError(f"clash_threshold_n = {clash_threshold_n!r} is invalid; valid range [0, inf) [N]")
         n = loop.nsim
         self.loop, self.ring = loop, target_ring
         self.sign = 1.0 if target_ring == 2 else -1.0
@@ -145,97 +157,182 @@ class ContactMetricsRecorder:
         self._tips_t, self._flanks_t = np.full(n, np.nan), np.full(n, np.nan)
         self._tips_dtheta, self._tips_domega, self._tips_df = (np.full(n, np.nan) for _ in range(3))
         self.output_inertia_kg_m2 = output_inertia_kg_m2(params)
+        # The first crossings of s·x (the time NaN until it happens) and whether a simulation is still without it.
+        self._crossings = {"neutral": (self._neutral, 0.0), "engaged": (self._engaged, self.engaged_m),
+                           "tips": (self._tips_t, self.tips_m), "flanks": (self._flanks_t, self.flanks_overlap_m)}
+        self._open = dict.fromkeys(self._crossings, True)
+        self._open_torque_ref = self._open_below = True
+        self._ones = np.ones(n)
+        idx = loop.index
+        self._sleeve, self._shift_shaft = idx.qpos["sleeve"], idx.qpos["shift_shaft"]
+        self._output, self._ring_qpos = idx.qpos["output_shaft"], idx.qpos[f"ring{target_ring}"]
+        self._output_dof, self._ring_dof = idx.qvel["output_shaft"], idx.qvel[f"ring{target_ring}"]
+        self._volt, self._road, self._current = idx.ctrl["shift_motor"], idx.ctrl["road_load"], idx.act["shift_motor"]
+        self._wrench = idx.sensor[f"contact_ring{target_ring}"]
+        self._found = self._wrench.start + int(NET_CONTACT.field(np.arange(NET_CONTACT.width), "found")[0])
 
     def on_tick(self, record: TickRecord) -> None:
-        idx = self.loop.index
+        # Only the simulations that stepped are updated (the others' records are stale), so only they are read: every
+        # row while all step (views, the state updated in place), else the active rows gathered. What cannot change
+        # a metric in this tick is skipped: the contacts while the target ring's sensor reads zero, the
+        # first-crossing searches once every simulation has crossed or while none is near, the tracking error
+        # outside tracking. Each skip leaves the numbers as the full computation would, bit for bit.
         act = record.active
-        axial, torque = contact_wrench(record.sensordata, idx, self.ring)  # (nsim, substeps)
-        axial = np.where(act[:, None], axial, 0.0)
-        torque = np.where(act[:, None], torque, 0.0)
-        x = record.qpos[:, :, idx.qpos["sleeve"]]
-        xi = self.sign * x
-        engaging = (xi >= 0.0) & (xi < self.engaged_m)
+        if act.all():
+            r: np.ndarray | slice = slice(None)
+        else:
+            r = np.flatnonzero(act)
+            if not len(r):
+                self._step += len(record.time_s)
+                return
+        x = record.qpos[r, :, self._sleeve]
+        xi = x if self.sign > 0 else -x
+        xi_max = xi.max()
+        time_s = record.time_s
         # The truth, not the shift-shaft sensor: with the teeth butting, the fork winds up and L·θ_s runs ahead.
-        for crossed, store in (((xi >= 0.0) & act[:, None], self._neutral),
-                               ((xi >= self.engaged_m) & act[:, None], self._engaged)):
-            new = crossed.any(axis=1) & np.isnan(store)
-            store[new] = record.time_s[crossed[new].argmax(axis=1)]
-        self._tips(record, xi, act)
-        self._peak_f = np.maximum(self._peak_f, np.maximum(np.where(engaging, axial, 0.0).max(axis=1), 0.0))
-        self._peak_loaded = np.maximum(self._peak_loaded, np.maximum(axial.max(axis=1), 0.0))
-        self._peak_t = np.maximum(self._peak_t, np.abs(torque).max(axis=1))
-        self._final_t = np.where(act, np.abs(torque).mean(axis=1), self._final_t)
-        self._clunk = np.maximum(self._clunk, np.where(xi >= self.engaged_m, np.abs(torque), 0.0).max(axis=1))
-        self._vehicle(record, act)
-        before_flanks = self.sign * x < self.flanks_overlap_m
-        clash = (axial > self.threshold) & before_flanks
-        nsub = clash.shape[1]
-        steps = self._step + np.arange(nsub)
-        last = np.maximum.accumulate(np.where(clash, steps, -(10**12)), axis=1)
-        carried = self._last_clash_step[:, None]
-        previous = np.concatenate([carried, np.maximum(last[:, :-1], carried)], axis=1)
-        starts = clash & (steps - previous > self._quiet_steps)
-        self._events += starts.sum(axis=1)
-        first_step = np.where(starts.any(axis=1), starts.argmax(axis=1), -1)
-        new_first = (first_step >= 0) & np.isnan(self._first)
-        self._first[new_first] = record.time_s[first_step[new_first]]
-        self._last_clash_step = np.maximum(self._last_clash_step, last[:, -1])
-        self._step += nsub
-        volt = record.ctrl[:, :, idx.ctrl["shift_motor"]]
-        cur = record.act[:, :, idx.act["shift_motor"]]
-        self._energy += np.where(act, (volt * cur).sum(axis=1) * self.dt, 0.0)
+        for name in ("neutral", "engaged", "flanks"):
+            self._first_crossing(name, xi, xi_max, time_s, r)
+        self._tips(record, xi, xi_max, r)
+        if record.sensordata[r, :, self._found].any():
+            axial, torque = net_contact_wrench(record.sensordata[r, :, self._wrench], self.ring)
+            self._contacts(axial, np.abs(torque), xi, xi_max, time_s, r)
+        else:
+            # No contact found on the target ring in any step (MuJoCo's contact sensor clears its outputs before it
+            # sums the contacts it finds): force and torque ±0, their peaks stay, the tick's mean |torque| is 0.
+            self._final_t[r] = 0.0
+        self._step += len(time_s)
+        self._vehicle(record, r)
+        _update(np.add, self._energy, r,
+                (record.ctrl[r, :, self._volt] * record.act[r, :, self._current]).sum(axis=1) * self.dt)
         sig = record.commands.signals
         if all(name in sig for name in REFERENCE_SIGNALS):
-            tracking = np.asarray(sig.get("tracking_active", np.ones(self.loop.nsim))) > 0
-            w = (tracking & act)[:, None]
-            tau = (record.time_s - (record.time_s[0] - self.dt))[None, :]
-            ref = reference_between_ticks(*(np.asarray(sig[name])[:, None] for name in REFERENCE_SIGNALS), tau)
-            err = tracking_error_m(self.finger_m, record.qpos[:, :, idx.qpos["shift_shaft"]], ref)
-            err_true = x - ref
-            self._sq += np.where(w, err**2, 0.0).sum(axis=1)
-            self._sq_true += np.where(w, err_true**2, 0.0).sum(axis=1)
-            self._max = np.maximum(self._max, np.where(w, np.abs(err), 0.0).max(axis=1))
-            self._count += np.where(w[:, 0], err.shape[1], 0)
+            self._tracking(record, sig, x, r)
 
-    def _tips(self, record: TickRecord, xi: np.ndarray, act: np.ndarray) -> None:
+    def _first_crossing(self, name: str, xi: np.ndarray, xi_max: float, time_s: np.ndarray, r: np.ndarray | slice
+                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """The first step at which s·x reaches the level of crossing ``name``, of the simulations ``r`` whose time
+        of it is still NaN, written there (xi: s·x of the rows ``r``, xi_max its max, NaN if any is).
+
+        Returns (their rows in the batch, their rows in ``xi``, the steps), or None if none crossed now."""
+        store, level = self._crossings[name]
+        if not self._open[name] or xi_max < level:
+            return None
+        pending = np.flatnonzero(np.isnan(store[r]))
+        if not len(pending):
+            return None
+        crossed = xi[pending] >= level
+        hit = crossed.any(axis=1)
+        if not hit.any():
+            return None
+        local = pending[hit]
+        step = crossed[hit].argmax(axis=1)
+        rows = local if isinstance(r, slice) else r[local]
+        store[rows] = time_s[step]
+        self._open[name] = bool(np.isnan(store).any())
+        return rows, local, step
+
+    def _contacts(self, axial: np.ndarray, torque_abs: np.ndarray, xi: np.ndarray, xi_max: float,
+                  time_s: np.ndarray, r: np.ndarray | slice) -> None:
+        """The peaks, the final torque and the clash episodes from the target ring's axial force and |torque|."""
+        axial_max = axial.max()
+        if not axial_max <= 0.0:
+            engaging = (xi >= 0.0) & (xi < self.engaged_m)
+            _update(np.maximum, self._peak_f, r, np.maximum(np.where(engaging, axial, 0.0).max(axis=1), 0.0))
+            _update(np.maximum, self._peak_loaded, r, np.maximum(axial.max(axis=1), 0.0))
+        _update(np.maximum, self._peak_t, r, torque_abs.max(axis=1))
+        self._final_t[r] = torque_abs.mean(axis=1)
+        if not xi_max < self.engaged_m:
+            _update(np.maximum, self._clunk, r, np.where(xi >= self.engaged_m, torque_abs, 0.0).max(axis=1))
+        if axial_max <= self.threshold:
+            return
+        clash = (axial > self.threshold) & (xi < self.flanks_overlap_m)
+        steps = self._step + np.arange(len(time_s))
+        last = np.maximum.accumulate(np.where(clash, steps, -(10**12)), axis=1)
+        carried = self._last_clash_step[r][:, None]
+        previous = np.concatenate([carried, np.maximum(last[:, :-1], carried)], axis=1)
+        starts = clash & (steps - previous > self._quiet_steps)
+        self._events[r] += starts.sum(axis=1)
+        first_step = np.where(starts.any(axis=1), starts.argmax(axis=1), -1)
+        new_first = (first_step >= 0) & np.isnan(self._first[r])
+        rows = new_first if isinstance(r, slice) else r[new_first]
+        self._first[rows] = time_s[first_step[new_first]]
+        self._last_clash_step[r] = np.maximum(self._last_clash_step[r], last[:, -1])
+
+    def _tracking(self, record: TickRecord, sig: dict[str, np.ndarray], x: np.ndarray, r: np.ndarray | slice
+                  ) -> None:
+        """The tracking error's sums over the steps of the simulations tracking a trajectory."""
+        tracking = np.asarray(sig.get("tracking_active", self._ones)) > 0
+        w = tracking[r]
+        if not w.any():
+            return
+        if not w.all():
+            x = x[w]
+            r = np.flatnonzero(w) if isinstance(r, slice) else r[w]
+        tau = record.time_s - (record.time_s[0] - self.dt)
+        ref = reference_between_ticks(*(np.asarray(sig[name])[r, None] for name in REFERENCE_SIGNALS), tau)
+        err = tracking_error_m(self.finger_m, record.qpos[r, :, self._shift_shaft], ref)
+        err_true = x - ref
+        _update(np.add, self._sq, r, (err**2).sum(axis=1))
+        _update(np.add, self._sq_true, r, (err_true**2).sum(axis=1))
+        _update(np.maximum, self._max, r, np.abs(err).max(axis=1))
+        _update(np.add, self._count, r, err.shape[1])
+
+    def _tips(self, record: TickRecord, xi: np.ndarray, xi_max: float, r: np.ndarray | slice) -> None:
         """The plant's relative state when the tips met (the truth, whatever the TCU estimated)."""
-        idx = self.loop.index
-        crossed = (xi >= self.tips_m) & act[:, None]
-        new = crossed.any(axis=1) & np.isnan(self._tips_t)
-        if new.any():
-            rows = np.flatnonzero(new)
-            step = crossed[rows].argmax(axis=1)
-            qo, qr = idx.qpos["output_shaft"], idx.qpos[f"ring{self.ring}"]
-            dtheta = record.qpos[rows, step, qo] - record.qpos[rows, step, qr]
-            t = record.time_s[step]
-            self._tips_t[rows] = t
-            self._tips_dtheta[rows] = geometry.wrap_relative_angle(dtheta, self.teeth)
-            out, ring = idx.qvel["output_shaft"], idx.qvel[f"ring{self.ring}"]
-            self._tips_domega[rows] = record.qvel[rows, step, out] - record.qvel[rows, step, ring]
-            road = record.ctrl[rows, step, idx.ctrl["road_load"]]
-            self._tips_df[rows] = road / self.output_inertia_kg_m2
-        crossed = (xi >= self.flanks_overlap_m) & act[:, None]
-        new = crossed.any(axis=1) & np.isnan(self._flanks_t)
-        self._flanks_t[new] = record.time_s[crossed[new].argmax(axis=1)]
+        crossed = self._first_crossing("tips", xi, xi_max, record.time_s, r)
+        if crossed is None:
+            return
+        rows, _, step = crossed
+        dtheta = record.qpos[rows, step, self._output] - record.qpos[rows, step, self._ring_qpos]
+        self._tips_dtheta[rows] = geometry.wrap_relative_angle(dtheta, self.teeth)
+        self._tips_domega[rows] = record.qvel[rows, step, self._output_dof] - record.qvel[rows, step, self._ring_dof]
+        self._tips_df[rows] = record.ctrl[rows, step, self._road] / self.output_inertia_kg_m2
 
-    def _vehicle(self, record: TickRecord, act: np.ndarray) -> None:
-        cols = vehicle_columns(self.vehicle, self._jerk, self.loop.index, record.qpos, record.qvel, record.ctrl, act)
-        shifting = (record.time_s >= self.command_s)[None, :] & act[:, None]
-        acc = cols["vehicle_acceleration_filtered_m_per_s2"]
-        self._acc_min = np.minimum(self._acc_min, np.where(shifting, acc, np.inf).min(axis=1))
-        self._acc_max = np.maximum(self._acc_max, np.where(shifting, acc, -np.inf).max(axis=1))
-        self._peak_jerk = np.maximum(self._peak_jerk,
-                                     np.where(shifting, np.abs(cols["vehicle_jerk_m_per_s3"]), 0.0).max(axis=1))
-        torque = cols["half_shaft_torque_n_m"]
-        new_ref = shifting.any(axis=1) & np.isnan(self._torque_ref)
-        self._torque_ref[new_ref] = torque[new_ref, shifting[new_ref].argmax(axis=1)]
-        below = shifting & (torque < INTERRUPTION_TORQUE_FRACTION * self._torque_ref[:, None])  # False while NaN
-        any_below = below.any(axis=1)
-        first = any_below & np.isnan(self._below_first)
-        self._below_first[first] = record.time_s[below[first].argmax(axis=1)] - self.dt
+    def _vehicle(self, record: TickRecord, r: np.ndarray | slice) -> None:
+        """The low-passed acceleration's extremes, the jerk's peak and the torque interruption, from the command on."""
+        torque, acc = vehicle_motion(self.vehicle, self.loop.index, record.qpos, record.qvel, record.ctrl, r)
+        filtered, jerk = self._jerk.step_rows(acc, r)
+        shifting = record.time_s >= self.command_s  # (nstep,), the same for every simulation
+        if not shifting.any():
+            self._below_now[r] = False
+            return
+        every = shifting.all()
+        _update(np.minimum, self._acc_min, r,
+                (filtered if every else np.where(shifting, filtered, np.inf)).min(axis=1))
+        _update(np.maximum, self._acc_max, r,
+                (filtered if every else np.where(shifting, filtered, -np.inf)).max(axis=1))
+        jerk_abs = np.abs(jerk)
+        _update(np.maximum, self._peak_jerk, r, (jerk_abs if every else np.where(shifting, jerk_abs, 0.0)).max(axis=1))
+        if self._open_torque_ref:
+            ref = self._torque_ref[r]
+            new_ref = np.isnan(ref)
+            if new_ref.any():
+                rows = new_ref if isinstance(r, slice) else r[new_ref]
+                self._torque_ref[rows] = torque[new_ref, shifting.argmax()]
+                self._open_torque_ref = bool(np.isnan(self._torque_ref).any())
+        below = torque < INTERRUPTION_TORQUE_FRACTION * self._torque_ref[r][:, None]  # False while NaN
+        if not every:
+            below &= shifting
+        every_below = below.all()  # the common case while the torque is interrupted
+        if not every_below and not below.any():
+            self._below_now[r] = False
+            return
+        any_below = None if every_below else below.any(axis=1)
+        if self._open_below:
+            first = np.isnan(self._below_first[r])
+            if not every_below:
+                first &= any_below
+            if first.any():
+                rows = first if isinstance(r, slice) else r[first]
+                self._below_first[rows] = record.time_s[below[first].argmax(axis=1)] - self.dt
+                self._open_below = bool(np.isnan(self._below_first).any())
+        if every_below:
+            self._below_last[r] = record.time_s[-1]
+            self._below_now[r] = True
+            return
         last_step = below.shape[1] - 1 - below[:, ::-1].argmax(axis=1)
-        self._below_last = np.where(any_below, record.time_s[last_step], self._below_last)
-        self._below_now = np.where(act, below[:, -1], self._below_now)
+        self._below_last[r] = np.where(any_below, record.time_s[last_step], self._below_last[r])
+        self._below_now[r] = below[:, -1]
 
     def result(self) -> ContactMetrics:
         cnt = np.maximum(self._count, 1)

@@ -115,23 +115,28 @@ class ContactGate:
 
             axial_m = axial_m - CONTACT_GATE_GUARD_M - reach(qvel[..., v["sleeve"]], acc[..., v["sleeve"]])
             angle_rad = angle_rad - CONTACT_GATE_GUARD_RAD
-        free = np.ones(x.shape, bool)
+        free = None
         for ring, side in ((1, -1.0), (2, 1.0)):
             apart = side * x < axial_m
+            if apart.all():
+                continue  # no simulation reaches the ring axially: where its teeth are does not matter
             lim = angle_rad
             if qvel is not None:
                 o, r = v["output_shaft"], v[f"ring{ring}"]
                 lim = lim - reach(qvel[..., o] - qvel[..., r], acc[..., o] - acc[..., r])
             inside = np.abs(geometry.wrap_relative_angle(theta - qpos[..., q[f"ring{ring}"]], self.teeth)) < lim
-            free &= apart | inside
-        return free
+            free = apart | inside if free is None else free & (apart | inside)
+        return np.ones(x.shape, bool) if free is None else free
 
     def verify(self, qpos: np.ndarray, gated: np.ndarray) -> np.ndarray:
         """Gated simulations whose recorded steps qpos (n, substeps, nq) came where a tooth can touch: (n,) bool."""
-        bad = gated.copy()
-        if bad.any():
-            bad[bad] = ~self.free(qpos[bad]).all(axis=1)
-        return bad
+        # Only the simulations that came axially within reach of a ring need the full check (the others are free
+        # whatever their angles).
+        x = qpos[..., self.index.qpos["sleeve"]]
+        near = gated & ~((-1.0 * x < self.tips_m) & (x < self.tips_m)).all(axis=1)
+        if near.any():
+            near[near] = ~self.free(qpos[near]).all(axis=1)
+        return near
 
 
 class ClosedLoop:
@@ -175,7 +180,8 @@ class ClosedLoop:
                      "act": np.zeros((n, s, model.na)), "ctrl": np.zeros((n, s, model.nu)),
                      "sensordata": np.zeros((n, s, model.nsensordata)), "xpos": np.zeros((n, s, model.nbody, 3)),
                      "xquat": np.zeros((n, s, model.nbody, 4))}
-        self._subset_out: dict[int, dict[str, np.ndarray]] = {}
+        # Where a call on n < nsim simulations records: the first n rows of these (allocated once, C-contiguous).
+        self._scratch = {k: np.zeros_like(v) for k, v in self._buffers.items()}
         # Live view, refreshed by every batch call on a simulation (the forward after each tick's rollout).
         self._sensordata = self.batch.bind("sensordata")
         # Live views of the state and the inputs, bound once (each Batch attribute access is a bind() lookup).
@@ -256,7 +262,6 @@ class ClosedLoop:
         self._shift_force = self._sensordata[:, self._force_column].copy()
         self.recorded = STATE_RECORD + POSE_RECORD if self.record_poses else STATE_RECORD
         self._out = {k: self._buffers[k] for k in self.recorded}
-        self._subset_out = {}
         self._records = None
         self.gated_steps = 0
         dt = self.model.opt.timestep
@@ -288,13 +293,21 @@ class ClosedLoop:
             env = self.environment.controls(t0, meas.output_speed_rad_per_s)
             ctrl[:, idx.ctrl["road_load"]] = env.road_load_n_m
             ctrl[:, idx.ctrl["sleeve_disturbance"]] = env.sleeve_disturbance_n
-            out = self._out if len(ids) == self.nsim else self._subset_buffers(len(ids))
-            gated = self._ungated[:len(ids)] if self.contact_gate is None else \
-                self.contact_gate.free(b.qpos[ids], b.qvel[ids], reach_s=period, qacc=gate_acc[ids])
+            everyone = len(ids) == self.nsim
+            out = self._out if everyone else {k: self._scratch[k][:len(ids)] for k in self._out}
+            if self.contact_gate is None:
+                gated = self._ungated[:len(ids)]
+            elif everyone:
+                gated = self.contact_gate.free(self._qpos, self._qvel, reach_s=period, qacc=gate_acc)
+            else:
+                gated = self.contact_gate.free(self._qpos[ids], self._qvel[ids], reach_s=period, qacc=gate_acc[ids])
             if self._flags is not None:
                 self._flags[ids] = np.where(gated, self._detect_off, self._detect_on)
-            self.detection_off[:] = False
-            self.detection_off[ids] = gated
+            if everyone:
+                self.detection_off[:] = gated
+            else:
+                self.detection_off[:] = False
+                self.detection_off[ids] = gated
             if self.contact_gate is not None:
                 self.gated_steps += int(gated.sum()) * self.substeps
             try:
@@ -325,7 +338,12 @@ class ClosedLoop:
                     reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
             if self.contact_gate is not None:
                 qv = rec["qvel"]
-                gate_acc[ids] = (qv[:, -1] - qv[:, -2]) / dt if self.substeps > 1 else np.nan
+                if self.substeps < 2:
+                    gate_acc[ids] = np.nan
+                elif everyone:
+                    np.divide(np.subtract(qv[:, -1], qv[:, -2], out=gate_acc), dt, out=gate_acc)
+                else:
+                    gate_acc[ids] = (qv[:, -1] - qv[:, -2]) / dt
                 for j in np.flatnonzero(self.contact_gate.verify(rec["qpos"], gated)):
                     i = ids[j]
                     failed[i] = True
@@ -391,12 +409,6 @@ class ClosedLoop:
         b._check(None, status)
         return out
 
-    def _subset_buffers(self, n: int) -> dict[str, np.ndarray]:
-        """Record buffers for a call on n < nsim simulations, allocated once per size (the hot path)."""
-        if n not in self._subset_out:
-            self._subset_out[n] = {k: np.zeros((n, *v.shape[1:])) for k, v in self._out.items()}
-        return self._subset_out[n]
-
     def _expand(self, rec: dict, ids: np.ndarray) -> dict[str, np.ndarray]:
         """Records of a subset of simulations placed into the full (nsim, ...) buffers."""
         if len(ids) == self.nsim:
@@ -429,8 +441,12 @@ def contact_wrench(sensordata: np.ndarray, index: Index, ring: int) -> tuple[np.
     sensordata (..., nsensordata) → two (...) arrays. Axial is positive pushing the sleeve away from the ring
     (compressive); the torque is about the shaft axis, on the sleeve.
     """
-    s = sensordata[..., index.sensor[f"contact_ring{ring}"]]
-    force, torque, pos = (NET_CONTACT.field(s, f) for f in ("force", "torque", "pos"))
+    return net_contact_wrench(sensordata[..., index.sensor[f"contact_ring{ring}"]], ring)
+
+
+def net_contact_wrench(block: np.ndarray, ring: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`contact_wrench` from the ring's netforce sensor block (..., width) alone."""
+    force, torque, pos = (NET_CONTACT.field(block, f) for f in ("force", "torque", "pos"))
     axial = force[..., 2] if ring == 1 else -force[..., 2]
     torque_axis = pos[..., 0] * force[..., 1] - pos[..., 1] * force[..., 0] + torque[..., 2]
     return axial, torque_axis
@@ -562,15 +578,22 @@ def vehicle_columns(vehicle: VehicleCoefficients, jerk: JerkFilter, index: Index
     (:class:`~nsamt_mj.driveline.VehicleCoefficients`), not differenced; the filtered acceleration and the jerk
     are :class:`~nsamt_mj.driveline.JerkFilter`'s.
     """
-    out, veh = index.qpos["output_shaft"], index.qpos["vehicle"]
-    twist = qpos[..., out] - qpos[..., veh]
-    rate = qvel[..., index.qvel["output_shaft"]] - qvel[..., index.qvel["vehicle"]]
-    torque = vehicle.half_shaft_torque_n_m(twist, rate)
-    acc = vehicle.acceleration_m_per_s2(torque, ctrl[..., index.ctrl["road_load"]])
+    torque, acc = vehicle_motion(vehicle, index, qpos, qvel, ctrl)
     filtered, jerk_m_per_s3 = jerk.step(acc, active)
     return {"vehicle_speed_m_per_s": qvel[..., index.qvel["vehicle"]] * vehicle.metres_per_rad,
             "half_shaft_torque_n_m": torque, "vehicle_acceleration_m_per_s2": acc,
             "vehicle_acceleration_filtered_m_per_s2": filtered, "vehicle_jerk_m_per_s3": jerk_m_per_s3}
+
+
+def vehicle_motion(vehicle: VehicleCoefficients, index: Index, qpos: np.ndarray, qvel: np.ndarray,
+                   ctrl: np.ndarray, rows: np.ndarray | slice = slice(None)) -> tuple[np.ndarray, np.ndarray]:
+    """(half-shaft torque [N·m], vehicle acceleration [m/s²]) at every recorded state of the simulations ``rows``,
+    (len(rows), nstep) each, from qpos, qvel, ctrl (nsim, nstep, ·) (:func:`vehicle_columns`)."""
+    out, veh = index.qpos["output_shaft"], index.qpos["vehicle"]
+    twist = qpos[rows, :, out] - qpos[rows, :, veh]
+    rate = qvel[rows, :, index.qvel["output_shaft"]] - qvel[rows, :, index.qvel["vehicle"]]
+    torque = vehicle.half_shaft_torque_n_m(twist, rate)
+    return torque, vehicle.acceleration_m_per_s2(torque, ctrl[rows, :, index.ctrl["road_load"]])
 
 
 REFERENCE_SIGNALS = ("sleeve_reference_m", "sleeve_reference_velocity_m_per_s",
