@@ -109,6 +109,12 @@ in the default 1000-shift study every such repeat was refused again (they were m
 planning time)."""
 
 
+_TORQUE_REDUCTION, _DISENGAGE, _SYNCHRONIZE, _ENGAGE = (int(p) for p in (
+    ShiftPhase.TORQUE_REDUCTION, ShiftPhase.DISENGAGE, ShiftPhase.SYNCHRONIZE, ShiftPhase.ENGAGE))
+_HOLD = int(AlignmentMode.HOLD)
+"""The phases and the mode compared with every tick, as ints (an Enum's attribute costs a lookup each time)."""
+
+
 class ActiveStrategy:
     """Speed and angle alignment timed to the sleeve (:class:`~nsamt_mj.controllers.strategy.ShiftStrategy`)."""
 
@@ -255,7 +261,7 @@ class ActiveStrategy:
         (:data:`REPLAN_SLACK_S`): the sleeve then crosses neutral slower. Where it can no longer be slowed the
         alignment runs late (and says so) as before."""
         ph = self.machine.phase
-        in_gear = (ph == ShiftPhase.TORQUE_REDUCTION) | (ph == ShiftPhase.DISENGAGE)
+        in_gear = (ph == _TORQUE_REDUCTION) | (ph == _DISENGAGE)
         dis = in_gear & np.isfinite(self.arrival_s)
         if not dis.any():
             return
@@ -313,16 +319,21 @@ class ActiveStrategy:
 
     def drive_torque(self, tick: ShiftTick, demand: np.ndarray) -> np.ndarray:
         t, xi, d_omega, d_theta, d_f = tick.t, tick.xi, tick.d_omega, tick.d_theta, tick.d_f
-        lim = self.params.drive_motor.torque_limit_n_m
-        delivered = np.clip(tick.delivered_torque_n_m, -lim, lim)
         self._recheck_disengage(tick)
         ph = self.machine.phase
-        on = (ph == ShiftPhase.SYNCHRONIZE) | ((ph == ShiftPhase.ENGAGE) & ~self._taking_up)
+        # No simulation enters or leaves ENGAGE before the tips below (the late and the waiting ones fail in
+        # SYNCHRONIZE), nor does the take-up start before the flanks below.
+        engage = ph == _ENGAGE
+        engaging = engage & ~self._taking_up
+        sync = ph == _SYNCHRONIZE
+        on = sync | engaging
         if on.any():
+            lim = self.params.drive_motor.torque_limit_n_m
+            delivered = np.clip(tick.delivered_torque_n_m, -lim, lim)
             cmd = self.alignment.command(t, d_omega, d_theta, d_f, delivered_torque_n_m=delivered)
             demand = np.where(on, cmd, demand)
             st = self.alignment.status
-            late = on & ~st.feasible & (ph == ShiftPhase.SYNCHRONIZE) & np.isnan(self._waiting_since)
+            late = on & ~st.feasible & sync & np.isnan(self._waiting_since)
             if late.any():
                 self._stretch_online(late, t, st.earliest_arrival_s)
                 demand = np.where(late, self.alignment.command(t, d_omega, d_theta, d_f,
@@ -332,7 +343,6 @@ class ActiveStrategy:
         # loads closed flanks instead of slamming the ring through the backlash (a clunk of kN·m).
         # Once the tips touch (the sleeve stalls behind its plan) the hold lets go: the chamfers finish the
         # alignment on a free ring instead of the motor holding it against them.
-        engaging = (ph == ShiftPhase.ENGAGE) & ~self._taking_up
         if engaging.any():
             ref = self.geo.direction.sign * self.tracker.trajectory.sample(t)[:, :2]
             speed = (xi - self._xi_prev) / self.params.simulation.control_period_s
@@ -341,13 +351,13 @@ class ActiveStrategy:
             self._let_go |= self._stalled_ticks >= TIPS_STALL_TICKS
             demand = np.where(engaging & self._let_go, 0.0, demand)
         self._xi_prev = xi.copy()
-        start = (ph == ShiftPhase.ENGAGE) & ~self._taking_up & (xi >= self.geo.flanks_m)
+        start = engaging & (xi >= self.geo.flanks_m)
         if start.any():
             self.alignment.release(start)
             self.takeup.start(start, d_omega)
             self._taking_up |= start
             self._takeup_start[start] = t[start]
-        taking = self._taking_up & (ph == ShiftPhase.ENGAGE)
+        taking = self._taking_up & engage
         if taking.any():
             wrapped = geometry.wrap_relative_angle(d_theta, self.params.teeth)
             dt = self.params.simulation.control_period_s
@@ -369,10 +379,11 @@ class ActiveStrategy:
                 t - self._tips_s > self.params.shift.engage_timeout_s - TAKEUP_BEFORE_BLOCKED_S)
             self._takeup_done |= taking & (on_flank | stopped | handover | late)
         self._wait_for_the_estimate(tick)
-        tips = (self.machine.phase == ShiftPhase.SYNCHRONIZE) & (xi >= self.geo.tips_m)
-        self.times.mark("tips_meet_s", tips, t)
-        self._tips_s = np.where(tips & np.isnan(self._tips_s), t, self._tips_s)
-        self.machine.enter(tips, ShiftPhase.ENGAGE, t)
+        tips = (self.machine.phase == _SYNCHRONIZE) & (xi >= self.geo.tips_m)
+        if tips.any():
+            self.times.mark("tips_meet_s", tips, t)
+            self._tips_s = np.where(tips & np.isnan(self._tips_s), t, self._tips_s)
+            self.machine.enter(tips, ShiftPhase.ENGAGE, t)
         return demand
 
     def _wait_for_the_estimate(self, tick: ShiftTick) -> None:
@@ -381,9 +392,12 @@ class ActiveStrategy:
         WAIT_TIMEOUT_S): it never pushes into a tooth it cannot locate. Where it can no longer stop before the tips
         it goes on (an event says so)."""
         t = tick.t
-        sync = self.machine.phase == ShiftPhase.SYNCHRONIZE
         uncertain = self._angle_too_uncertain()
-        waiting = sync & np.isfinite(self._waiting_since)
+        started = np.isfinite(self._waiting_since)
+        if not (uncertain.any() or started.any()):
+            return  # none starts, resumes or times out
+        sync = self.machine.phase == _SYNCHRONIZE
+        waiting = sync & started
         s = self.geo.direction.sign
         start = sync & uncertain & ~waiting & ~self._cannot_wait
         for i in np.flatnonzero(start):
@@ -405,7 +419,7 @@ class ActiveStrategy:
                                         f"{UNCERTAINTY_SIGMAS:g}σ = {1e3 * UNCERTAINTY_SIGMAS * self._theta_std[i]:.1f}"
                                         f" mrad exceeds {1e3 * ANGLE_WINDOW_SHARE * self._half_window:.1f} mrad"])
         st = self.alignment.status
-        holding = np.zeros(self.nsim, bool) if st is None else st.mode == AlignmentMode.HOLD
+        holding = np.zeros(self.nsim, bool) if st is None else st.mode == _HOLD
         resume = waiting & ~uncertain & holding
         if resume.any():
             ids = np.flatnonzero(resume)
