@@ -436,7 +436,7 @@ class _RunUps:
         made = self._made.get(v)
         if made is None:
             d1, j1, t1 = self._solver.segment_lists(self._start, v)
-            made = self._made[v] = (t1, _min_velocity(self._start, d1, j1) >= -1e-9)
+            made = self._made[v] = (t1, _forward_only(self._start, d1, j1))
         return made
 
     def on_grid(self, v_lo: float, v_hi: float) -> tuple[np.ndarray, np.ndarray]:
@@ -770,9 +770,10 @@ def _crossing_time_1(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray
     return math.inf
 
 
-def _min_velocity(start: Sequence[float], durations: Sequence[float], jerks: Sequence[float]) -> float:
-    """Smallest velocity along a constant-jerk profile (ends and vertices of each quadratic); arrays or lists, the
-    same arithmetic (lists of Python floats are several times faster)."""
+def _forward_only(start: Sequence[float], durations: Sequence[float], jerks: Sequence[float]) -> bool:
+    """Does a constant-jerk profile keep its velocity at or above −1e-9 m/s (ends and vertices of each quadratic)?
+    Decided at the first velocity below, the same arithmetic as a full pass (lists of Python floats: several times
+    faster than arrays)."""
     _, v, a = start
     lowest = v
     for dt_seg, j in zip(durations, jerks, strict=True):
@@ -787,7 +788,9 @@ def _min_velocity(start: Sequence[float], durations: Sequence[float], jerks: Seq
         v, a = v + dt_seg * (a + dt_seg * j / 2), a + dt_seg * j
         if v < lowest:
             lowest = v
-    return lowest
+        if lowest < -1e-9:  # the lowest only falls
+            return False
+    return lowest >= -1e-9
 
 
 def _beyond(tau: float, dx: float, v: float, a: float, j: float) -> float:

@@ -80,6 +80,37 @@ def test_refusals_are_the_scalar_planners(monkeypatch):
     assert "arrival_s[1]" in str(ref.value) and "arrival_s[2]" in str(ref.value)
 
 
+def _min_velocity(start, durations, jerks) -> float:
+    """Smallest velocity along a constant-jerk profile: every segment's end and vertex (the reference)."""
+    _, v, a = start
+    lowest = v
+    for dt_seg, j in zip(durations, jerks, strict=True):
+        if dt_seg <= 0:
+            continue
+        if j != 0:
+            tv = -a / j
+            if 0 < tv < dt_seg:
+                lowest = min(lowest, v + tv * (a + tv * j / 2))
+        v, a = v + dt_seg * (a + dt_seg * j / 2), a + dt_seg * j
+        lowest = min(lowest, v)
+    return lowest
+
+
+def test_forward_only_is_the_smallest_velocity_at_or_above_the_tolerance():
+    # The admissibility of a run-up is decided at its first velocity below −1e-9 m/s: the same answer as its
+    # smallest velocity, on ruckig's run-ups from real re-plan states to every crossing speed, both answers many times.
+    segments = SegmentPlanner(_planner().limits)
+    answers = []
+    for x in [(-2.0e-3, 0.02, 0.0), (-1.5e-3, 0.01, 0.3), (-3.0e-3, 0.03, -0.5), (-1.8e-3, 0.0308, 0.0122),
+              (-1.3e-3, 0.0297, -0.148), (-7.0e-4, 0.0307, -0.243), (-3.5e-3, 0.0, 0.0)]:
+        for v in np.geomspace(1e-4, 0.05, 300):
+            d1, j1, _ = segments.segment_lists(x, (0.0, float(v), 0.0))
+            want = _min_velocity(x, d1, j1) >= -1e-9
+            assert shift_plan._forward_only(x, d1, j1) == want
+            answers.append(want)
+    assert 100 < sum(answers) < len(answers) - 100
+
+
 def _outcome(planner: EngagementPlanner, start: np.ndarray, t0: np.ndarray, arrival: np.ndarray):
     """Everything a plan request gives: the plan's arrays, or the refusal's message."""
     try:
@@ -127,7 +158,7 @@ def test_moving_starts_equal_the_plans_with_every_profile_made_afresh(monkeypatc
 
     def afresh(self, v):
         d1, j1, t1 = segments.segments(tuple(self.start), (0.0, v, 0.0))
-        return t1, shift_plan._min_velocity(self.start, d1, j1) >= -1e-9
+        return t1, _min_velocity(self.start, d1, j1) >= -1e-9
 
     monkeypatch.setattr(shift_plan._RunUps, "_profile", afresh)
     monkeypatch.setattr(EngagementPlanner, "_moving",
