@@ -270,34 +270,42 @@ class ActiveStrategy:
         late = need > self.arrival_s[ids] + REPLAN_SLACK_S
         if not late.any():
             return
-        s = self.geo.direction.sign
         t = tick.t
-        refs = None  # the references, sampled once at the first re-plan: a re-plan replaces only its own row ...
-        kept: list[tuple[int, EngagementPlan]] = []  # ... so the tracker takes the tick's new plans at once
+        refs = None  # the references, sampled once at the first re-plan: a re-plan replaces only its own row
+        rows, wants = [], []
         for i, want in zip(ids[late], need[late], strict=True):
             if self._refused_plan[i] == self._plans[i] and want >= self._refused_need[i]:
                 continue
             if refs is None:
-                refs = s * self.tracker.trajectory.sample(t)[:, :3]
-            ref = refs[i:i + 1]
-            if ref[0, 0] >= self.geo.clear_m:
-                continue
-            one = np.array([i])
+                refs = self.geo.direction.sign * self.tracker.trajectory.sample(t)[:, :3]
+            if refs[i, 0] < self.geo.clear_m:
+                rows.append(i)
+                wants.append(want)
+        if not rows:
+            return
+        rows, wants = np.array(rows), np.array(wants)
+        plans: dict[int, EngagementPlan | None] = {}  # the new plan of each simulation, None where refused
+        rest = (refs[rows, 1] == 0.0) & (refs[rows, 2] == 0.0)
+        if rest.sum() > 1:  # the planner's closed form from rest, for all of them at once (the same bits)
             try:
-                arrival = np.array([want + REPLAN_EXTRA_S])
-                for _ in range(_PLAN_ROUNDS - 1):
-                    plan = self.planner.plan(ref, t[one], arrival, np.full(1, s))
-                    again = self._need_s(tick, one, plan.clear_time_s) + REPLAN_EXTRA_S
-                    if again[0] <= arrival[0]:
-                        break  # the plan just made is for this arrival
-                    arrival = again
-                else:
-                    plan = self.planner.plan(ref, t[one], arrival, np.full(1, s))
+                plans = dict(zip(rows[rest].tolist(), self._replan(tick, rows[rest], wants[rest], refs), strict=True))
             except InfeasibleRequestError:
+                plans = {}  # one of them is refused: each on its own
+        for k, i in enumerate(rows.tolist()):
+            if i not in plans:
+                try:
+                    plans[i] = self._replan(tick, rows[k:k + 1], wants[k:k + 1], refs)[0]
+                except InfeasibleRequestError:
+                    plans[i] = None
+        kept = []
+        for i, want in zip(rows.tolist(), wants, strict=True):
+            plan = plans[i]
+            if plan is None:
                 self._refused_plan[i], self._refused_need[i] = self._plans[i], want
                 continue
             old = self.arrival_s[i]
-            kept.append((i, plan))
+            kept.append(i)
+            one = np.array([i])
             self._plan_arrival(one, plan.arrival_time_s)
             self._clear_s[i] = plan.clear_time_s[0]
             mask = np.zeros(self.nsim, bool)
@@ -305,10 +313,39 @@ class ActiveStrategy:
             self.machine.note(mask, t, [f"plan stretched by {1e3 * (plan.arrival_time_s[0] - old):.1f} ms before "
                                         f"the old ring was cleared: the drive motor's need grew to "
                                         f"{1e3 * (want - t[i]):.1f} ms from now"])
-        if kept:
-            rows = [plan.segments for _, plan in kept]
-            self.tracker.follow_rows(SleeveTrajectory(*(np.concatenate([r[k] for r in rows]) for k in range(4))),
-                                     np.array([i for i, _ in kept]))
+        if kept:  # the tracker takes the tick's new plans at once
+            segments = [plans[i].segments for i in kept]
+            self.tracker.follow_rows(SleeveTrajectory(*(np.concatenate([g[k] for g in segments]) for k in range(4))),
+                                     np.array(kept))
+
+    def _replan(self, tick: ShiftTick, rows: np.ndarray, wants: np.ndarray, refs: np.ndarray
+                ) -> list[EngagementPlan]:
+        """The new plans of the sleeves of the simulations ``rows`` (n,) from their references ``refs`` (nsim, 3)
+        (ξ) now, for the needs ``wants`` (n,) [s], each on its own: for the need plus :data:`REPLAN_EXTRA_S`, then
+        again for the need its clear time gives, up to :data:`_PLAN_ROUNDS` plans.
+
+        Raises:
+          InfeasibleRequestError: a plan is refused.
+        """
+        s, t = self.geo.direction.sign, tick.t
+        arrival = wants + REPLAN_EXTRA_S
+        out: list[EngagementPlan | None] = [None] * len(rows)
+        todo = np.arange(len(rows))
+        for last in range(_PLAN_ROUNDS):
+            ids = rows[todo]
+            plan = self.planner.plan(refs[ids], t[ids], arrival[todo], np.full(len(ids), s))
+            if last == _PLAN_ROUNDS - 1:
+                done = np.ones(len(ids), bool)  # the plan for the last need, as it is
+            else:
+                again = self._need_s(tick, ids, plan.clear_time_s) + REPLAN_EXTRA_S
+                done = again <= arrival[todo]  # the plan just made is for this arrival
+                arrival[todo] = np.where(done, arrival[todo], again)
+            for k in np.flatnonzero(done):
+                out[todo[k]] = plan.row(int(k))
+            todo = todo[~done]
+            if not len(todo):
+                break
+        return out
 
     def start_synchronize(self, mask: np.ndarray, tick: ShiftTick) -> None:
         lim = self.params.drive_motor.torque_limit_n_m

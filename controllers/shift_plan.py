@@ -74,6 +74,12 @@ class EngagementPlan:
     segments: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] = field(repr=False)
     """the trajectories' start times (nsim,), start states (nsim, 3), durations and jerks (nsim, nseg)."""
 
+    def row(self, k: int) -> EngagementPlan:
+        """The plan of row ``k`` alone, a batch of one."""
+        one = slice(k, k + 1)
+        return EngagementPlan(self.arrival_time_s[one], self.crossing_speed_m_per_s[one], self.clear_time_s[one],
+                              self.stretched[one], tuple(a[one] for a in self.segments))
+
     @cached_property
     def trajectory(self) -> SleeveTrajectory:
         """The plans' trajectories, made when first asked for: a re-plan's first rounds only need the timing."""
