@@ -110,6 +110,13 @@ class _TickNoise:
         return self._values[k - self._k0]
 
 
+def _filled(shape: int | tuple[int, ...], value: float) -> np.ndarray:
+    """``np.full(shape, value)`` without its Python wrapper (a read makes six each tick)."""
+    out = np.empty(shape)
+    out.fill(value)
+    return out
+
+
 def quantise(value: np.ndarray, step: float) -> np.ndarray:
     """``value`` rounded to the nearest multiple of ``step`` (> 0), as a tracking converter settles on its LSB."""
     # np.rint is what np.round does for 0 decimals (half to even), without its dispatch (tested).
@@ -330,7 +337,7 @@ class SensorModels:
         # Neighbours compared in the flat array (one contiguous pass), the pairs across two rows taken out.
         cross = k[1:] != k[:-1]
         cross[s::w] = False
-        first = np.flatnonzero(cross)  # flat index of each crossing's earlier sample, in (simulation, step) order
+        first = cross.nonzero()[0]  # flat index of each crossing's earlier sample, in (simulation, step) order
         if len(first) == 0:
             return
         sims, steps = self._sample_sim[first], self._sample_step[first]
@@ -361,7 +368,7 @@ class SensorModels:
             self.reset(truth)
         t = truth.time_s
         n = self.nsim
-        full = np.full(n, t)
+        full = _filled(n, t)
         if self.ideal:
             return Readings(t, truth.motor_angle_rad.copy(), truth.motor_speed_rad_per_s.copy(), full.copy(),
                             truth.drive_torque_n_m / self.torque_gain, full.copy(),
@@ -377,7 +384,7 @@ class SensorModels:
         noise = self._noise.at(k)
         estimate = self._inverter.at(t_res) / self._inverter_gain + self._inverter_noise * noise[:2]
         theta_m = quantise(estimate[0], resolver_step_rad(p))
-        inverter = (theta_m, np.full(n, t_res), estimate[1], np.full(n, t_res))
+        inverter = (theta_m, _filled(n, t_res), estimate[1], _filled(n, t_res))
         # TCU inputs: the edges that have reached it, the shift-shaft angle now.
         delivered, self._edges = self._edges.split(t - p.tone_wheel_latency_s + 1e-12)
         edge_t, edge_a = delivered.dense(n)
@@ -385,7 +392,7 @@ class SensorModels:
         local = (edge_a, edge_t, shift, full)
         theta_m, t_m, torque, t_tq = _delay(self._can, inverter, p.can_delay_ticks)
         edge_a, edge_t, shift, t_s = _delay(self._local, local, p.local_delay_ticks, edges=(0, 1))
-        return Readings(t, theta_m, np.full(n, np.nan), t_m, torque, t_tq, edge_a, np.full(edge_a.shape, np.nan),
+        return Readings(t, theta_m, _filled(n, np.nan), t_m, torque, t_tq, edge_a, _filled(edge_a.shape, np.nan),
                         edge_t, shift, t_s, truth.shift_motor_current_a)
 
 
@@ -402,7 +409,7 @@ class _Edges:
         if len(self.sims):
             sims = np.concatenate([self.sims, sims])
             values = np.concatenate([self.values, values], axis=1)
-        elif not ((values[0, 1:] < values[0, :-1]) & (sims[1:] == sims[:-1])).any():
+        elif not np.count_nonzero((values[0, 1:] < values[0, :-1]) & (sims[1:] == sims[:-1])):
             # Already in order (the common tick: nothing waiting, each simulation's edge times increasing), as the
             # stable sort below would leave them. Edge times are never NaN (a NaN angle stops at the tooth lookup).
             return _Edges(sims, values)
@@ -423,9 +430,9 @@ class _Edges:
         any simulation has, at least 1."""
         m = len(self.sims)
         if m == 0:
-            return np.full((nsim, 1), np.nan), np.full((nsim, 1), np.nan)
+            return _filled((nsim, 1), np.nan), _filled((nsim, 1), np.nan)
         cols = np.arange(m) - self.sims.searchsorted(self.sims)  # place in its simulation's row
-        out = np.full((2, nsim, int(cols.max()) + 1), np.nan)
+        out = _filled((2, nsim, int(cols.max()) + 1), np.nan)
         out[:, self.sims, cols] = self.values
         return out[0], out[1]
 
