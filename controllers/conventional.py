@@ -20,7 +20,8 @@ RELEASE_BEFORE_TIPS_M = 0.2e-3
 """The drive motor is released this far before the tips meet [m]."""
 
 
-_SYNCHRONIZE_I = int(ShiftPhase.SYNCHRONIZE)  # module constants: an Enum member's lookup costs a microsecond
+# Module constants: an Enum member's lookup costs a microsecond.
+_SYNCHRONIZE, _SYNCHRONIZE_I = ShiftPhase.SYNCHRONIZE, int(ShiftPhase.SYNCHRONIZE)
 _ENGAGE, _ENGAGE_I = ShiftPhase.ENGAGE, int(ShiftPhase.ENGAGE)
 
 
@@ -45,26 +46,32 @@ class ConventionalStrategy:
         pass
 
     def drive_torque(self, tick: ShiftTick, demand: np.ndarray) -> np.ndarray:
+        machine = self.machine
+        if not (machine.count(_SYNCHRONIZE) or machine.count(_ENGAGE)):
+            return demand  # (nothing of the others changes)
         sp = self.params.shift
         t, xi, d_omega = tick.t, tick.xi, tick.d_omega
         # Speed loop: Δω' = −g·T + Δf, so T = (Δf + k·Δω)/g makes Δω decay at rate k (saturated: time-optimal).
         speed = (tick.d_f + SPEED_GAIN_PER_S * d_omega) / self.geo.accel_gain
-        sync = self.machine.phase == _SYNCHRONIZE_I
-        demand = np.where(sync, speed, demand)
-        at_neutral = xi >= -NEUTRAL_TOLERANCE_M
-        ready = sync & (np.abs(d_omega) < sp.conventional_speed_threshold_rad_per_s) & at_neutral
-        if np.count_nonzero(ready):
-            ids = np.flatnonzero(ready)
-            s = self.geo.direction.sign
-            traj = plan_move(s * xi[ids], np.full(len(ids), s * self.geo.end_m), limits=self.tracker.limits,
-                             start_time_s=t[ids])
-            self.tracker.follow_rows(traj, ids)
-            self.machine.enter(ready, _ENGAGE, t)
-        eng = self.machine.phase == _ENGAGE_I
-        # Keep the speed until shortly before the tips meet, then release the motor so the chamfers can turn it.
-        approach = eng & (xi < self.geo.tips_m - RELEASE_BEFORE_TIPS_M)
-        demand = np.where(approach, speed, np.where(eng, 0.0, demand))
-        self.times.mark("tips_meet_s", eng & (xi >= self.geo.tips_m), t)
+        if machine.count(_SYNCHRONIZE):
+            sync = machine.phase == _SYNCHRONIZE_I
+            demand = np.where(sync, speed, demand)
+            at_neutral = xi >= -NEUTRAL_TOLERANCE_M
+            ready = sync & (np.abs(d_omega) < sp.conventional_speed_threshold_rad_per_s) & at_neutral
+            if np.count_nonzero(ready):
+                ids = np.flatnonzero(ready)
+                s = self.geo.direction.sign
+                traj = plan_move(s * xi[ids], np.full(len(ids), s * self.geo.end_m), limits=self.tracker.limits,
+                                 start_time_s=t[ids])
+                self.tracker.follow_rows(traj, ids)
+                machine.enter(ready, _ENGAGE, t)
+        if machine.count(_ENGAGE):
+            eng = machine.phase == _ENGAGE_I
+            # Keep the speed until shortly before the tips meet, then release the motor so the chamfers can turn
+            # it.
+            approach = eng & (xi < self.geo.tips_m - RELEASE_BEFORE_TIPS_M)
+            demand = np.where(approach, speed, np.where(eng, 0.0, demand))
+            self.times.mark("tips_meet_s", eng & (xi >= self.geo.tips_m), t)
         return demand
 
     def ready_to_recover(self) -> np.ndarray:

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import bisect
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -327,18 +328,24 @@ class DrivelineEstimator:
         end = self._demand_t[j + 1] if j + 1 < len(self._demand_t) else math.inf
         return self._demand[j], end
 
-    def _torque_integrals(self, t_a: float, t_b: float, torque_a: np.ndarray
-                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(∫T, ∫(t_b − s)T(s) ds, T(t_b)) over [t_a, t_b] of the torque through the nominal lag from T(t_a)."""
-        first = np.zeros(self.nsim)
-        second = np.zeros(self.nsim)
-        torque = torque_a.copy()
+    def _segments(self, t_a: float, t_b: float) -> Iterator[tuple[np.ndarray, float, float]]:
+        """The pieces of [t_a, t_b] each under one demand: (the demand, its start, its length)."""
         t = t_a
         while t < t_b - 1e-15:
             demand, end = self._demand_at(t)
             seg = min(end, t_b) - t
             if seg <= 0:
                 seg = t_b - t
+            yield demand, t, seg
+            t += seg
+
+    def _torque_integrals(self, t_a: float, t_b: float, torque_a: np.ndarray
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(∫T, ∫(t_b − s)T(s) ds, T(t_b)) over [t_a, t_b] of the torque through the nominal lag from T(t_a)."""
+        first = np.zeros(self.nsim)
+        second = np.zeros(self.nsim)
+        torque = torque_a.copy()
+        for demand, t, seg in self._segments(t_a, t_b):
             tau = self.torque_lag_s
             e = np.exp(-seg / tau)
             gap = torque - demand
@@ -351,8 +358,14 @@ class DrivelineEstimator:
             second += int2 + int1 * rest if rest != 0.0 else int2
             first += int1
             torque = demand + gap * e
-            t += seg
         return first, second, torque
+
+    def _torque_at(self, t_a: float, t_b: float, torque_a: np.ndarray) -> np.ndarray:
+        """T(t_b) of :meth:`_torque_integrals` alone."""
+        torque = torque_a.copy()
+        for demand, _, seg in self._segments(t_a, t_b):
+            torque = demand + (torque - demand) * np.exp(-seg / self.torque_lag_s)
+        return torque
 
     # ------------------------------------------------------------------------------------------ the tick
     def _start(self, r: Readings) -> None:
@@ -469,7 +482,7 @@ class DrivelineEstimator:
         """The delivered torque at t ≥ the last report's time, from that report through the nominal lag."""
         if t <= self._report_t:
             return self._report.copy()
-        return self._torque_integrals(self._report_t, t, self._report)[2]
+        return self._torque_at(self._report_t, t, self._report)
 
     def at(self, time_s: float) -> Estimate:
         """Both sides predicted (without changing the filters) to the common instant ``time_s``."""

@@ -57,6 +57,18 @@ class PhaseMachine:
         """when each simulation entered its current phase [s]."""
         self.failure = [""] * nsim
         self.observers = list(observers)
+        self._counts: list[int] | None = None
+
+    def count(self, phase: ShiftPhase | int) -> int:
+        """How many simulations are in ``phase`` (counted once after each change, for the phase machine's work that
+        only simulations in one phase can need)."""
+        if self._counts is None:
+            self._counts = np.bincount(self.phase, minlength=len(ShiftPhase)).tolist()
+        return self._counts[phase]
+
+    def recount(self) -> None:
+        """Count again at the next :meth:`count` (after ``phase`` was written other than by :meth:`enter`)."""
+        self._counts = None
 
     @property
     def done(self) -> np.ndarray:
@@ -69,6 +81,7 @@ class PhaseMachine:
     def enter(self, mask: np.ndarray, phase: ShiftPhase, t: np.ndarray) -> None:
         """Move the simulations of ``mask`` (nsim,) into ``phase`` at times ``t`` (nsim,)."""
         self.phase[mask] = phase
+        self._counts = None
         self.entered_s[mask] = t[mask]
         for obs in self.observers:
             obs.on_phase(mask, phase, t)

@@ -83,6 +83,7 @@ class ShiftSequencer:
         self._started = False
         self._refused_in_gear = np.zeros(nsim, bool)
         """refused at the command: the sleeve stays in the old gear and the motor keeps its torque."""
+        self._any_refused = False
         self._hooks = tuple(getattr(self.strategy_impl, name, None)
                             for name in ("set_motor_lag", "set_motor_gain", "set_estimate_uncertainty"))
         """the strategy's optional hooks (looked up once: a missing attribute costs a microsecond)."""
@@ -144,65 +145,75 @@ class ShiftSequencer:
             self.tracker.reset(meas.shift_shaft_angle_rad, float(t[0]))
             self._started = True
             times.on_phase(np.ones(self.nsim, bool), _DRIVE, t)
+        machine.recount()
         road = -self.road_load_n_m * np.sign(meas.output_speed_rad_per_s)  # what the sequencer believes
         tick = self._tick(meas, road)
         xi = tick.xi
+        # Each block below changes only simulations in its phase: it is skipped while that phase is empty.
 
         # DRIVE → TORQUE_REDUCTION at the command. The sleeve's plan starts with the ramp: its jerk-limited start
         # moves the sleeve 2 µm in the ramp's 10 ms (the flanks' friction under the falling torque at most delays
         # that), and the old ring is cleared 10 ms sooner. A shift the strategy refuses keeps driving in the old gear.
-        go = (machine.phase == _DRIVE_I) & (t >= sp.command_time_s - 1e-12)
-        if np.count_nonzero(go):
-            self._ramp_start[go] = t[go]
-            self._ramp_from[go] = self.drive_torque_old
-            machine.enter(go, _TORQUE_REDUCTION, t)
-            strategy.start_disengage(go, tick)
-            self._refused_in_gear |= go & (machine.phase == _FAILED_I)
+        if machine.count(_DRIVE):
+            go = (machine.phase == _DRIVE_I) & (t >= sp.command_time_s - 1e-12)
+            if np.count_nonzero(go):
+                self._ramp_start[go] = t[go]
+                self._ramp_from[go] = self.drive_torque_old
+                machine.enter(go, _TORQUE_REDUCTION, t)
+                strategy.start_disengage(go, tick)
+                self._refused_in_gear |= go & (machine.phase == _FAILED_I)
+                self._any_refused = bool(np.count_nonzero(self._refused_in_gear))
 
         # TORQUE_REDUCTION → DISENGAGE when the ramp is over (the flanks unloaded)
-        reducing = machine.phase == _TORQUE_REDUCTION_I
         ramp = None
-        if np.count_nonzero(reducing):  # (the ramp is read in this phase only)
+        if machine.count(_TORQUE_REDUCTION):
             ramp = ((t - self._ramp_start) / sp.torque_ramp_time_s).clip(0.0, 1.0)
-            off = reducing & (ramp >= 1.0)
+            off = (machine.phase == _TORQUE_REDUCTION_I) & (ramp >= 1.0)
             if np.count_nonzero(off):
                 machine.enter(off, _DISENGAGE, t)
-        times.mark("neutral_s", (xi >= 0.0) & (machine.phase >= _DISENGAGE_I), t)
+        if times.pending("neutral_s"):
+            times.mark("neutral_s", (xi >= 0.0) & (machine.phase >= _DISENGAGE_I), t)
 
         # DISENGAGE → SYNCHRONIZE once the old ring is cleared
-        clear = (machine.phase == _DISENGAGE_I) & (xi >= g.clear_m)
-        if np.count_nonzero(clear):
-            machine.enter(clear, _SYNCHRONIZE, t)
-            strategy.start_synchronize(clear, tick)
+        if machine.count(_DISENGAGE):
+            clear = (machine.phase == _DISENGAGE_I) & (xi >= g.clear_m)
+            if np.count_nonzero(clear):
+                machine.enter(clear, _SYNCHRONIZE, t)
+                strategy.start_synchronize(clear, tick)
 
         ph = machine.phase
-        demand = np.where(ph == _DRIVE_I, self.drive_torque_old, 0.0)
-        red = ph == _TORQUE_REDUCTION_I
-        if ramp is not None and np.count_nonzero(red):  # (only simulations that were reducing still are)
+        if machine.count(_DRIVE):
+            demand = np.where(ph == _DRIVE_I, self.drive_torque_old, 0.0)
+        else:
+            demand = np.zeros(self.nsim)
+        if machine.count(_TORQUE_REDUCTION):  # (only simulations that were reducing still are: ramp is theirs)
+            red = ph == _TORQUE_REDUCTION_I
             demand[red] = self._ramp_from[red] * (1.0 - ramp[red])
         demand = strategy.drive_torque(tick, demand)
         times.on_tips(tick.d_omega, tick.d_theta, tick.d_f, p.teeth)
-        times.mark("flanks_s", xi >= g.flanks_m, t)
+        if times.pending("flanks_s"):
+            times.mark("flanks_s", xi >= g.flanks_m, t)
 
         # ENGAGE → TORQUE_RECOVERY once the flanks carry torque; blocked after the timeout
-        engaging = machine.phase == _ENGAGE_I
-        reached = engaging & (xi >= g.engaged_m)
-        self._engaged |= reached
-        times.mark("engaged_s", reached, t)
-        eng = engaging & self._engaged & strategy.ready_to_recover()
-        if np.count_nonzero(eng):
-            self._ramp_start[eng] = t[eng]
-            self._ramp_from[eng] = self._last_demand[eng].clip(0.0, None)
-            machine.enter(eng, _TORQUE_RECOVERY, t)
-            strategy.release(eng)
-        blocked = (machine.phase == _ENGAGE_I) & (t - machine.entered_s > sp.engage_timeout_s)
-        if np.count_nonzero(blocked):
-            machine.fail(blocked, t, f"blocked: the sleeve did not reach engagement within {sp.engage_timeout_s} s "
-                                     f"(tooth butt on the tip lands or the chamfers)")
+        if machine.count(_ENGAGE):
+            engaging = machine.phase == _ENGAGE_I
+            reached = engaging & (xi >= g.engaged_m)
+            self._engaged |= reached
+            times.mark("engaged_s", reached, t)
+            eng = engaging & self._engaged & strategy.ready_to_recover()
+            if np.count_nonzero(eng):
+                self._ramp_start[eng] = t[eng]
+                self._ramp_from[eng] = self._last_demand[eng].clip(0.0, None)
+                machine.enter(eng, _TORQUE_RECOVERY, t)
+                strategy.release(eng)
+            blocked = (machine.phase == _ENGAGE_I) & (t - machine.entered_s > sp.engage_timeout_s)
+            if np.count_nonzero(blocked):
+                machine.fail(blocked, t, f"blocked: the sleeve did not reach engagement within "
+                                         f"{sp.engage_timeout_s} s (tooth butt on the tip lands or the chamfers)")
 
         # TORQUE_RECOVERY → DONE a settling time after the delivered torque is there
-        rec = machine.phase == _TORQUE_RECOVERY_I
-        if np.count_nonzero(rec):  # (nothing below changes anything of the others)
+        if machine.count(_TORQUE_RECOVERY):
+            rec = machine.phase == _TORQUE_RECOVERY_I
             up = ((t - self._ramp_start) / sp.torque_ramp_time_s).clip(0.0, 1.0)
             # The ramp's demand leads by the motor's lag (a first-order lag follows a ramp plus lag × its rate
             # exactly after a transient of that lag): the delivered torque is there when the ramp ends, not 3 lags
@@ -218,8 +229,10 @@ class ShiftSequencer:
             finished = rec & (t - self._recovered_s >= sp.settle_time_s - 1e-12)
             if np.count_nonzero(finished):
                 machine.enter(finished, _DONE, t)
-        demand[machine.phase == _DONE_I] = self.drive_torque_new
-        demand[self._refused_in_gear] = self.drive_torque_old
+        if machine.count(_DONE):
+            demand[machine.phase == _DONE_I] = self.drive_torque_new
+        if self._any_refused:
+            demand[self._refused_in_gear] = self.drive_torque_old
         demand = demand.clip(-p.drive_motor.torque_limit_n_m, p.drive_motor.torque_limit_n_m)
         self._last_demand = demand
 

@@ -52,6 +52,10 @@ class ShiftTimes:
     """when the delivered drive torque reached the new gear's torque (within 5 %) [s]: the end of the shift."""
     events: list[ShiftEvent] = field(default_factory=list)
 
+    def __post_init__(self) -> None:
+        self._complete: set[str] = set()
+        """the events :meth:`mark` has recorded for every simulation."""
+
     @classmethod
     def empty(cls, nsim: int) -> ShiftTimes:
         return cls(np.full((nsim, len(ShiftPhase)), np.nan), *(_nan(nsim) for _ in range(9)))
@@ -70,7 +74,15 @@ class ShiftTimes:
             return
         times = getattr(self, name)
         first = mask & np.isnan(times)
-        times[first] = t[first]
+        if np.count_nonzero(first):
+            times[first] = t[first]
+            if not np.count_nonzero(np.isnan(times)):
+                self._complete.add(name)
+
+    def pending(self, name: str) -> bool:
+        """Whether some simulation has not had event ``name`` recorded by :meth:`mark` (a mark can change nothing
+        once every simulation has had it)."""
+        return name not in self._complete
 
     def on_tips(self, d_omega: np.ndarray, d_theta: np.ndarray, d_f: np.ndarray, teeth: TeethParams) -> None:
         """The relative state of the simulations whose tips met at this tick (recorded once)."""

@@ -389,3 +389,24 @@ def test_an_active_simulation_does_not_depend_on_its_batch():
     np.testing.assert_array_equal(alone.trace["signal/sleeve_reference_m"], batch.trace["signal/sleeve_reference_m"])
     assert alone.metrics.shift_time_s[0] == batch.metrics.shift_time_s[1]
     assert alone.metrics.peak_circumferential_torque_n_m[0] == batch.metrics.peak_circumferential_torque_n_m[1]
+
+
+def test_phase_counts_and_pending_marks_follow_every_change():
+    """The phase machine's counts (which let a tick skip the work of empty phases) are those of the phase array
+    after every entry, and a mark stops being pending once every simulation has it."""
+    from nsamt_mj.controllers.phases import PhaseMachine
+    from nsamt_mj.controllers.shift_times import ShiftTimes
+
+    rng = np.random.default_rng(2)
+    times = ShiftTimes.empty(6)
+    machine = PhaseMachine(6, [times])
+    t = np.zeros(6)
+    for step in range(30):
+        phase = ShiftPhase(min(7, step // 4 + int(rng.integers(0, 2))))
+        machine.enter(rng.uniform(size=6) < 0.4, phase, t + step)
+        assert [machine.count(p) for p in ShiftPhase] == np.bincount(machine.phase, minlength=8).tolist()
+        times.mark("engaged_s", rng.uniform(size=6) < 0.3, t + step)
+        assert times.pending("engaged_s") == bool(np.isnan(times.engaged_s).any())
+    machine.phase[:] = ShiftPhase.DONE  # written directly: counted again when asked to
+    machine.recount()
+    assert machine.count(ShiftPhase.DONE) == 6
