@@ -550,21 +550,22 @@ def _falling_root(f, lo: np.ndarray, hi: np.ndarray, xtol: np.ndarray) -> np.nda
     for _ in range(_BISECTIONS):
         with np.errstate(divide="ignore", invalid="ignore"):
             new = hi - f_hi * (hi - lo) / (f_hi - f_lo)
-        new = np.where(np.isfinite(new), np.clip(new, lo, hi), 0.5 * (lo + hi))
+        # (np.clip's value, without its wrappers: the nested searches from rest run this thousands of times)
+        new = np.where(np.isfinite(new), np.minimum(np.maximum(new, lo), hi), 0.5 * (lo + hi))
         new = np.where(done, x, new)
         fx = f(new)
         moved = np.abs(new - x)
         x = new
         done |= (moved <= xtol) | (fx == 0)
-        if np.all(done):
+        if done.all():
             break
         below = fx > 0  # the root is above x
-        live = ~done
-        f_hi = np.where(live & below & (side == 1), 0.5 * f_hi, f_hi)  # hi kept twice in a row: halve its weight
-        f_lo = np.where(live & ~below & (side == -1), 0.5 * f_lo, f_lo)
-        lo, f_lo = np.where(live & below, x, lo), np.where(live & below, fx, f_lo)
-        hi, f_hi = np.where(live & ~below, x, hi), np.where(live & ~below, fx, f_hi)
-        side = np.where(live, np.where(below, 1, -1), side)
+        up, down = below & ~done, ~(below | done)  # the live rows whose root is above x, below it
+        f_hi = np.where(up & (side == 1), 0.5 * f_hi, f_hi)  # hi kept twice in a row: halve its weight
+        f_lo = np.where(down & (side == -1), 0.5 * f_lo, f_lo)
+        lo, f_lo = np.where(up, x, lo), np.where(up, fx, f_lo)
+        hi, f_hi = np.where(down, x, hi), np.where(down, fx, f_hi)
+        side = np.where(up, 1, np.where(down, -1, side))
     return x
 
 
