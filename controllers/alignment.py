@@ -194,7 +194,7 @@ class AlignmentController:
         """Work with the motor's real torque gain κ̂ (() or (nsim,), > 0) for ``sims`` from now on: an estimate
         of how much more or less torque the motor delivers than its inverter reports."""
         k = self._sim_array("gain", gain)
-        if np.any(~(k > 0)):
+        if (~(k > 0)).any():
             raise ParameterError(f"gain = {float(np.min(k))!r} is out of range; valid range (0, inf)")
         self._gain = k if sims is None else np.where(self._mask(sims), k, self._gain)
 
@@ -203,12 +203,13 @@ class AlignmentController:
         """The torque gain κ̂ the controller works with (nsim,)."""
         return self._gain.copy()
 
-    def _sim_array(self, name: str, value: ArrayLike, n: int | None = None) -> np.ndarray:
-        """``value`` as a float array of the n simulations (n: nsim unless given)."""
+    def _sim_array(self, name: str, value: ArrayLike, n: int | None = None, *, copy: bool = True) -> np.ndarray:
+        """``value`` as a float array of the n simulations (n: nsim unless given); not copied where it is one and
+        ``copy`` is false (the caller neither keeps nor changes it)."""
         n = self.nsim if n is None else n
         a = _floats(name, value)
         if a.shape == (n,):
-            return a.astype(float)
+            return a.astype(float) if copy else a
         if a.ndim > 1 or (a.ndim == 1 and a.shape[0] != 1):
             raise ParameterError(f"{name} has shape {a.shape}; expected () or ({n},)"
                                  + (" (nsim)" if n == self.nsim else " (one per simulation of sims)"))
@@ -226,7 +227,7 @@ class AlignmentController:
         """Work with the lag τ [s] (() or (nsim,), ≥ 0) for ``sims`` from now on: an estimate of how late the
         real motor is, in place of ``torque_time_constant_s``."""
         tau = self._sim_array("tau_s", tau_s)
-        if np.any(tau < 0):
+        if (tau < 0).any():
             raise ParameterError(f"tau_s = {float(tau.min())!r} is out of range; valid range [0, inf)")
         self._tau = tau if sims is None else np.where(self._mask(sims), tau, self._tau)
 
@@ -311,10 +312,10 @@ class AlignmentController:
         """
         rows = _ALL if sims is None else np.asarray(sims, np.intp)
         n = self.nsim if sims is None else len(rows)
-        t_now = self._sim_array("t_now", t_now, n)
-        omega = self._sim_array("omega", omega, n)
-        theta = self._sim_array("delta_theta", delta_theta, n)
-        df = self._sim_array("disturbance_accel", disturbance_accel, n)
+        t_now = self._sim_array("t_now", t_now, n, copy=False)
+        omega = self._sim_array("omega", omega, n, copy=False)
+        theta = self._sim_array("delta_theta", delta_theta, n, copy=False)
+        df = self._sim_array("disturbance_accel", disturbance_accel, n, copy=False)
         y, z = self._lag_free(omega, theta, self._torque_at(t_now, rows), df, rows)
         p = np.full(n, self.pitch_rad)
         best = _best_gap(z, y, np.full(n, self.theta_aligned_rad), p, self._effective_limit(df, rows))
@@ -337,14 +338,14 @@ class AlignmentController:
         Returns:
             torque demand T_d [N·m], (nsim,), within ±T_max (positive T_d decelerates Δω, Eq. 20); 0 where IDLE.
         """
-        if not np.any(self._planned):
+        if not self._planned.any():
             raise NsamtError("AlignmentController.command() before plan(): no simulation has an arrival time")
         t_now = self._sim_array("t_now", t_now)
         omega = self._sim_array("omega", omega)
         raw = self._sim_array("delta_theta", delta_theta)
         df = self._sim_array("disturbance_accel", disturbance_accel)
         back = ~self._fresh & (t_now < self._t_meas)
-        if np.any(back):
+        if back.any():
             i = int(np.flatnonzero(back)[0])
             raise ParameterError(f"t_now = {float(t_now[i])!r} (sim {i}) is out of range; valid range "
                                  f"[{float(self._t_meas[i])!r}, inf): time must not decrease")

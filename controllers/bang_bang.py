@@ -51,7 +51,7 @@ _FEASIBLE_RTOL = 1e-9  # relative slack on the acceleration limit: A*(T_min(U)) 
 
 def _floats(name: str, value: ArrayLike) -> np.ndarray:
     a = np.asarray(value, dtype=float)
-    if not np.all(np.isfinite(a)):
+    if not np.isfinite(a).all():  # (the method: np.all's wrappers cost more than the test)
         bad = float(a[~np.isfinite(a)].flat[0])
         raise ParameterError(f"{name} = {bad!r} is not finite; valid range (-inf, inf)")
     return a
