@@ -187,12 +187,14 @@ class ContactMetricsRecorder:
                 return
         x = record.qpos[r, :, self._sleeve]
         xi = x if self.sign > 0 else -x
-        xi_max = xi.max()
+        # Each simulation's largest s·x in the tick, NaN ignored (a NaN reaches no level), and the batch's.
+        xi_rows = np.fmax.reduce(xi, axis=1)
+        xi_max = xi_rows.max()
         time_s = record.time_s
         # The truth, not the shift-shaft sensor: with the teeth butting, the fork winds up and L·θ_s runs ahead.
         for name in ("neutral", "engaged", "flanks"):
-            self._first_crossing(name, xi, xi_max, time_s, r)
-        self._tips(record, xi, xi_max, r)
+            self._first_crossing(name, xi, xi_rows, xi_max, time_s, r)
+        self._tips(record, xi, xi_rows, xi_max, r)
         if record.sensordata[r, :, self._found].any():
             axial, torque = net_contact_wrench(record.sensordata[r, :, self._wrench], self.ring)
             self._contacts(axial, np.abs(torque), xi, xi_max, time_s, r)
@@ -208,24 +210,20 @@ class ContactMetricsRecorder:
         if all(name in sig for name in REFERENCE_SIGNALS):
             self._tracking(record, sig, x, r)
 
-    def _first_crossing(self, name: str, xi: np.ndarray, xi_max: float, time_s: np.ndarray, r: np.ndarray | slice
-                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    def _first_crossing(self, name: str, xi: np.ndarray, xi_rows: np.ndarray, xi_max: float, time_s: np.ndarray,
+                        r: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """The first step at which s·x reaches the level of crossing ``name``, of the simulations ``r`` whose time
-        of it is still NaN, written there (xi: s·x of the rows ``r``, xi_max its max, NaN if any is).
+        of it is still NaN, written there (xi: s·x of the rows ``r``, xi_rows each row's max and xi_max theirs, NaN
+        ignored).
 
         Returns (their rows in the batch, their rows in ``xi``, the steps), or None if none crossed now."""
         store, level = self._crossings[name]
         if not self._open[name] or xi_max < level:
             return None
-        pending = np.flatnonzero(np.isnan(store[r]))
-        if not len(pending):
+        local = np.flatnonzero(np.isnan(store[r]) & (xi_rows >= level))
+        if not len(local):
             return None
-        crossed = xi[pending] >= level
-        hit = crossed.any(axis=1)
-        if not hit.any():
-            return None
-        local = pending[hit]
-        step = crossed[hit].argmax(axis=1)
+        step = (xi[local] >= level).argmax(axis=1)
         rows = local if isinstance(r, slice) else r[local]
         store[rows] = time_s[step]
         self._open[name] = bool(np.isnan(store).any())
@@ -277,9 +275,10 @@ class ContactMetricsRecorder:
         _update(np.maximum, self._max, r, np.abs(err).max(axis=1))
         _update(np.add, self._count, r, err.shape[1])
 
-    def _tips(self, record: TickRecord, xi: np.ndarray, xi_max: float, r: np.ndarray | slice) -> None:
+    def _tips(self, record: TickRecord, xi: np.ndarray, xi_rows: np.ndarray, xi_max: float, r: np.ndarray | slice
+              ) -> None:
         """The plant's relative state when the tips met (the truth, whatever the TCU estimated)."""
-        crossed = self._first_crossing("tips", xi, xi_max, record.time_s, r)
+        crossed = self._first_crossing("tips", xi, xi_rows, xi_max, record.time_s, r)
         if crossed is None:
             return
         rows, _, step = crossed

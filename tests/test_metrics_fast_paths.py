@@ -147,6 +147,8 @@ def _synthetic_ticks(loop, seed: int, nticks: int = 60):
         if k % 7 == 3:
             qpos[:, :, idx.qpos["sleeve"]] = np.round(qpos[:, :, idx.qpos["sleeve"]] / layout.tips_meet_m) * \
                 layout.tips_meet_m  # exactly on the levels
+        if k % 11 == 6:  # a few positions not finite: they reach no level
+            qpos[rng.integers(n), rng.integers(s, size=5), idx.qpos["sleeve"]] = np.nan
         qvel = rng.normal(size=(n, s, m.nv))
         if k % 6 >= 4:  # the half-shafts untwisted (every step below the interruption level) or wound far up (none)
             qpos[:, :, idx.qpos["output_shaft"]] = qpos[:, :, idx.qpos["vehicle"]] + (k % 6 - 4) * 1e3
