@@ -154,7 +154,7 @@ class EngagementPlanner:
 
     def _grid(self, run_ups: _RunUps, grid: np.ndarray, first: int) -> np.ndarray:
         """The arrivals t_B − t0 at every grid speed (inf where not admissible; none below ``first``)."""
-        return np.array([run_ups.arrival(v) if k >= first and run_ups.feasible(v) else np.inf
+        return np.array([run_ups.arrival_or(v, np.inf) if k >= first else np.inf
                          for k, v in enumerate(grid)])
 
     def _earliest(self, run_ups: _RunUps) -> tuple[float, float]:
@@ -178,7 +178,7 @@ class EngagementPlanner:
         penalty = t_best + 1.0  # infeasible speeds: never the minimum
 
         def arrival(v: float) -> float:
-            return run_ups.arrival(v) if run_ups.feasible(v) else penalty
+            return run_ups.arrival_or(v, penalty)
 
         # Refine the minimum between the grid neighbours (bounded Brent); keep the grid point if it is better.
         x, fx = _bounded_minimum(arrival, float(lo_v), float(hi_v), _SPEED_XTOL_REL * float(hi_v))
@@ -286,7 +286,8 @@ class EngagementPlanner:
           InfeasibleRequestError: no admissible speed gives that arrival.
         """
         def late_by(v: float) -> float:
-            return run_ups.arrival(v) - want if run_ups.feasible(v) else math.nan
+            t_b = run_ups.arrival_or(v, None)
+            return math.nan if t_b is None else t_b - want
 
         if late_by(v_lo) <= 0:
             return v_lo
@@ -451,8 +452,7 @@ class _RunUps:
         made = self._grids.get((v_lo, v_hi))
         if made is None:
             grid = np.geomspace(v_lo, v_hi, _MOVING_GRID)
-            made = self._grids[v_lo, v_hi] = grid, np.array([self.arrival(v) if self.feasible(v) else math.nan
-                                                             for v in grid])
+            made = self._grids[v_lo, v_hi] = grid, np.array([self.arrival_or(v, math.nan) for v in grid])
         return made
 
     def feasible(self, v: float) -> bool:
@@ -462,6 +462,11 @@ class _RunUps:
     def arrival(self, v: float) -> float:
         """t_B − t0 [s]: the run-up, then the cruise from neutral to B at v."""
         return self._profile(v)[0] + self._point_b_m / v
+
+    def arrival_or(self, v: float, default):
+        """:meth:`arrival` where v is :meth:`feasible`, else ``default`` (one look-up of the profile, not two)."""
+        t1, forward = self._profile(v)
+        return t1 + self._point_b_m / v if forward else default
 
 
 def _at_rest(start_xi: np.ndarray) -> np.ndarray:
