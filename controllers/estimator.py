@@ -90,14 +90,15 @@ def _transition(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return f, ft
 
 
-def white_jerk_covariance(h: np.ndarray, q: float) -> np.ndarray:
-    r"""Q(h) of the continuous white-jerk model, :math:`q \int_0^h F(s) G G^T F(s)^T ds` (n, 3, 3)."""
+def white_jerk_covariance(h: np.ndarray, q: float | np.ndarray) -> np.ndarray:
+    r"""Q(h) of the continuous white-jerk model, :math:`q \int_0^h F(s) G G^T F(s)^T ds` (n, 3, 3); q one density
+    or one per step (n,)."""
     h = np.asarray(h, float)
     c = h[..., None, None] ** _Q_POWER
     c /= _Q_DIVISOR
     c[..., 1, 2] = c[..., 2, 1] = h * h / 2
     c[..., 2, 2] = h
-    c *= q
+    c *= np.asarray(q)[..., None, None]
     return c
 
 
@@ -106,64 +107,40 @@ class KinematicFilter:
 
     Args:
       nsim: batch size.
-      jerk_density: q [rad²/s⁵].
+      jerk_density: q [rad²/s⁵], one for all or one per filter (nsim,).
       x0: initial states (nsim, 3); p0: initial covariances (nsim, 3, 3) or (3, 3); time_s: their time (nsim,).
     """
 
-    SHARED_STEPS_KEPT = 64
-    """How many shared step lengths keep their F and Q (a filter clocked by one sensor sees a dozen)."""
-
-    def __init__(self, nsim: int, jerk_density: float, x0: np.ndarray, p0: np.ndarray, time_s: np.ndarray) -> None:
-        self.q = jerk_density
+    def __init__(self, nsim: int, jerk_density: float | np.ndarray, x0: np.ndarray, p0: np.ndarray,
+                 time_s: np.ndarray) -> None:
+        self.q = jerk_density if np.ndim(jerk_density) == 0 else np.asarray(jerk_density, float).reshape(nsim)
         self.nsim = nsim
         self.x = np.array(x0, float).reshape(nsim, 3)
         self.p = np.broadcast_to(np.asarray(p0, float), (nsim, 3, 3)).copy()
         self.t = np.broadcast_to(np.asarray(time_s, float), (nsim,)).copy()
-        self._shared: dict[float, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
 
-    def _shared_step(self, h: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """F broadcast to (nsim, 3, 3), F and Fᵀ (3, 3) and Q (3, 3) of one step h [s] that every filter takes:
-        the same numbers as the per-filter ones, computed once per distinct h."""
-        got = self._shared.get(h)
-        if got is None:
-            if len(self._shared) >= self.SHARED_STEPS_KEPT:
-                self._shared.clear()
-            one = np.array([h])
-            (f,), (ft,) = _transition(one)
-            got = np.broadcast_to(f, (self.nsim, 3, 3)), f, ft, white_jerk_covariance(one, self.q)[0]
-            self._shared[h] = got
-        return got
-
-    def propagate(self, x: np.ndarray, p: np.ndarray, h: np.ndarray | float,
-                  input_increment: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """(x, P) carried h (nsim,) [s] ahead, or every filter by the one step h (a float); ``input_increment``
-        (nsim, 3) adds a known input's effect."""
-        if isinstance(h, float):
-            f_all, f, ft, q = self._shared_step(h)
-            x = np.einsum("nij,nj->ni", f_all, x)
-        else:
-            f, ft = _transition(h)
-            q = white_jerk_covariance(h, self.q)
-            x = np.einsum("nij,nj->ni", f, x)
+    def propagate(self, x: np.ndarray, p: np.ndarray, h: np.ndarray, input_increment: np.ndarray | None = None
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """(x, P) carried h (nsim,) [s] ahead; ``input_increment`` (m, 3) adds a known input's effect to the first m
+        filters."""
+        f, ft = _transition(h)
+        x = np.einsum("nij,nj->ni", f, x)
         if input_increment is not None:
-            x += input_increment
+            x[:len(input_increment)] += input_increment
         p = f @ p @ ft
-        p += q
+        p += white_jerk_covariance(h, self.q)
         return x, p
 
     def predict(self, time_s: np.ndarray | float, mask: np.ndarray | None,
                 input_increment: np.ndarray | None = None) -> None:
-        """Advance the filters in ``mask`` (all if None) to ``time_s`` (nsim,) (not backwards)."""
+        """Advance the filters in ``mask`` (all if None) to ``time_s`` (nsim,) (not backwards); ``input_increment``
+        (m, 3) as in :meth:`propagate`."""
         if mask is None:
-            h = np.maximum(time_s - self.t, 0.0)
-            h0 = float(h[0])
-            shared = np.count_nonzero(h == h0) == self.nsim
-            self.x, self.p = self.propagate(self.x, self.p, h0 if shared else h, input_increment)
+            self.x, self.p = self.propagate(self.x, self.p, np.maximum(time_s - self.t, 0.0), input_increment)
             self.t = np.maximum(time_s, self.t)
             return
         h = np.where(mask, np.maximum(time_s - self.t, 0.0), 0.0)
-        inc = None if input_increment is None else np.where(mask[:, None], input_increment, 0.0)
-        x, p = self.propagate(self.x, self.p, h, inc)
+        x, p = self.propagate(self.x, self.p, h, input_increment)  # (rows outside the mask are not taken)
         self.x = np.where(mask[:, None], x, self.x)
         self.p = np.where(mask[:, None, None], p, self.p)
         self.t = np.where(mask, np.maximum(time_s, self.t), self.t)
@@ -279,8 +256,9 @@ class DrivelineEstimator:
         self._w0 = (np.broadcast_to(np.asarray(initial_motor_speed_rad_per_s, float), (nsim,)),
                     np.broadcast_to(np.asarray(initial_output_speed_rad_per_s, float), (nsim,)))
         self._w_std = initial_speed_std_rad_per_s
-        self.motor: KinematicFilter | None = None
-        self.output: KinematicFilter | None = None
+        self.filters: KinematicFilter | None = None
+        """both sides' filters in one batch (they are independent; one array operation serves both): rows
+        [0, nsim) the drive motor's, [nsim, 2 nsim) the output shaft's."""
         # Torque timeline: demand d_k held from tick time t_k; reports of the delivered torque at their times.
         self._demand_t: list[float] = []
         self._demand: list[np.ndarray] = []
@@ -379,60 +357,72 @@ class DrivelineEstimator:
         has_edge = ~np.isnan(r.output_time_s[:, 0])
         po = np.broadcast_to(np.diag([1.0, self._w_std**2, 20.0**2]), (n, 3, 3)).copy()
         po[has_edge, 0, 0] = self.edge_var + IDEAL_NOISE**2
-        self.motor = KinematicFilter(n, MOTOR_JERK_DENSITY, m0, pm, r.motor_time_s)
-        self.output = KinematicFilter(n, OUTPUT_JERK_DENSITY, o0, po, o_time)
+        self.filters = KinematicFilter(2 * n, np.repeat([MOTOR_JERK_DENSITY, OUTPUT_JERK_DENSITY], n),
+                                       np.concatenate([m0, o0]), np.concatenate([np.broadcast_to(pm, (n, 3, 3)), po]),
+                                       np.concatenate([np.broadcast_to(r.motor_time_s, (n,)), o_time]))
         self._report_t = float(r.drive_torque_time_s[0])
         self._report = r.drive_torque_n_m.copy()
         if self.ideal:
-            self.motor.x[:, 1] = r.motor_speed_rad_per_s
-            self.output.x[:, 1] = r.output_speed_rad_per_s[:, 0]
-            self.motor.p[:, 1, 1] = self.output.p[:, 1, 1] = IDEAL_NOISE**2
+            self.filters.x[:n, 1] = r.motor_speed_rad_per_s
+            self.filters.x[n:, 1] = r.output_speed_rad_per_s[:, 0]
+            self.filters.p[:, 1, 1] = IDEAL_NOISE**2
 
     def step(self, r: Readings) -> None:
         """Take in one tick's readings (their own timestamps; older than the tick when delayed)."""
-        if self.motor is None:
+        if self.filters is None:
             self._start(r)
             return
-        assert self.output is not None
+        n, kf = self.nsim, self.filters
         # Motor side: carry the filter from its time to the new resolver sample with the torque believed delivered
-        # over that span: from the last report through the nominal lag under the demands sent.
+        # over that span: from the last report through the nominal lag under the demands sent (the filter steps
+        # with the first edges below).
         t_m = float(r.motor_time_s[0])
-        t_f = float(self.motor.t[0])
+        t_f = float(kf.t[0])
+        increment = None
         if t_m > t_f:
             torque_f = self._torque_from_report(t_f)
             i1, i2, _ = self._torque_integrals(t_f, t_m, torque_f)
-            self.motor.predict(t_m, None, self._input_increment(i1, i2))
-            self.motor.update(0, r.motor_angle_rad, self.motor_var + IDEAL_NOISE**2, None)
+            increment = self._input_increment(i1, i2)
             self._phi = self._phi + self._omega_int * (t_m - t_f) + i2
             self._omega_int = self._omega_int + i1
             self._fit_gain(t_m, r.motor_angle_rad)
-            if self.ideal:
-                self.motor.update(1, r.motor_speed_rad_per_s, IDEAL_NOISE**2, None)
         t_q = float(r.drive_torque_time_s[0])
         if t_q > self._report_t:
             if not self.ideal:
                 self._fit_lag(t_q, r.drive_torque_n_m)
             self._report_t, self._report = t_q, r.drive_torque_n_m.copy()
-        # Output side: every delivered edge in time order (the angle of its tooth at the edge's time).
+        # Output side: every delivered edge in time order (the angle of its tooth at the edge's time); the motor's
+        # resolver sample with the first.
         for j in range(r.output_time_s.shape[1]):
+            motor = increment is not None and j == 0
             tj = r.output_time_s[:, j]
-            valid = ~np.isnan(tj) & (tj >= self.output.t - 1e-12)
+            valid = ~np.isnan(tj) & (tj >= kf.t[n:] - 1e-12)
             count = np.count_nonzero(valid)
-            if not count:
+            if not (count or motor):
                 continue
-            if count == self.nsim:  # the masks would select everything
-                self.output.predict(tj, None)
-                angle, speed, mask = r.output_angle_rad[:, j], r.output_speed_rad_per_s[:, j], None
+            time_s, z, variance = np.empty(2 * n), np.empty(2 * n), np.empty(2 * n)
+            time_s[:n], z[:n], variance[:n] = (t_m, r.motor_angle_rad, self.motor_var + IDEAL_NOISE**2) if motor \
+                else (kf.t[:n], 0.0, 1.0)
+            mask = None
+            if motor and count == n:  # the masks would select everything
+                time_s[n:] = tj
+                z[n:] = r.output_angle_rad[:, j]
             else:
-                self.output.predict(np.where(valid, tj, self.output.t), valid)
-                angle = np.where(valid, r.output_angle_rad[:, j], 0.0)
-                speed, mask = r.output_speed_rad_per_s[:, j], valid
-            w = np.abs(self.output.x[:, 1])
-            var = self.edge_var + (w * self.timer_res) ** 2 / 12 + IDEAL_NOISE**2
-            self.output.update(0, angle, var, mask)
+                mask = np.empty(2 * n, bool)
+                mask[:n] = motor
+                mask[n:] = valid
+                time_s[n:] = np.where(valid, tj, kf.t[n:])
+                z[n:] = np.where(valid, r.output_angle_rad[:, j], 0.0)
+            kf.predict(time_s, mask, increment if motor else None)
+            w = np.abs(kf.x[n:, 1])
+            variance[n:] = self.edge_var + (w * self.timer_res) ** 2 / 12 + IDEAL_NOISE**2
+            kf.update(0, z, variance, mask)
             if self.ideal:
-                self.output.update(1, speed if mask is None else np.where(valid, speed, 0.0), IDEAL_NOISE**2,
-                                   mask)
+                speed = np.empty(2 * n)
+                speed[:n] = r.motor_speed_rad_per_s if motor else 0.0
+                speed[n:] = r.output_speed_rad_per_s[:, j] if mask is None else np.where(
+                    valid, r.output_speed_rad_per_s[:, j], 0.0)
+                kf.update(1, speed, IDEAL_NOISE**2, mask)
 
     def _fit_lag(self, t_q: float, torque_q: np.ndarray) -> None:
         """Update the lag fit with the report (t_q, torque_q) after the previous one, under the demand sent
@@ -486,18 +476,20 @@ class DrivelineEstimator:
 
     def at(self, time_s: float) -> Estimate:
         """Both sides predicted (without changing the filters) to the common instant ``time_s``."""
-        if self.motor is None or self.output is None:
+        if self.filters is None:
             raise ParameterError("DrivelineEstimator.at before the first step")
-        n = self.nsim
-        t_f = float(self.motor.t[0])
+        n, kf = self.nsim, self.filters
+        t_f = float(kf.t[0])
         torque_f = self._torque_from_report(t_f)
         i1, i2, torque_now = self._torque_integrals(t_f, time_s, torque_f) if time_s > t_f else (
             np.zeros(n), np.zeros(n), torque_f)
-        xm, pm = self.motor.propagate(self.motor.x, self.motor.p, max(time_s - t_f, 0.0),
-                                      self._input_increment(i1, i2))
-        xo, po = self.output.propagate(self.output.x, self.output.p, np.maximum(time_s - self.output.t, 0.0))
-        return Estimate(np.full(n, time_s), xm, np.sqrt(pm.diagonal(0, 1, 2)), xo, np.sqrt(po.diagonal(0, 1, 2)),
-                        pm, po, torque_now, self.j_out, self.j_in)
+        h = np.empty(2 * n)
+        h[:n] = max(time_s - t_f, 0.0)
+        h[n:] = np.maximum(time_s - kf.t[n:], 0.0)
+        x, p = kf.propagate(kf.x, kf.p, h, self._input_increment(i1, i2))
+        std = np.sqrt(p.diagonal(0, 1, 2))
+        return Estimate(np.full(n, time_s), x[:n], std[:n], x[n:], std[n:], p[:n], p[n:], torque_now, self.j_out,
+                        self.j_in)
 
     def _input_increment(self, i1: np.ndarray, i2: np.ndarray) -> np.ndarray:
         """The drive torque's effect (∫∫T, ∫T, 0)·κ̂/J_in (nsim, 3) on the motor's (θ, ω, a), κ̂ where it is free."""

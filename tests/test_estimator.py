@@ -179,21 +179,42 @@ def _random_filter(rng: np.random.Generator, n: int) -> KinematicFilter:
 
 @pytest.mark.parametrize("n", [1, 7, 64, 128])
 def test_prediction_is_bit_for_bit_the_plain_formula(n):
-    """The filter builds F, Fᵀ and Q with fewer array operations and caches them for a step shared by every
-    filter; the numbers stay those of the plain formula, per filter and shared."""
+    """The filter builds F, Fᵀ and Q with fewer array operations; the numbers stay those of the plain formula."""
     rng = np.random.default_rng(n)
     for _ in range(20):
         kf = _random_filter(rng, n)
         h = rng.uniform(0.0, 2e-3, n)
         h[::5] = 0.0
+        h[1::5] = h[2::5] = rng.uniform(0.0, 2e-3)  # a step several filters share
         want_x, want_p = _reference_propagate(kf.q, kf.x, kf.p, h)
         got_x, got_p = kf.propagate(kf.x, kf.p, h)
         assert np.array_equal(got_x, want_x) and np.array_equal(got_p, want_p)
-        shared = float(rng.uniform(0.0, 2e-3))
-        want_x, want_p = _reference_propagate(kf.q, kf.x, kf.p, np.full(n, shared))
-        for _ in range(2):  # computed, then cached
-            got_x, got_p = kf.propagate(kf.x, kf.p, shared)
-            assert np.array_equal(got_x, want_x) and np.array_equal(got_p, want_p)
+
+
+def test_filters_batched_together_are_bit_for_bit_the_separate_ones():
+    """The estimator runs the motor's and the output's filters as one batch (each its own density, the motor's
+    input only on its rows, masks per row); each row is the number its own filter would have."""
+    rng = np.random.default_rng(8)
+    n = 9
+    a, b = _random_filter(rng, n), _random_filter(rng, n)
+    b.q = 2e4
+    both = KinematicFilter(2 * n, np.repeat([a.q, b.q], n), np.concatenate([a.x, b.x]), np.concatenate([a.p, b.p]),
+                           np.zeros(2 * n))
+    for k in range(12):
+        t_a, t_b = 1e-3 * (k + 1), 1e-3 * k + rng.uniform(0, 1e-3, n)
+        inc = rng.standard_normal((n, 3)) * 1e-3
+        m_b = rng.uniform(size=n) < 0.6
+        z_a, z_b = a.x[:, 0] + rng.standard_normal(n), b.x[:, 0] + rng.standard_normal(n)
+        v_b = rng.uniform(1e-8, 1e-4, n)
+        a.predict(np.full(n, t_a), None, inc)
+        a.update(0, z_a, 1e-6, None)
+        b.predict(np.where(m_b, t_b, b.t), m_b)
+        b.update(0, np.where(m_b, z_b, 0.0), v_b, m_b)
+        mask = np.concatenate([np.ones(n, bool), m_b])
+        both.predict(np.concatenate([np.full(n, t_a), np.where(m_b, t_b, both.t[n:])]), mask, inc)
+        both.update(0, np.concatenate([z_a, np.where(m_b, z_b, 0.0)]), np.concatenate([np.full(n, 1e-6), v_b]), mask)
+        for got, want in ((both.x, (a.x, b.x)), (both.p, (a.p, b.p)), (both.t, (a.t, b.t))):
+            assert np.array_equal(got, np.concatenate(want))
 
 
 def test_update_is_bit_for_bit_the_plain_joseph_form():
