@@ -74,9 +74,8 @@ the weight of one second difference, so exact (ideal) samples do not make the fi
 
 
 _EYE3 = np.eye(3)
-# Q(h) = q·h^k/d elementwise; the h² and h entries are set apart (h·h and h exactly, as the power would not be).
-_Q_POWER = np.array([[5.0, 4.0, 3.0], [4.0, 3.0, 1.0], [3.0, 1.0, 1.0]])
-_Q_DIVISOR = np.array([[20.0, 8.0, 6.0], [8.0, 3.0, 1.0], [6.0, 1.0, 1.0]])
+_Q_POWERS = np.array([5.0, 4.0, 3.0])
+"""The powers of h in Q(h) that need np.power (h² is h·h exactly), taken in one call."""
 
 
 def _transition(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -94,8 +93,12 @@ def white_jerk_covariance(h: np.ndarray, q: float | np.ndarray) -> np.ndarray:
     r"""Q(h) of the continuous white-jerk model, :math:`q \int_0^h F(s) G G^T F(s)^T ds` (n, 3, 3); q one density
     or one per step (n,)."""
     h = np.asarray(h, float)
-    c = h[..., None, None] ** _Q_POWER
-    c /= _Q_DIVISOR
+    h5, h4, h3 = h ** _Q_POWERS.reshape(3, *(1,) * h.ndim)
+    c = np.empty((*h.shape, 3, 3))
+    c[..., 0, 0] = h5 / 20
+    c[..., 0, 1] = c[..., 1, 0] = h4 / 8
+    c[..., 0, 2] = c[..., 2, 0] = h3 / 6
+    c[..., 1, 1] = h3 / 3
     c[..., 1, 2] = c[..., 2, 1] = h * h / 2
     c[..., 2, 2] = h
     c *= np.asarray(q)[..., None, None]
