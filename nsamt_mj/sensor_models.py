@@ -281,8 +281,11 @@ class SensorModels:
         self._edges = _NO_EDGES
         self._last_out = np.zeros(nsim)
         self._last_out_t = 0.0
-        self._tick_samples = np.empty((2, nsim, 0))  # a tick's samples and times: buffers for _add_edges
+        # Buffers of _add_edges, made for the tick's number of samples: a tick's samples, their times, and the
+        # simulation and step of each flat sample (looked up: cheaper than a division).
+        self._tick_samples = np.empty((2, nsim, 0))
         self._tick_times = np.empty(0)
+        self._sample_sim = self._sample_step = np.zeros(0, np.intp)
         self._tick = 0
         self._can: deque[tuple[np.ndarray, ...]] = deque()
         self._local: deque[tuple[np.ndarray, ...]] = deque()
@@ -320,7 +323,6 @@ class SensorModels:
         if self._tick_samples.shape[2] != w:
             self._tick_samples = np.empty((2, self.nsim, w))
             self._tick_times = np.empty(w)
-            # simulation and step of each flat sample, looked up (cheaper than a division)
             self._sample_sim = np.repeat(np.arange(self.nsim), w)
             self._sample_step = np.tile(np.arange(w), self.nsim)
         # The last sample of the previous tick, then this tick's, one row per simulation, and their tooth numbers:
