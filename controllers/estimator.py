@@ -76,6 +76,9 @@ the weight of one second difference, so exact (ideal) samples do not make the fi
 _EYE3 = np.eye(3)
 _Q_POWERS = np.array([5.0, 4.0, 3.0])
 """The powers of h in Q(h) that need np.power (h² is h·h exactly), taken in one call."""
+_Q_DIVISORS = np.array([20.0, 8.0, 6.0])
+_Q_PLACES = np.array([0, 1, 2, 1, 3, 4, 2, 4, 5])
+"""Q(h) row by row from its distinct numbers h⁵/20, h⁴/8, h³/6, h³/3, h²/2, h (each times q)."""
 
 
 def _transition(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -93,16 +96,16 @@ def white_jerk_covariance(h: np.ndarray, q: float | np.ndarray) -> np.ndarray:
     r"""Q(h) of the continuous white-jerk model, :math:`q \int_0^h F(s) G G^T F(s)^T ds` (n, 3, 3); q one density
     or one per step (n,)."""
     h = np.asarray(h, float)
-    h5, h4, h3 = h ** _Q_POWERS.reshape(3, *(1,) * h.ndim)
-    c = np.empty((*h.shape, 3, 3))
-    c[..., 0, 0] = h5 / 20
-    c[..., 0, 1] = c[..., 1, 0] = h4 / 8
-    c[..., 0, 2] = c[..., 2, 0] = h3 / 6
-    c[..., 1, 1] = h3 / 3
-    c[..., 1, 2] = c[..., 2, 1] = h * h / 2
-    c[..., 2, 2] = h
-    c *= np.asarray(q)[..., None, None]
-    return c
+    flat = h.reshape(-1)
+    # Q's six distinct numbers, a row each (contiguous rows cost less than the nine strided (…, i, j) columns)
+    powers = flat ** _Q_POWERS[:, None]
+    distinct = np.empty((6, flat.shape[0]))
+    np.divide(powers, _Q_DIVISORS[:, None], out=distinct[:3])
+    distinct[3] = powers[2] / 3
+    distinct[4] = flat * flat / 2
+    distinct[5] = flat
+    distinct *= np.asarray(q).reshape(-1)
+    return distinct.take(_Q_PLACES, axis=0).T.reshape(*h.shape, 3, 3)
 
 
 class KinematicFilter:
