@@ -195,13 +195,21 @@ class ContactMetricsRecorder:
         for name in ("neutral", "engaged", "flanks"):
             self._first_crossing(name, xi, xi_rows, xi_max, time_s, r)
         self._tips(record, xi, xi_rows, xi_max, r)
-        if record.sensordata[r, :, self._found].any():
-            axial, torque = net_contact_wrench(record.sensordata[r, :, self._wrench], self.ring)
-            self._contacts(axial, np.abs(torque), xi, xi_max, time_s, r)
-        else:
-            # No contact found on the target ring in any step (MuJoCo's contact sensor clears its outputs before it
-            # sums the contacts it finds): force and torque ±0, their peaks stay, the tick's mean |torque| is 0.
-            self._final_t[r] = 0.0
+        # A simulation whose target-ring sensor found no contact in the tick has force and torque ±0 at every step
+        # (MuJoCo's contact sensor clears its outputs before it sums the contacts it finds): its peaks and clash
+        # episodes stay, its tick's mean |torque| is 0. Only the others' wrench is read.
+        touching = record.sensordata[r, :, self._found].any(axis=1)
+        if not touching.all():
+            quiet = np.flatnonzero(~touching)
+            self._final_t[quiet if isinstance(r, slice) else r[quiet]] = 0.0
+        if touching.any():
+            if touching.all():
+                c, xc = r, xi
+            else:
+                local = np.flatnonzero(touching)
+                c, xc = (local if isinstance(r, slice) else r[local]), xi[local]
+            axial, torque = net_contact_wrench(record.sensordata[c, :, self._wrench], self.ring)
+            self._contacts(axial, np.abs(torque), xc, xi_max, time_s, c)
         self._step += len(time_s)
         self._vehicle(record, r)
         _update(np.add, self._energy, r,
@@ -231,7 +239,8 @@ class ContactMetricsRecorder:
 
     def _contacts(self, axial: np.ndarray, torque_abs: np.ndarray, xi: np.ndarray, xi_max: float,
                   time_s: np.ndarray, r: np.ndarray | slice) -> None:
-        """The peaks, the final torque and the clash episodes from the target ring's axial force and |torque|."""
+        """The peaks, the final torque and the clash episodes of the simulations ``r`` from the target ring's axial
+        force and |torque| and s·x, (len(r), nstep) each (xi_max: at least the largest s·x of these rows)."""
         axial_max = axial.max()
         if not axial_max <= 0.0:
             engaging = (xi >= 0.0) & (xi < self.engaged_m)

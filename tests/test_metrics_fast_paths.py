@@ -157,7 +157,7 @@ def _synthetic_ticks(loop, seed: int, nticks: int = 60):
         act = rng.normal(size=(n, s, m.na))
         sd = np.zeros((n, s, m.nsensordata))
         block = idx.sensor["contact_ring2"]
-        touching = rng.random((n, s)) < (0.0 if k % 3 == 0 else 0.4)
+        touching = (rng.random((n, s)) < (0.0 if k % 3 == 0 else 0.4)) & (rng.random((n, 1)) < [0.5, 1.0][k % 2])
         values = rng.normal(scale=200.0, size=(n, s, block.stop - block.start))
         if k % 5 == 1:
             values = np.where(rng.random(values.shape) < 0.5, -0.0, 0.0)  # found, wrench exactly ±0
