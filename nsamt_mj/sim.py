@@ -130,10 +130,10 @@ class ContactGate:
 
     def verify(self, qpos: np.ndarray, gated: np.ndarray) -> np.ndarray:
         """Gated simulations whose recorded steps qpos (n, substeps, nq) came where a tooth can touch: (n,) bool."""
-        # Only the simulations that came axially within reach of a ring need the full check (the others are free
-        # whatever their angles).
+        # Only the simulations that came axially within reach of a ring (s·x < tips missed at some step, NaN
+        # included) need the full check; the others are free whatever their angles.
         x = qpos[..., self.index.qpos["sleeve"]]
-        near = gated & ~((-1.0 * x < self.tips_m) & (x < self.tips_m)).all(axis=1)
+        near = gated & ~((x.max(axis=1) < self.tips_m) & (x.min(axis=1) > -self.tips_m))
         if near.any():
             near[near] = ~self.free(qpos[near]).all(axis=1)
         return near

@@ -65,6 +65,7 @@ def test_verify_flags_the_gated_simulations_the_full_test_flags(spread):
     rng = np.random.default_rng(int(spread * 10) + 1)
     for _ in range(20):
         qpos, _, _ = _states(rng, (16, 50), spread * GATE.tips_m)
+        qpos[rng.integers(16), rng.integers(50), rng.integers(LOOP.model.nq)] = np.nan
         gated = rng.random(16) < 0.6
         expected = gated & ~_full_free(qpos).all(axis=1)
         assert np.array_equal(GATE.verify(qpos, gated), expected)
