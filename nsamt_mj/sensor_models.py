@@ -85,8 +85,8 @@ for one (the hashes' per-call overhead), and the models read every channel every
 
 NOISE_BLOCK_SAMPLES = 8192
 """Samples a batch draws at once per channel, at most: a batch of n simulations draws 8192 // n ticks (at least one,
-at most :data:`TICK_NOISE_BLOCK`), so that a draw's (ticks, n) arrays stay in the core's cache (64 kB each) and a
-short run draws little that it never reads."""
+at most :data:`TICK_NOISE_BLOCK`), so that a draw's (ticks, 3, n) arrays of its three channels stay in the core's
+cache (192 kB each) and a short run draws little that it never reads."""
 
 
 class _TickNoise:
@@ -252,6 +252,8 @@ class SensorModels:
     """
 
     def __init__(self, params: Params, nsim: int, *, sim_ids: np.ndarray | None = None) -> None:
+        if not (isinstance(nsim, int | np.integer) and nsim >= 1):
+            raise ParameterError(f"nsim = {nsim!r}; valid range: an integer of at least 1")
         self.p = params.sensors
         self.nsim = nsim
         self.period_s = params.simulation.control_period_s
@@ -290,6 +292,7 @@ class SensorModels:
         self._can: deque[tuple[np.ndarray, ...]] = deque()
         self._local: deque[tuple[np.ndarray, ...]] = deque()
         self._started = False
+        self._last_sample_s = -math.inf
 
     # ------------------------------------------------------------------------------------------ feeding
     def reset(self, truth: Truth) -> None:
@@ -302,6 +305,7 @@ class SensorModels:
         self._tick = 0
         self._can.clear()
         self._local.clear()
+        self._last_sample_s = -math.inf
         self._started = True
 
     def observe(self, steps: StepAngles) -> None:
@@ -310,10 +314,13 @@ class SensorModels:
         if not self._started:
             raise ParameterError("SensorModels.observe before reset: call reset with the initial truth first")
         times = steps.time_s
-        # A read comes at or after the last sample and interpolates resolver_latency_s before it: of this tick's
-        # samples it can use only the last one at or before (last − latency) and those after it.
-        first = max(int(times.searchsorted(times[-1] - self.p.resolver_latency_s, side="right")) - 1, 0)
+        # A read comes at or after the last sample (checked in read, to half a step) and interpolates
+        # resolver_latency_s before it: of this tick's samples it can use only the last one at or before
+        # (last − latency) and those after it; one more is kept so that a read up to a step early (a sample time
+        # an ulp after the read's) interpolates the same neighbours as with every sample kept.
+        first = max(int(times.searchsorted(times[-1] - self.p.resolver_latency_s, side="right")) - 2, 0)
         self._inverter.append(times[first:], steps.motor_angle_rad[:, first:], steps.drive_torque_n_m[:, first:])
+        self._last_sample_s = float(times[-1])
         self._add_edges(times, steps.output_angle_rad)
 
     def _add_edges(self, times: np.ndarray, angles: np.ndarray) -> None:
@@ -378,6 +385,10 @@ class SensorModels:
                             full[:, None].copy(), truth.shift_shaft_angle_rad.copy(), full.copy(),
                             truth.shift_motor_current_a)
         p = self.p
+        if t < self._last_sample_s - 0.5 * self.dt:
+            # The history keeps only what a read at or after the last sample can interpolate (observe).
+            raise ParameterError(f"SensorModels.read at t = {t!r} s, before the last observed sample at "
+                                 f"{self._last_sample_s!r} s: a read comes at or after the samples it follows")
         k = self._tick
         self._tick += 1
         self._inverter.push(t, (truth.motor_angle_rad, truth.drive_torque_n_m))
@@ -413,7 +424,8 @@ class _Edges:
             values = np.concatenate([self.values, values], axis=1)
         elif not np.count_nonzero((values[0, 1:] < values[0, :-1]) & (sims[1:] == sims[:-1])):
             # Already in order (the common tick: nothing waiting, each simulation's edge times increasing), as the
-            # stable sort below would leave them. Edge times are never NaN (a NaN angle stops at the tooth lookup).
+            # stable sort below would leave them (a NaN edge time, from a NaN angle at a tick's last sample, waits
+            # for ever; the next observe raises at the tooth lookup).
             return _Edges(sims, values)
         # lexsort is stable: a tie keeps the waiting edge first, then the order found.
         order = np.lexsort((values[0], sims))

@@ -36,10 +36,11 @@ def _readings(nsim: int, sim_ids: np.ndarray, ticks: int) -> list:
 
 
 def test_a_single_simulation_reads_what_its_row_of_a_batch_reads():
-    ids = np.array([0, 3, 7])
+    # A batch of 100 draws its noise 81 ticks at a time, a single simulation 256 (NOISE_BLOCK_SAMPLES).
+    ids = np.arange(100)
     ticks = 2 * TICK_NOISE_BLOCK + 40
-    batch = _readings(3, ids, ticks)
-    for row, sim_id in enumerate(ids):
+    batch = _readings(len(ids), ids, ticks)
+    for row, sim_id in ((r, ids[r]) for r in (0, 3, 7, 99)):
         alone = _readings(1, np.array([sim_id]), ticks)
         for k, (a, b) in enumerate(zip(alone, batch, strict=True)):
             for f in dataclasses.fields(a):

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.sensor_models import (
     _NO_EDGES,
@@ -74,11 +75,12 @@ def test_the_history_keeps_the_last_samples_as_a_shifted_window_would():
     fast.append(np.arange(-keep + 1, 1) * 1e-3, np.zeros((nsim, keep)), np.zeros((nsim, keep)))
     for h in slow:  # filled, as after SensorModels.reset
         h.append(np.arange(-keep + 1, 1) * 1e-3, np.zeros((nsim, keep)))
-    for i, n in enumerate([1, 5, 1, 1, 10, 3, 11, 12, 1, 7, 7, 7, 2, 1, 1, 1, 9] * 3):
+    # The last 5 * keep are single samples pushed in a row: the buffer fills by pushes alone and moves back.
+    for i, n in enumerate([1, 5, 1, 1, 10, 3, 11, 12, 1, 7, 7, 7, 2, 1, 1, 1, 9] * 3 + [1] * (5 * keep)):
         times = t + np.arange(1, n + 1) * 1e-3
         t = float(times[-1])
         values = rng.normal(size=(2, nsim, n))
-        if n == 1 and i % 2:
+        if n == 1 and (i % 2 or i >= 51):
             fast.push(t, values[:, :, 0])
         else:
             fast.append(times, *values)
@@ -273,3 +275,23 @@ def test_the_inverter_reads_its_formulas_on_every_sample(latency_s, first_step):
         all_t.append(ts)
         all_m.append(motor(ts))
         all_q.append(torque(ts))
+
+
+def test_a_read_before_the_samples_it_follows_is_refused():
+    P = Params()
+    nsim, dt = 2, P.simulation.timestep_s
+    z = np.zeros(nsim)
+    sm = SensorModels(P, nsim)
+    sm.reset(Truth(0.0, z, z, z, z, z, z))
+    sm.read(Truth(0.0, z, z, z, z, z, z))
+    ts = dt * np.arange(1, P.simulation.substeps + 1)
+    sm.observe(StepAngles(ts, np.zeros((nsim, len(ts))), np.zeros((nsim, len(ts))), np.zeros((nsim, len(ts)))))
+    with pytest.raises(ParameterError, match="before the last observed sample"):
+        sm.read(Truth(float(ts[-3]), z, z, z, z, z, z))
+    sm.read(Truth(float(np.nextafter(ts[-1], 0.0)), z, z, z, z, z, z))  # an ulp early is the same tick
+
+
+@pytest.mark.parametrize("nsim", [0, -1, 2.0])
+def test_a_batch_of_no_simulations_is_refused(nsim):
+    with pytest.raises(ParameterError, match="nsim"):
+        SensorModels(Params(), nsim)
