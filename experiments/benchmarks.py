@@ -269,9 +269,9 @@ def bench_study_throughput(samples: int | None = None, prefix: str = "study") ->
     base = Params()
     plan = plan_study(base, spec)
     # As a study's worker process runs a chunk (study.run_chunk): its batch on one thread, the contact gate on, the
-    # model without the geoms that are only drawn.
+    # model without the geoms that are only drawn and without the individual contacts' sensors.
     p = base.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH, "contact_gate": True,
-                                 "visual_geoms": False})
+                                 "visual_geoms": False, "contact_point_sensors": False})
     out: dict[str, float] = {f"{prefix}_ncpu": float(os.cpu_count() or 1), f"{prefix}_nthread": 1.0}
     totals = {"closed": [0.0, 0.0]}
     for strategy in spec.strategies:

@@ -49,7 +49,7 @@ def breakdown(strategy: str, samples: int) -> dict[str, float]:
     chunk = next(c for c in plan_study(Params(), spec).chunks if c.strategy == strategy)
     rows = {k: np.asarray(v) for k, v in chunk.rows.items()}
     p = Params().replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH, "contact_gate": True,
-                                     "visual_geoms": False})
+                                     "visual_geoms": False, "contact_point_sensors": False})
     acc: dict[str, float] = collections.defaultdict(float)
     init, run = sim_mod.ClosedLoop.__init__, sim_mod.ClosedLoop.run
 

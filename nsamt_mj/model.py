@@ -307,10 +307,11 @@ def build_spec(params: Params | None = None) -> mujoco.MjSpec:
                         objtype=mujoco.mjtObj.mjOBJ_BODY, objname=f"ring{k_ring}",
                         reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
                         intprm=[NET_CONTACT.dataspec, 3, 1])
-        spec.add_sensor(name=f"contacts_ring{k_ring}", type=mujoco.mjtSensor.mjSENS_CONTACT,
-                        objtype=mujoco.mjtObj.mjOBJ_BODY, objname=f"ring{k_ring}",
-                        reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
-                        intprm=[CONTACT_POINTS.dataspec, 2, CONTACT_SLOTS])
+        if p.simulation.contact_point_sensors:
+            spec.add_sensor(name=f"contacts_ring{k_ring}", type=mujoco.mjtSensor.mjSENS_CONTACT,
+                            objtype=mujoco.mjtObj.mjOBJ_BODY, objname=f"ring{k_ring}",
+                            reftype=mujoco.mjtObj.mjOBJ_BODY, refname="sleeve",
+                            intprm=[CONTACT_POINTS.dataspec, 2, CONTACT_SLOTS])
     colliding = _collide_subset(p, sleeve_teeth)
     _set_tooth_springs(spec, p, colliding, roofs, flanks)
     _share_springs(spec, p, [*roofs[1], *roofs[2], *flanks[1], *flanks[2]])

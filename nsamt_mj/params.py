@@ -354,6 +354,10 @@ class SimulationParams(_Group):
         True, "build the geoms that are only drawn (the bodies' shapes, the sleeve teeth that do not collide); off "
               "in a study's batches, which nobody draws: the same steps bit for bit (the bodies' inertials are "
               "explicit, so geoms carry no mass) without those geoms' kinematics")
+    contact_point_sensors: bool = _p(
+        True, "the sensors of each ring's largest individual contacts (8 slots of 13 values a ring: 208 of the 246 "
+              "sensor values, recorded at every step), read by traces, recordings and validation only; off in a "
+              "study's batches: the same steps bit for bit, with a sixth of the records to write and read per tick")
 
     @property
     def substeps(self) -> int:

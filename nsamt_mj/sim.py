@@ -455,7 +455,11 @@ def net_contact_wrench(block: np.ndarray, ring: int) -> tuple[np.ndarray, np.nda
 def contact_points(sensordata: np.ndarray, index: Index, ring: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The largest individual contacts of ``ring`` on the sleeve: (found (..., K) bool, pos (..., K, 3) [m],
     force on the sleeve (..., K, 3) [N], world frame)."""
-    s = CONTACT_POINTS.slots(sensordata[..., index.sensor[f"contacts_ring{ring}"]])
+    name = f"contacts_ring{ring}"
+    if name not in index.sensor:
+        raise ParameterError(f"the model has no sensor {name!r}: it was built with "
+                             f"simulation.contact_point_sensors = false (a study's batches)")
+    s = CONTACT_POINTS.slots(sensordata[..., index.sensor[name]])
     found = CONTACT_POINTS.field(s, "found")[..., 0] > 0
     f, pos, normal, tangent = (CONTACT_POINTS.field(s, n) for n in ("force", "pos", "normal", "tangent"))
     bitangent = np.cross(normal, tangent)

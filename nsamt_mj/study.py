@@ -443,7 +443,8 @@ def run_chunk(chunk: Chunk, nthread: int = 0) -> dict[str, list]:
             params = params.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH})
         if nthread == 1:  # a worker's batch steps on one thread: the contact gate costs it no threads
             params = params.replace(simulation={"contact_gate": True})
-        params = params.replace(simulation={"visual_geoms": False})  # nobody draws a study's batches
+        # Nobody draws a study's batches nor reads their individual contacts (the same steps bit for bit).
+        params = params.replace(simulation={"visual_geoms": False, "contact_point_sensors": False})
         run = run_shift(params, chunk.strategy, np.asarray(rows["initial_angle_rad"]), direction=chunk.direction,
                         trace_sim=None, output_speed_rad_per_s=np.asarray(rows["output_speed_rad_per_s"]),
                         road_load_n_m=np.asarray(rows["road_load_n_m"]),

@@ -3,6 +3,7 @@ collides, each of its contacts N/n times stiffer and more damped, so a ring's su
 are those of the full model. Also with one tooth (the studies' choice): every joint is a slide along or a hinge about
 the common axis, so what a lone tooth leaves unbalanced off the axis acts on nothing."""
 
+import dataclasses
 import functools
 
 import mujoco
@@ -10,9 +11,11 @@ import numpy as np
 import pytest
 
 from nsamt_mj import contact_checks
-from nsamt_mj.model import colliding_sleeve_teeth, compile_model
+from nsamt_mj.errors import ParameterError
+from nsamt_mj.model import Index, colliding_sleeve_teeth, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.shift import run_shift
+from nsamt_mj.sim import contact_points
 
 FULL = Params().replace(sensors={"mode": "ideal"})  # the contact, not the sensing, is under test
 SUBSET = FULL.replace(simulation={"colliding_sleeve_teeth": 3})
@@ -122,3 +125,20 @@ def test_a_model_without_drawn_only_geoms_steps_the_same_bit_for_bit():
     for name in ("peak_axial_force_n", "peak_circumferential_torque_n_m", "clash_events", "shift_time_s",
                  "final_teeth_torque_n_m", "vehicle_acceleration_max_m_per_s2"):
         np.testing.assert_array_equal(getattr(a.metrics, name), getattr(b.metrics, name), err_msg=name)
+
+
+def test_a_model_without_the_individual_contact_sensors_steps_the_same_bit_for_bit():
+    # Studies build their batches without the sensors of the individual contacts (simulation.contact_point_sensors):
+    # sensors change no state, and the metrics read the net contact sensors, so a clashing shift is the same.
+    p = SUBSETS[0].values[0]
+    full, bare = (compile_model(p.replace(simulation={"contact_point_sensors": v})) for v in (True, False))
+    assert bare.nsensordata < full.nsensordata and "contacts_ring2" not in Index.of(bare).sensor
+    kw = dict(trace_sim=None, nthread=1, output_speed_rad_per_s=[120.0] * 2, road_load_n_m=[30.0] * 2)
+    a, b = (run_shift(p.replace(simulation={"contact_point_sensors": v}), "conventional", [0.03, 0.12], **kw)
+            for v in (True, False))
+    assert a.metrics.clash_events.max() > 0
+    np.testing.assert_array_equal(a.run.end_time_s, b.run.end_time_s)
+    for f in dataclasses.fields(a.metrics):
+        np.testing.assert_array_equal(getattr(a.metrics, f.name), getattr(b.metrics, f.name), err_msg=f.name)
+    with pytest.raises(ParameterError, match="contact_point_sensors"):
+        contact_points(np.zeros((1, bare.nsensordata)), Index.of(bare), 2)
