@@ -312,14 +312,19 @@ def bench_study_throughput(samples: int | None = None, prefix: str = "study") ->
             batch.qpos[:], batch.qvel[:], batch.act[:] = initial.qpos, initial.qvel, initial.act
             batch.ctrl[:] = 0.0
             batch.forward()
-            buffers: dict[int, dict[str, np.ndarray]] = {}
+            # One set of record buffers for the whole batch; a tick of fewer simulations records into their first
+            # rows (views), as the closed loop does.
+            full: dict[str, np.ndarray] | None = None
             t0, c0 = time.perf_counter(), time.process_time()
             for ids, ctrl, off in rec.ticks:
                 batch.ctrl[ids] = ctrl
                 if flags is not None:
                     flags[ids] = np.where(off, detect_off, detect_on)
-                buf = buffers.get(len(ids))
-                buffers[len(ids)] = batch.rollout(substeps, record=record, ids=ids, out=buf)
+                if full is None or len(ids) == len(angles):
+                    rec_out = batch.rollout(substeps, record=record, ids=ids, out=full)
+                    full = rec_out if len(ids) == len(angles) else full
+                else:
+                    batch.rollout(substeps, record=record, ids=ids, out={k: v[:len(ids)] for k, v in full.items()})
             replay, replay_cpu = time.perf_counter() - t0, time.process_time() - c0
             if not label:  # does the replay retrace the closed loop? (chaotic impacts may let it drift)
                 sleeve = Index.of(model).qpos["sleeve"]
