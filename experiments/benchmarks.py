@@ -19,8 +19,12 @@ Rows:
   vs ``Batch.rollout`` alone replaying the controls it recorded, tick by tick on the same simulations, from the same
   initial states, with the same model, batch size and threads, recording the same per-step fields and with MuJoCo's
   collision detection off in the same simulation ticks as the loop's contact gate had it (ratio; the closed loop
-  includes the model compile); ``*_qpos_only`` rows: the replay recording qpos only; ``*_gated_steps`` the share of
-  physics steps the contact gate ran without collision detection. ``study_throughput_1000`` (rows ``study1000_*``):
+  includes its set-up; each measured twice, interleaved, the fastest of each kept: ``STUDY_REPEATS``);
+  ``*_qpos_only`` rows: the replay recording qpos only; ``*_gated_steps`` the share of
+  physics steps the contact gate ran without collision detection; ``*_closed_loop_rollout_share`` the share of the
+  closed loop's time in its rollout calls, ``*_closed_loop_rollout_over_replay`` their time over the replay's (the
+  same physics: above 1 where the loop's Python leaves MuJoCo's data out of the caches). ``study_throughput_1000``
+  (rows ``study1000_*``):
   the same for the first chunks of the 1000-shift study (``nsamt-mj study --samples 500``: 128 shifts per chunk).
 
 "The default shift" is the active 1→2 upshift from the default initial angle, as ``nsamt-mj shift`` runs it
@@ -53,6 +57,7 @@ from nsamt_mj.model import Index, compile_model
 from nsamt_mj.params import Params
 from nsamt_mj.rerun import Recordings, RerunObserver
 from nsamt_mj.shift import run_shift, shift_initial_state
+from nsamt_mj.sim import ClosedLoop
 from nsamt_mj.state import make_state
 from nsamt_mj.study import STUDY_COLLIDING_SLEEVE_TEETH, StudySpec, plan_study
 
@@ -258,12 +263,83 @@ class _ControlRecorder:
         self.last_qpos = record.qpos[:, -1].copy()  # of every simulation, at its last tick
 
 
-def bench_study_throughput(samples: int | None = None, prefix: str = "study") -> dict[str, float]:
+STUDY_REPEATS = 2
+"""Runs of each study chunk, closed loop and replay interleaved; the fastest of each is reported: the host's speed
+changes by several per cent from one minute to the next, and the fastest run is the least disturbed."""
+
+
+def _closed_chunk(p: Params, strategy: str, direction: str, angles: np.ndarray, speeds: np.ndarray,
+                  loads: np.ndarray) -> tuple[float, float, float, _ControlRecorder]:
+    """One chunk through the closed loop: (wall s, CPU s, wall s inside its rollout calls, its recorded controls)."""
+    recs: list[_ControlRecorder] = []
+
+    def recorder(loop):
+        recs.append(_ControlRecorder(loop))
+        return recs
+
+    # The loop's own rollout calls timed (one clock read around each, ≈ 400 a chunk): the physics inside the closed
+    # loop, against the replay's.
+    in_loop = [0.0]
+    rollout_of = ClosedLoop._rollout
+
+    def timed_rollout(loop, ids, out):
+        t = time.perf_counter()
+        try:
+            return rollout_of(loop, ids, out)
+        finally:
+            in_loop[0] += time.perf_counter() - t
+
+    ClosedLoop._rollout = timed_rollout
+    try:
+        t0, c0 = time.perf_counter(), time.process_time()
+        run_shift(p, strategy, angles, direction=direction, trace_sim=None, output_speed_rad_per_s=speeds,
+                  road_load_n_m=loads, observers=recorder, nthread=1)
+        return time.perf_counter() - t0, time.process_time() - c0, in_loop[0], recs[0]
+    finally:
+        ClosedLoop._rollout = rollout_of
+
+
+def _replay(p: Params, direction: str, angles: np.ndarray, speeds: np.ndarray, rec: _ControlRecorder,
+            record: tuple[str, ...]) -> tuple[float, float, float]:
+    """``Batch.rollout`` replaying a closed loop's recorded controls tick by tick, with the same simulations, gating
+    and records: (wall s, CPU s, max |sleeve position at the end − the loop's| [m])."""
+    model = compile_model(p)
+    substeps = p.simulation.substeps
+    batch = mjbatch.Batch(model, len(angles), nthread=1)
+    gated = any(off.any() for _, _, off in rec.ticks)  # per-simulation options step a batch on one thread
+    flags = batch.expand("opt.disableflags") if gated else None
+    detect_on = int(model.opt.disableflags)
+    detect_off = detect_on | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+    initial = shift_initial_state(p, ShiftDirection(direction), angles, model, output_speed_rad_per_s=speeds)
+    batch.reset()
+    batch.qpos[:], batch.qvel[:], batch.act[:] = initial.qpos, initial.qvel, initial.act
+    batch.ctrl[:] = 0.0
+    batch.forward()
+    # One set of record buffers for the whole batch; a tick of fewer simulations records into their first rows
+    # (views), as the closed loop does.
+    full: dict[str, np.ndarray] | None = None
+    t0, c0 = time.perf_counter(), time.process_time()
+    for ids, ctrl, off in rec.ticks:
+        batch.ctrl[ids] = ctrl
+        if flags is not None:
+            flags[ids] = np.where(off, detect_off, detect_on)
+        if full is None or len(ids) == len(angles):
+            rec_out = batch.rollout(substeps, record=record, ids=ids, out=full)
+            full = rec_out if len(ids) == len(angles) else full
+        else:
+            batch.rollout(substeps, record=record, ids=ids, out={k: v[:len(ids)] for k, v in full.items()})
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    sleeve = Index.of(model).qpos["sleeve"]  # does the replay retrace the loop? (chaotic impacts may let it drift)
+    return wall, cpu, float(np.max(np.abs(batch.qpos[:, sleeve] - rec.last_qpos[:, sleeve])))
+
+
+def bench_study_throughput(samples: int | None = None, prefix: str = "study",
+                           repeats: int = STUDY_REPEATS) -> dict[str, float]:
     """Closed-loop study chunks vs open-loop ``Batch.rollout`` replaying their controls: physics steps/s.
 
     ``samples``: per strategy, as ``nsamt-mj study --samples`` (None: the default study's); the first chunk of each
-    strategy is measured (its size the study's chunk size, or all the samples if fewer). Row names start with
-    ``prefix``.
+    strategy is measured (its size the study's chunk size, or all the samples if fewer), ``repeats`` times, closed
+    loop and replay interleaved, the fastest of each kept. Row names start with ``prefix``.
     """
     spec = StudySpec() if samples is None else StudySpec(samples=samples)
     base = Params()
@@ -272,71 +348,39 @@ def bench_study_throughput(samples: int | None = None, prefix: str = "study") ->
     # model without the geoms that are only drawn and without the individual contacts' sensors.
     p = base.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH, "contact_gate": True,
                                  "visual_geoms": False, "contact_point_sensors": False})
-    out: dict[str, float] = {f"{prefix}_ncpu": float(os.cpu_count() or 1), f"{prefix}_nthread": 1.0}
-    totals = {"closed": [0.0, 0.0]}
+    out: dict[str, float] = {f"{prefix}_ncpu": float(os.cpu_count() or 1), f"{prefix}_nthread": 1.0,
+                             f"{prefix}_repeats": float(repeats)}
+    totals = {"closed": [0.0, 0.0], "open": [0.0, 0.0], "open_qpos_only": [0.0, 0.0]}
     for strategy in spec.strategies:
         chunk = next(c for c in plan.chunks if c.strategy == strategy)
         rows = {k: np.asarray(v) for k, v in chunk.rows.items()}
-        angles, speeds, loads = rows["initial_angle_rad"], rows["output_speed_rad_per_s"], rows["road_load_n_m"]
-        recs: list[_ControlRecorder] = []
-
-        def recorder(loop, recs=recs):
-            recs.append(_ControlRecorder(loop))
-            return recs
-
-        t0, c0 = time.perf_counter(), time.process_time()
-        run_shift(p, strategy, angles, direction=spec.direction, trace_sim=None, output_speed_rad_per_s=speeds,
-                  road_load_n_m=loads, observers=recorder, nthread=1)
-        closed, closed_cpu = time.perf_counter() - t0, time.process_time() - c0
-        rec = recs[0]
-        recorded = rec.loop.recorded
-        model = compile_model(p)
-        substeps = p.simulation.substeps
-        steps = float(sum(len(ids) for ids, _, _ in rec.ticks) * substeps)
-        gated_steps = float(sum(int(off.sum()) for _, _, off in rec.ticks) * substeps)
-        out[f"{prefix}_{strategy}_chunk_size"] = float(len(angles))
-        out[f"{prefix}_{strategy}_gated_steps"] = gated_steps / steps
-        batch = mjbatch.Batch(model, len(angles), nthread=1)
-        gated = any(off.any() for _, _, off in rec.ticks)  # per-simulation options step a batch on one thread
-        flags = batch.expand("opt.disableflags") if gated else None
-        detect_on = int(model.opt.disableflags)
-        detect_off = detect_on | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
-        initial = shift_initial_state(p, ShiftDirection(spec.direction), angles, model, output_speed_rad_per_s=speeds)
-        out[f"{prefix}_{strategy}_physics_steps_per_shift"] = steps / len(angles)
-        out[f"{prefix}_{strategy}_closed_loop_steps_per_s"] = steps / closed
-        totals["closed"][0] += steps
-        totals["closed"][1] += closed
-        # The replay records what the closed loop records (the metrics' inputs), and, for reference, qpos only.
-        for label, record in (("", recorded), ("_qpos_only", ("qpos",))):
-            batch.reset()
-            batch.qpos[:], batch.qvel[:], batch.act[:] = initial.qpos, initial.qvel, initial.act
-            batch.ctrl[:] = 0.0
-            batch.forward()
-            # One set of record buffers for the whole batch; a tick of fewer simulations records into their first
-            # rows (views), as the closed loop does.
-            full: dict[str, np.ndarray] | None = None
-            t0, c0 = time.perf_counter(), time.process_time()
-            for ids, ctrl, off in rec.ticks:
-                batch.ctrl[ids] = ctrl
-                if flags is not None:
-                    flags[ids] = np.where(off, detect_off, detect_on)
-                if full is None or len(ids) == len(angles):
-                    rec_out = batch.rollout(substeps, record=record, ids=ids, out=full)
-                    full = rec_out if len(ids) == len(angles) else full
-                else:
-                    batch.rollout(substeps, record=record, ids=ids, out={k: v[:len(ids)] for k, v in full.items()})
-            replay, replay_cpu = time.perf_counter() - t0, time.process_time() - c0
-            if not label:  # does the replay retrace the closed loop? (chaotic impacts may let it drift)
-                sleeve = Index.of(model).qpos["sleeve"]
-                out[f"{prefix}_{strategy}_replay_max_end_sleeve_deviation_m"] = float(
-                    np.max(np.abs(batch.qpos[:, sleeve] - rec.last_qpos[:, sleeve])))
-            out[f"{prefix}_{strategy}_open_loop_rollout{label}_steps_per_s"] = steps / replay
-            out[f"{prefix}_{strategy}_closed_over_open{label}"] = replay / closed
-            # CPU time (all threads) is what a busy machine does not distort: the same ratio per CPU-second.
-            out[f"{prefix}_{strategy}_closed_over_open{label}_cpu"] = replay_cpu / closed_cpu
-            totals.setdefault(f"open{label}", [0.0, 0.0])
-            totals[f"open{label}"][0] += steps
-            totals[f"open{label}"][1] += replay
+        args = (spec.direction, rows["initial_angle_rad"], rows["output_speed_rad_per_s"])
+        closed_runs, replays = [], []
+        for _ in range(repeats):
+            closed_runs.append(_closed_chunk(p, strategy, *args, rows["road_load_n_m"]))
+            rec = closed_runs[0][3]
+            replays.append(_replay(p, *args, rec, rec.loop.recorded))
+        closed, closed_cpu, in_loop, _ = min(closed_runs, key=lambda r: r[0])
+        replay, replay_cpu, deviation = min(replays, key=lambda r: r[0])
+        qpos_only = _replay(p, *args, rec, ("qpos",))[0]  # for reference: the replay recording qpos only
+        steps = float(sum(len(ids) for ids, _, _ in rec.ticks) * p.simulation.substeps)
+        key = f"{prefix}_{strategy}"
+        out[f"{key}_chunk_size"] = float(len(rows["initial_angle_rad"]))
+        gated_steps = float(sum(int(off.sum()) for _, _, off in rec.ticks)) * p.simulation.substeps
+        out[f"{key}_gated_steps"] = gated_steps / steps
+        out[f"{key}_physics_steps_per_shift"] = steps / len(rows["initial_angle_rad"])
+        out[f"{key}_closed_loop_steps_per_s"] = steps / closed
+        out[f"{key}_open_loop_rollout_steps_per_s"] = steps / replay
+        out[f"{key}_replay_max_end_sleeve_deviation_m"] = deviation
+        out[f"{key}_closed_loop_rollout_share"] = in_loop / closed
+        out[f"{key}_closed_loop_rollout_over_replay"] = in_loop / replay
+        out[f"{key}_closed_over_open"] = replay / closed
+        # CPU time (all threads) is what a busy machine does not distort: the same ratio per CPU-second.
+        out[f"{key}_closed_over_open_cpu"] = replay_cpu / closed_cpu
+        out[f"{key}_closed_over_open_qpos_only"] = qpos_only / closed
+        for name, t in (("closed", closed), ("open", replay), ("open_qpos_only", qpos_only)):
+            totals[name][0] += steps
+            totals[name][1] += t
     out[f"{prefix}_closed_loop_steps_per_s"] = totals["closed"][0] / totals["closed"][1]
     for label in ("", "_qpos_only"):
         rate = totals[f"open{label}"][0] / totals[f"open{label}"][1]
