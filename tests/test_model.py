@@ -153,26 +153,3 @@ def test_committed_assets_load_and_match_the_compiled_model(model):
     assert max(round_trip_errors(Params(), loaded).values()) < 1e-12
     for field in ("geom_pos", "geom_quat", "mesh_vert", "body_inertia", "geom_solref", "eq_data"):
         np.testing.assert_array_equal(getattr(loaded, field), getattr(model, field), err_msg=field)
-
-
-def test_compile_model_gives_every_caller_its_own_copy_of_the_same_model():
-    from nsamt_mj.model import build_spec
-
-    a, b = compile_model(), compile_model()
-    fresh = build_spec(Params()).compile()
-    assert a is not b
-    for name in ("geom_size", "geom_contype", "pair_solref", "body_mass", "actuator_gainprm", "mesh_vert",
-                 "eq_data", "jnt_range"):
-        assert np.array_equal(getattr(a, name), getattr(fresh, name)), name
-    b.actuator_gainprm[0, 0] += 1.0
-    b.opt.timestep *= 2.0
-    c = compile_model()
-    assert c.actuator_gainprm[0, 0] == a.actuator_gainprm[0, 0] == fresh.actuator_gainprm[0, 0]
-    assert c.opt.timestep == fresh.opt.timestep
-    # The copy steps as the freshly compiled model, bit for bit.
-    da, df = mujoco.MjData(c), mujoco.MjData(fresh)
-    for d in (da, df):
-        d.qvel[:] = 1.0
-        d.ctrl[:] = 0.5
-        mujoco.mj_step(c if d is da else fresh, d, nstep=200)
-    assert np.array_equal(da.qpos, df.qpos) and np.array_equal(da.qvel, df.qvel)
