@@ -444,12 +444,7 @@ def _set_tooth_springs(spec: mujoco.MjSpec, params: Params, sleeve_teeth: list[m
 def compile_model(params: Params | None = None) -> mujoco.MjModel:
     """Compile :func:`build_spec`: a model of its own for every call (a copy of the one compiled for these
     parameters in this process; a copy is ≈ 1 ms, a compile 25–200 ms, and a study's worker compiles per chunk)."""
-    p = Params() if params is None else params
-    try:
-        hash(p)
-    except TypeError:  # a field set to an unhashable value by hand: compiled afresh
-        return build_spec(p).compile()
-    return copy.copy(_compiled(p))
+    return copy.copy(_compiled(Params() if params is None else params))
 
 
 @functools.lru_cache(maxsize=8)
