@@ -24,7 +24,6 @@ stops keep a per-unit-mass calibration (a hard stop, not a tooth).
 
 from __future__ import annotations
 
-import copy
 import functools
 import math
 from dataclasses import dataclass
@@ -442,14 +441,7 @@ def _set_tooth_springs(spec: mujoco.MjSpec, params: Params, sleeve_teeth: list[m
 
 
 def compile_model(params: Params | None = None) -> mujoco.MjModel:
-    """Compile :func:`build_spec`: a model of its own for every call (a copy of the one compiled for these
-    parameters in this process; a copy is ≈ 1 ms, a compile 25–200 ms, and a study's worker compiles per chunk)."""
-    return copy.copy(_compiled(Params() if params is None else params))
-
-
-@functools.lru_cache(maxsize=8)
-def _compiled(params: Params) -> mujoco.MjModel:
-    """The compiled model of a parameter set; never handed out (callers may change their model), only copied."""
+    """Compile :func:`build_spec`."""
     return build_spec(params).compile()
 
 
