@@ -24,7 +24,6 @@ stops keep a per-unit-mass calibration (a hard stop, not a tooth).
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,7 +33,7 @@ import numpy as np
 import trimesh
 
 from nsamt_mj import driveline, geometry, tooth_contact
-from nsamt_mj.params import Params, TeethParams
+from nsamt_mj.params import Params
 from nsamt_mj.sensors import CONTACT_POINTS, NET_CONTACT
 
 SLEEVE_TOOTH_MESH = "sleeve_tooth.stl"
@@ -63,16 +62,9 @@ def _stl_bytes(mesh: trimesh.Trimesh) -> bytes:
 
 def mesh_assets(params: Params) -> dict[str, bytes]:
     """The tooth meshes as binary STL files, by file name."""
-    return dict(_tooth_meshes_stl(params.teeth))
-
-
-@functools.lru_cache(maxsize=32)
-def _tooth_meshes_stl(teeth: TeethParams) -> tuple[tuple[str, bytes], ...]:
-    """The meshes of one tooth geometry (a pure function of it): a study's worker compiles a model per chunk, and the
-    hulls and their STL are ≈ 30 ms of each compile."""
-    roof, flank = tooth_contact.ring_tooth_pieces(teeth)
-    return ((SLEEVE_TOOTH_MESH, _stl_bytes(geometry.sleeve_tooth_mesh(teeth))),
-            (RING_ROOF_MESH, _stl_bytes(roof)), (RING_FLANK_MESH, _stl_bytes(flank)))
+    roof, flank = tooth_contact.ring_tooth_pieces(params.teeth)
+    return {SLEEVE_TOOTH_MESH: _stl_bytes(geometry.sleeve_tooth_mesh(params.teeth)),
+            RING_ROOF_MESH: _stl_bytes(roof), RING_FLANK_MESH: _stl_bytes(flank)}
 
 
 def _quat_z(angle: float) -> list[float]:
