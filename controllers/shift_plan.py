@@ -31,10 +31,10 @@ from functools import cached_property
 
 import numpy as np
 import scipy.optimize
-from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
+from ruckig import InputParameter, Ruckig, Trajectory
 
 from nsamt_mj.controllers.sleeve_limits import SleeveLimits
-from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, reachable_velocity
+from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, reachable_velocity, ruckig_profile
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 
 _MIN_CROSSING_SPEED_M_PER_S = 1e-4
@@ -413,14 +413,7 @@ class _RunUpSolver:
             inp.current_position, inp.current_velocity, inp.current_acceleration = [start[0]], [start[1]], [start[2]]
             self._start = start
         inp.target_velocity = [v]
-        try:
-            result = self._otg.calculate(inp, self._traj)
-        except RuckigError as exc:
-            raise ParameterError(f"ruckig rejected the request {start} -> {(0.0, v, 0.0)}: {exc}") from None
-        if result not in (Result.Working, Result.Finished):
-            raise InfeasibleRequestError(f"ruckig found no trajectory {start} -> {(0.0, v, 0.0)}: {result}")
-        prof = self._traj.profiles[0][0]
-        return prof.brake.t + prof.t + prof.accel.t, prof.brake.j + prof.j + prof.accel.j, self._traj.duration
+        return ruckig_profile(self._otg, inp, self._traj, start, (0.0, v, 0.0))
 
 
 class _RunUps:
