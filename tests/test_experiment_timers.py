@@ -1,0 +1,47 @@
+"""The timing scripts measure what they say: the loop breakdown's parts add up and leave the loop as it was, and
+the study-throughput benchmark's replay retraces the closed loop exactly."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+from nsamt_mj.sim import ClosedLoop
+
+EXPERIMENTS = Path(__file__).resolve().parents[1] / "experiments"
+
+
+def _script(name: str):
+    spec = importlib.util.spec_from_file_location(name, EXPERIMENTS / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_loop_breakdown_parts_add_up_and_the_loop_is_left_as_it_was():
+    lb = _script("loop_breakdown")
+    init, run, rollout = ClosedLoop.__init__, ClosedLoop.run, ClosedLoop._rollout
+    r = lb.breakdown("conventional", 2)
+    assert (ClosedLoop.__init__, ClosedLoop.run, ClosedLoop._rollout) == (init, run, rollout)
+    assert r["chunk_size"] == 2.0
+    parts = {k: v for k, v in r.items() if k.endswith("_s") and k not in
+             ("run_shift_s", "set_up_and_results_s", "run_s", "python_s", "loop, the rest_s")}
+    assert {"rollout_s", "controller (TCU)_s", "observer ContactMetricsRecorder_s"} <= set(parts)
+    assert all(v > 0 for v in parts.values())
+    assert sum(parts.values()) + r["loop, the rest_s"] == pytest.approx(r["run_s"])
+    assert r["python_s"] == pytest.approx(r["run_s"] - r["rollout_s"])
+    assert 0 < r["rollout_over_run"] < 1 and r["run_s"] < r["run_shift_s"]
+
+
+def test_the_study_throughput_replay_retraces_the_closed_loop():
+    bench = _script("benchmarks")
+    rollout = ClosedLoop._rollout
+    r = bench.bench_study_throughput(2, "t", repeats=1)
+    assert ClosedLoop._rollout is rollout
+    for strategy in ("active", "conventional"):
+        assert r[f"t_{strategy}_replay_max_end_sleeve_deviation_m"] == 0.0  # the same physics, step for step
+        assert 0 < r[f"t_{strategy}_closed_loop_rollout_share"] < 1
+        assert 0 < r[f"t_{strategy}_gated_steps"] < 1
+        assert r[f"t_{strategy}_physics_steps_per_shift"] > 1e4
