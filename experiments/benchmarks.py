@@ -59,7 +59,7 @@ from nsamt_mj.rerun import Recordings, RerunObserver
 from nsamt_mj.shift import run_shift, shift_initial_state
 from nsamt_mj.sim import ClosedLoop
 from nsamt_mj.state import make_state
-from nsamt_mj.study import STUDY_COLLIDING_SLEEVE_TEETH, StudySpec, plan_study
+from nsamt_mj.study import StudySpec, plan_study, worker_params
 
 DEFAULT_ANGLE_RAD = math.radians(DEFAULT_INITIAL_ANGLE_DEG)
 OPEN_LOOP_STEPS = 2000
@@ -344,10 +344,7 @@ def bench_study_throughput(samples: int | None = None, prefix: str = "study",
     spec = StudySpec() if samples is None else StudySpec(samples=samples)
     base = Params()
     plan = plan_study(base, spec)
-    # As a study's worker process runs a chunk (study.run_chunk): its batch on one thread, the contact gate on, the
-    # model without the geoms that are only drawn and without the individual contacts' sensors.
-    p = base.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH, "contact_gate": True,
-                                 "visual_geoms": False, "contact_point_sensors": False})
+    p = worker_params(base, nthread=1)  # as a study's worker process runs a chunk (study.run_chunk)
     out: dict[str, float] = {f"{prefix}_ncpu": float(os.cpu_count() or 1), f"{prefix}_nthread": 1.0,
                              f"{prefix}_repeats": float(repeats)}
     totals = {"closed": [0.0, 0.0], "open": [0.0, 0.0], "open_qpos_only": [0.0, 0.0]}
@@ -358,11 +355,11 @@ def bench_study_throughput(samples: int | None = None, prefix: str = "study",
         closed_runs, replays = [], []
         for _ in range(repeats):
             closed_runs.append(_closed_chunk(p, strategy, *args, rows["road_load_n_m"]))
-            rec = closed_runs[0][3]
+            rec = closed_runs[0][3]  # every run records the same controls (bit for bit); the replays use the first
             replays.append(_replay(p, *args, rec, rec.loop.recorded))
         closed, closed_cpu, in_loop, _ = min(closed_runs, key=lambda r: r[0])
         replay, replay_cpu, deviation = min(replays, key=lambda r: r[0])
-        qpos_only = _replay(p, *args, rec, ("qpos",))[0]  # for reference: the replay recording qpos only
+        qpos_only = _replay(p, *args, rec, ("qpos",))[0]  # for reference, once: the replay recording qpos only
         steps = float(sum(len(ids) for ids, _, _ in rec.ticks) * p.simulation.substeps)
         key = f"{prefix}_{strategy}"
         out[f"{key}_chunk_size"] = float(len(rows["initial_angle_rad"]))

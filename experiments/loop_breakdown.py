@@ -24,7 +24,7 @@ import numpy as np
 from nsamt_mj import sim as sim_mod
 from nsamt_mj.params import Params
 from nsamt_mj.shift import run_shift
-from nsamt_mj.study import STUDY_COLLIDING_SLEEVE_TEETH, StudySpec, plan_study
+from nsamt_mj.study import StudySpec, plan_study, worker_params
 
 _TIMED_LOOP_METHODS = {"_rollout": "rollout", "measurements": "measurements", "_expand": "expand"}
 
@@ -48,8 +48,7 @@ def breakdown(strategy: str, samples: int) -> dict[str, float]:
     spec = StudySpec(samples=samples)
     chunk = next(c for c in plan_study(Params(), spec).chunks if c.strategy == strategy)
     rows = {k: np.asarray(v) for k, v in chunk.rows.items()}
-    p = Params().replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH, "contact_gate": True,
-                                     "visual_geoms": False, "contact_point_sensors": False})
+    p = worker_params(Params(), nthread=1)
     acc: dict[str, float] = collections.defaultdict(float)
     init, run = sim_mod.ClosedLoop.__init__, sim_mod.ClosedLoop.run
 

@@ -219,12 +219,12 @@ class ContactMetricsRecorder:
             self._tracking(record, sig, x, r)
 
     def _first_crossing(self, name: str, xi: np.ndarray, xi_rows: np.ndarray, xi_max: float, time_s: np.ndarray,
-                        r: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+                        r: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray] | None:
         """The first step at which s·x reaches the level of crossing ``name``, of the simulations ``r`` whose time
         of it is still NaN, written there (xi: s·x of the rows ``r``, xi_rows each row's max and xi_max theirs, NaN
         ignored).
 
-        Returns (their rows in the batch, their rows in ``xi``, the steps), or None if none crossed now."""
+        Returns (their rows in the batch, the steps), or None if none crossed now."""
         store, level = self._crossings[name]
         if not self._open[name] or xi_max < level:
             return None
@@ -235,7 +235,7 @@ class ContactMetricsRecorder:
         rows = local if isinstance(r, slice) else r[local]
         store[rows] = time_s[step]
         self._open[name] = bool(np.isnan(store).any())
-        return rows, local, step
+        return rows, step
 
     def _contacts(self, axial: np.ndarray, torque_abs: np.ndarray, xi: np.ndarray, xi_max: float,
                   time_s: np.ndarray, r: np.ndarray | slice) -> None:
@@ -290,7 +290,7 @@ class ContactMetricsRecorder:
         crossed = self._first_crossing("tips", xi, xi_rows, xi_max, record.time_s, r)
         if crossed is None:
             return
-        rows, _, step = crossed
+        rows, step = crossed
         dtheta = record.qpos[rows, step, self._output] - record.qpos[rows, step, self._ring_qpos]
         self._tips_dtheta[rows] = geometry.wrap_relative_angle(dtheta, self.teeth)
         self._tips_domega[rows] = record.qvel[rows, step, self._output_dof] - record.qvel[rows, step, self._ring_dof]

@@ -340,8 +340,9 @@ class SimulationParams(_Group):
     control_period_s: float = _p(1.0e-3, "controller tick [s]: the paper's 1 kHz HIL rate", 1e-5, 0.1)
     integrator: str = _p("implicitfast", "MuJoCo integrator", choices=("implicitfast", "Euler", "RK4", "implicit"))
     colliding_sleeve_teeth: int = _p(
-        0, "sleeve teeth that collide, evenly spaced (the others are drawn only), with each contact's spring scaled "
-           "so the ring's summed force and torque are unchanged; rounded up to a divisor of teeth.tooth_count. "
+        0, "sleeve teeth that collide, evenly spaced (the others are drawn only, or not built with visual_geoms "
+           "off), with each contact's spring scaled so the ring's summed force and torque are unchanged; rounded "
+           "up to a divisor of teeth.tooth_count. "
            "0: all teeth for single shifts and recordings, 1 in studies (only the axial force and the torque "
            "about the axis act on the joints, and they sum alike over any number of teeth); "
            "≥ tooth_count: all", 0, 1000)

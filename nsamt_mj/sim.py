@@ -69,7 +69,8 @@ class ContactGate:
     the ring's clash-free window, |wrap(Δθ_k)| > :func:`~nsamt_mj.geometry.engagement_half_window_rad` (the full-
     width tooth sections overlap seen along the axis; the chamfers only narrow them). Where neither ring can be
     touched over the coming tick (the state at its start with :data:`CONTACT_GATE_GUARD_M`,
-    :data:`CONTACT_GATE_GUARD_RAD` and :data:`CONTACT_GATE_REACH` times the speeds), ``mjDSBL_CONTACT`` is set for
+    :data:`CONTACT_GATE_GUARD_RAD` and :data:`CONTACT_GATE_REACH` times the travel at the speeds and accelerations of
+    the previous tick's last step), ``mjDSBL_CONTACT`` is set for
     that simulation: its collision detection would find nothing, so the step is the same bit for bit, without the
     broad- and narrowphase of the tooth pairs (≈ half of a free step). Every recorded step of a gated tick is
     checked afterwards without the guards (:meth:`verify`); a simulation that came nearer is reported, so a gate
@@ -338,11 +339,10 @@ class ClosedLoop:
                     reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
             if self.contact_gate is not None:
                 qv = rec["qvel"]
-                if self.substeps < 2:
-                    gate_acc[ids] = np.nan
-                elif everyone:
+                # One physics step a tick has no last-step difference: the accelerations stay NaN (never gated).
+                if self.substeps > 1 and everyone:
                     np.divide(np.subtract(qv[:, -1], qv[:, -2], out=gate_acc), dt, out=gate_acc)
-                else:
+                elif self.substeps > 1:
                     gate_acc[ids] = (qv[:, -1] - qv[:, -2]) / dt
                 for j in np.flatnonzero(self.contact_gate.verify(rec["qpos"], gated)):
                     i = ids[j]

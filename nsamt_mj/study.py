@@ -432,19 +432,25 @@ def failed_chunk_rows(chunk: Chunk, exc: BaseException, detail: str | None = Non
     return rows
 
 
+def worker_params(params: Params, nthread: int) -> Params:
+    """The parameters a study runs a chunk's batch with (on ``nthread`` threads): one colliding sleeve tooth unless
+    the spec sets a count, the contact gate where the batch steps on one thread (it then costs no threads), and
+    neither the drawn-only geoms nor the individual contacts' sensors (nobody draws a study's batches or reads them;
+    the same steps bit for bit)."""
+    if params.simulation.colliding_sleeve_teeth == 0:
+        params = params.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH})
+    if nthread == 1:
+        params = params.replace(simulation={"contact_gate": True})
+    return params.replace(simulation={"visual_geoms": False, "contact_point_sensors": False})
+
+
 def run_chunk(chunk: Chunk, nthread: int = 0) -> dict[str, list]:
     """Simulate one chunk, its batch on ``nthread`` threads (0: all CPUs); never raises: a chunk that fails is
     returned as failed rows with the error."""
     n = len(chunk.rows["sample"])
     rows = _chunk_rows(chunk)
     try:
-        params = params_mod.from_dict(tomllib.loads(chunk.params_toml))
-        if params.simulation.colliding_sleeve_teeth == 0:
-            params = params.replace(simulation={"colliding_sleeve_teeth": STUDY_COLLIDING_SLEEVE_TEETH})
-        if nthread == 1:  # a worker's batch steps on one thread: the contact gate costs it no threads
-            params = params.replace(simulation={"contact_gate": True})
-        # Nobody draws a study's batches nor reads their individual contacts (the same steps bit for bit).
-        params = params.replace(simulation={"visual_geoms": False, "contact_point_sensors": False})
+        params = worker_params(params_mod.from_dict(tomllib.loads(chunk.params_toml)), nthread)
         run = run_shift(params, chunk.strategy, np.asarray(rows["initial_angle_rad"]), direction=chunk.direction,
                         trace_sim=None, output_speed_rad_per_s=np.asarray(rows["output_speed_rad_per_s"]),
                         road_load_n_m=np.asarray(rows["road_load_n_m"]),
