@@ -14,7 +14,14 @@ import numpy as np
 
 from nsamt_mj import geometry
 from nsamt_mj.controllers.alignment import AlignmentController, AlignmentMode
-from nsamt_mj.controllers.phases import PhaseMachine, ShiftPhase
+from nsamt_mj.controllers.phases import (
+    DISENGAGE_I,
+    ENGAGE_I,
+    SYNCHRONIZE_I,
+    TORQUE_REDUCTION_I,
+    PhaseMachine,
+    ShiftPhase,
+)
 from nsamt_mj.controllers.shift_plan import EngagementPlan, EngagementPlanner
 from nsamt_mj.controllers.shift_times import ShiftTimes
 from nsamt_mj.controllers.strategy import ShiftGeometry, ShiftTick
@@ -109,10 +116,8 @@ in the default 1000-shift study every such repeat was refused again (they were m
 planning time)."""
 
 
-_TORQUE_REDUCTION, _DISENGAGE, _SYNCHRONIZE, _ENGAGE = (int(p) for p in (
-    ShiftPhase.TORQUE_REDUCTION, ShiftPhase.DISENGAGE, ShiftPhase.SYNCHRONIZE, ShiftPhase.ENGAGE))
 _HOLD = int(AlignmentMode.HOLD)
-"""The phases and the mode compared with every tick, as ints (an Enum's attribute costs a lookup each time)."""
+"""The mode compared with every tick, as an int (an Enum's attribute costs a lookup each time)."""
 
 
 class ActiveStrategy:
@@ -261,7 +266,7 @@ class ActiveStrategy:
         (:data:`REPLAN_SLACK_S`): the sleeve then crosses neutral slower. Where it can no longer be slowed the
         alignment runs late (and says so) as before."""
         ph = self.machine.phase
-        in_gear = (ph == _TORQUE_REDUCTION) | (ph == _DISENGAGE)
+        in_gear = (ph == TORQUE_REDUCTION_I) | (ph == DISENGAGE_I)
         dis = in_gear & np.isfinite(self.arrival_s)
         if not dis.any():
             return
@@ -360,9 +365,9 @@ class ActiveStrategy:
         ph = self.machine.phase
         # No simulation enters or leaves ENGAGE before the tips below (the late and the waiting ones fail in
         # SYNCHRONIZE), nor does the take-up start before the flanks below.
-        engage = ph == _ENGAGE
+        engage = ph == ENGAGE_I
         engaging = engage & ~self._taking_up
-        sync = ph == _SYNCHRONIZE
+        sync = ph == SYNCHRONIZE_I
         on = sync | engaging
         if on.any():
             lim = self.params.drive_motor.torque_limit_n_m
@@ -416,7 +421,7 @@ class ActiveStrategy:
                 t - self._tips_s > self.params.shift.engage_timeout_s - TAKEUP_BEFORE_BLOCKED_S)
             self._takeup_done |= taking & (on_flank | stopped | handover | late)
         self._wait_for_the_estimate(tick)
-        tips = (self.machine.phase == _SYNCHRONIZE) & (xi >= self.geo.tips_m)
+        tips = (self.machine.phase == SYNCHRONIZE_I) & (xi >= self.geo.tips_m)
         if tips.any():
             self.times.mark("tips_meet_s", tips, t)
             self._tips_s = np.where(tips & np.isnan(self._tips_s), t, self._tips_s)
@@ -433,7 +438,7 @@ class ActiveStrategy:
         started = np.isfinite(self._waiting_since)
         if not (uncertain.any() or started.any()):
             return  # none starts, resumes or times out
-        sync = self.machine.phase == _SYNCHRONIZE
+        sync = self.machine.phase == SYNCHRONIZE_I
         waiting = sync & started
         s = self.geo.direction.sign
         start = sync & uncertain & ~waiting & ~self._cannot_wait

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from nsamt_mj.controllers.phases import PhaseMachine, ShiftPhase
+from nsamt_mj.controllers.phases import ENGAGE_I, SYNCHRONIZE_I, PhaseMachine, ShiftPhase
 from nsamt_mj.controllers.shift_times import ShiftTimes
 from nsamt_mj.controllers.strategy import ShiftGeometry, ShiftTick
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker
@@ -18,11 +18,6 @@ NEUTRAL_TOLERANCE_M = 0.05e-3
 """The sleeve counts as waiting in neutral from this far before it [m]."""
 RELEASE_BEFORE_TIPS_M = 0.2e-3
 """The drive motor is released this far before the tips meet [m]."""
-
-
-# Module constants: an Enum member's lookup costs a microsecond.
-_SYNCHRONIZE, _SYNCHRONIZE_I = ShiftPhase.SYNCHRONIZE, int(ShiftPhase.SYNCHRONIZE)
-_ENGAGE, _ENGAGE_I = ShiftPhase.ENGAGE, int(ShiftPhase.ENGAGE)
 
 
 class ConventionalStrategy:
@@ -47,14 +42,14 @@ class ConventionalStrategy:
 
     def drive_torque(self, tick: ShiftTick, demand: np.ndarray) -> np.ndarray:
         machine = self.machine
-        if not (machine.count(_SYNCHRONIZE) or machine.count(_ENGAGE)):
+        if not (machine.count(SYNCHRONIZE_I) or machine.count(ENGAGE_I)):
             return demand  # (nothing of the others changes)
         sp = self.params.shift
         t, xi, d_omega = tick.t, tick.xi, tick.d_omega
         # Speed loop: Δω' = −g·T + Δf, so T = (Δf + k·Δω)/g makes Δω decay at rate k (saturated: time-optimal).
         speed = (tick.d_f + SPEED_GAIN_PER_S * d_omega) / self.geo.accel_gain
-        if machine.count(_SYNCHRONIZE):
-            sync = machine.phase == _SYNCHRONIZE_I
+        if machine.count(SYNCHRONIZE_I):
+            sync = machine.phase == SYNCHRONIZE_I
             demand = np.where(sync, speed, demand)
             at_neutral = xi >= -NEUTRAL_TOLERANCE_M
             ready = sync & (np.abs(d_omega) < sp.conventional_speed_threshold_rad_per_s) & at_neutral
@@ -64,9 +59,9 @@ class ConventionalStrategy:
                 traj = plan_move(s * xi[ids], np.full(len(ids), s * self.geo.end_m), limits=self.tracker.limits,
                                  start_time_s=t[ids])
                 self.tracker.follow_rows(traj, ids)
-                machine.enter(ready, _ENGAGE, t)
-        if machine.count(_ENGAGE):
-            eng = machine.phase == _ENGAGE_I
+                machine.enter(ready, ShiftPhase.ENGAGE, t)
+        if machine.count(ENGAGE_I):
+            eng = machine.phase == ENGAGE_I
             # Keep the speed until shortly before the tips meet, then release the motor so the chamfers can turn
             # it.
             approach = eng & (xi < self.geo.tips_m - RELEASE_BEFORE_TIPS_M)

@@ -40,6 +40,14 @@ class ShiftPhase(enum.IntEnum):
     FAILED = 7
 
 
+DRIVE_I, TORQUE_REDUCTION_I, DISENGAGE_I, SYNCHRONIZE_I = (int(ShiftPhase.DRIVE), int(ShiftPhase.TORQUE_REDUCTION),
+                                                           int(ShiftPhase.DISENGAGE), int(ShiftPhase.SYNCHRONIZE))
+ENGAGE_I, TORQUE_RECOVERY_I, DONE_I, FAILED_I = (int(ShiftPhase.ENGAGE), int(ShiftPhase.TORQUE_RECOVERY),
+                                                 int(ShiftPhase.DONE), int(ShiftPhase.FAILED))
+"""The phases as ints, for the per-tick comparisons with a phase array (an Enum member's lookup costs about a
+microsecond each time)."""
+
+
 class PhaseObserver(Protocol):
     """Told every phase entry and every event of a :class:`PhaseMachine` (e.g. ``ShiftTimes``)."""
 

@@ -14,7 +14,17 @@ import numpy as np
 from nsamt_mj import geometry
 from nsamt_mj.controllers.active import ActiveStrategy
 from nsamt_mj.controllers.conventional import ConventionalStrategy
-from nsamt_mj.controllers.phases import PhaseMachine, ShiftPhase
+from nsamt_mj.controllers.phases import (
+    DISENGAGE_I,
+    DONE_I,
+    DRIVE_I,
+    ENGAGE_I,
+    FAILED_I,
+    TORQUE_RECOVERY_I,
+    TORQUE_REDUCTION_I,
+    PhaseMachine,
+    ShiftPhase,
+)
 from nsamt_mj.controllers.shift_times import ShiftTimes
 from nsamt_mj.controllers.strategy import ShiftGeometry, ShiftStrategy, ShiftTick, Strategy
 from nsamt_mj.controllers.tracking import ShiftActuatorTracker, TrackingLaw
@@ -28,8 +38,6 @@ RECOVERED_TOLERANCE = 0.05
 
 # Module constants: an Enum member's lookup costs about a microsecond, and a tick compares phases a dozen times.
 _DRIVE, _TORQUE_REDUCTION, _DISENGAGE, _SYNCHRONIZE, _ENGAGE, _TORQUE_RECOVERY, _DONE, _FAILED = ShiftPhase
-_DRIVE_I, _TORQUE_REDUCTION_I, _DISENGAGE_I = int(_DRIVE), int(_TORQUE_REDUCTION), int(_DISENGAGE)
-_ENGAGE_I, _TORQUE_RECOVERY_I, _DONE_I, _FAILED_I = int(_ENGAGE), int(_TORQUE_RECOVERY), int(_DONE), int(_FAILED)
 
 _STRATEGIES: dict[Strategy, type] = {Strategy.ACTIVE: ActiveStrategy, Strategy.CONVENTIONAL: ConventionalStrategy}
 
@@ -155,39 +163,39 @@ class ShiftSequencer:
         # moves the sleeve 2 µm in the ramp's 10 ms (the flanks' friction under the falling torque at most delays
         # that), and the old ring is cleared 10 ms sooner. A shift the strategy refuses keeps driving in the old gear.
         if machine.count(_DRIVE):
-            go = (machine.phase == _DRIVE_I) & (t >= sp.command_time_s - 1e-12)
+            go = (machine.phase == DRIVE_I) & (t >= sp.command_time_s - 1e-12)
             if np.count_nonzero(go):
                 self._ramp_start[go] = t[go]
                 self._ramp_from[go] = self.drive_torque_old
                 machine.enter(go, _TORQUE_REDUCTION, t)
                 strategy.start_disengage(go, tick)
-                self._refused_in_gear |= go & (machine.phase == _FAILED_I)
+                self._refused_in_gear |= go & (machine.phase == FAILED_I)
                 self._any_refused = bool(np.count_nonzero(self._refused_in_gear))
 
         # TORQUE_REDUCTION → DISENGAGE when the ramp is over (the flanks unloaded)
         ramp = None
         if machine.count(_TORQUE_REDUCTION):
             ramp = ((t - self._ramp_start) / sp.torque_ramp_time_s).clip(0.0, 1.0)
-            off = (machine.phase == _TORQUE_REDUCTION_I) & (ramp >= 1.0)
+            off = (machine.phase == TORQUE_REDUCTION_I) & (ramp >= 1.0)
             if np.count_nonzero(off):
                 machine.enter(off, _DISENGAGE, t)
         if times.pending("neutral_s"):
-            times.mark("neutral_s", (xi >= 0.0) & (machine.phase >= _DISENGAGE_I), t)
+            times.mark("neutral_s", (xi >= 0.0) & (machine.phase >= DISENGAGE_I), t)
 
         # DISENGAGE → SYNCHRONIZE once the old ring is cleared
         if machine.count(_DISENGAGE):
-            clear = (machine.phase == _DISENGAGE_I) & (xi >= g.clear_m)
+            clear = (machine.phase == DISENGAGE_I) & (xi >= g.clear_m)
             if np.count_nonzero(clear):
                 machine.enter(clear, _SYNCHRONIZE, t)
                 strategy.start_synchronize(clear, tick)
 
         ph = machine.phase
         if machine.count(_DRIVE):
-            demand = np.where(ph == _DRIVE_I, self.drive_torque_old, 0.0)
+            demand = np.where(ph == DRIVE_I, self.drive_torque_old, 0.0)
         else:
             demand = np.zeros(self.nsim)
         if machine.count(_TORQUE_REDUCTION):  # (only simulations that were reducing still are: ramp is theirs)
-            red = ph == _TORQUE_REDUCTION_I
+            red = ph == TORQUE_REDUCTION_I
             demand[red] = self._ramp_from[red] * (1.0 - ramp[red])
         demand = strategy.drive_torque(tick, demand)
         times.on_tips(tick.d_omega, tick.d_theta, tick.d_f, p.teeth)
@@ -196,7 +204,7 @@ class ShiftSequencer:
 
         # ENGAGE → TORQUE_RECOVERY once the flanks carry torque; blocked after the timeout
         if machine.count(_ENGAGE):
-            engaging = machine.phase == _ENGAGE_I
+            engaging = machine.phase == ENGAGE_I
             reached = engaging & (xi >= g.engaged_m)
             self._engaged |= reached
             times.mark("engaged_s", reached, t)
@@ -206,14 +214,14 @@ class ShiftSequencer:
                 self._ramp_from[eng] = self._last_demand[eng].clip(0.0, None)
                 machine.enter(eng, _TORQUE_RECOVERY, t)
                 strategy.release(eng)
-            blocked = (machine.phase == _ENGAGE_I) & (t - machine.entered_s > sp.engage_timeout_s)
+            blocked = (machine.phase == ENGAGE_I) & (t - machine.entered_s > sp.engage_timeout_s)
             if np.count_nonzero(blocked):
                 machine.fail(blocked, t, f"blocked: the sleeve did not reach engagement within "
                                          f"{sp.engage_timeout_s} s (tooth butt on the tip lands or the chamfers)")
 
         # TORQUE_RECOVERY → DONE a settling time after the delivered torque is there
         if machine.count(_TORQUE_RECOVERY):
-            rec = machine.phase == _TORQUE_RECOVERY_I
+            rec = machine.phase == TORQUE_RECOVERY_I
             up = ((t - self._ramp_start) / sp.torque_ramp_time_s).clip(0.0, 1.0)
             # The ramp's demand leads by the motor's lag (a first-order lag follows a ramp plus lag × its rate
             # exactly after a transient of that lag): the delivered torque is there when the ramp ends, not 3 lags
@@ -230,7 +238,7 @@ class ShiftSequencer:
             if np.count_nonzero(finished):
                 machine.enter(finished, _DONE, t)
         if machine.count(_DONE):
-            demand[machine.phase == _DONE_I] = self.drive_torque_new
+            demand[machine.phase == DONE_I] = self.drive_torque_new
         if self._any_refused:
             demand[self._refused_in_gear] = self.drive_torque_old
         demand = demand.clip(-p.drive_motor.torque_limit_n_m, p.drive_motor.torque_limit_n_m)
@@ -241,7 +249,7 @@ class ShiftSequencer:
         ph = machine.phase
         sig.update({
             "phase": ph.astype(float),
-            "tracking_active": ((ph >= _DISENGAGE_I) & (ph <= _TORQUE_RECOVERY_I)).astype(float),
+            "tracking_active": ((ph >= DISENGAGE_I) & (ph <= TORQUE_RECOVERY_I)).astype(float),
             "delta_omega_rad_per_s": tick.d_omega,
             "delta_theta_rad": geometry.wrap_relative_angle(tick.d_theta, p.teeth),
             "planned_arrival_s": times.planned_arrival_s.copy(),

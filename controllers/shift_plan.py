@@ -286,8 +286,7 @@ class EngagementPlanner:
           InfeasibleRequestError: no admissible speed gives that arrival.
         """
         def late_by(v: float) -> float:
-            t_b = run_ups.arrival_or(v, None)
-            return math.nan if t_b is None else t_b - want
+            return run_ups.arrival_or(v, math.nan) - want  # NaN where no admissible run-up
 
         if late_by(v_lo) <= 0:
             return v_lo

@@ -21,16 +21,14 @@ from __future__ import annotations
 import numpy as np
 
 from nsamt_mj import driveline
-from nsamt_mj.controllers.estimator import DrivelineEstimator, Estimate
-from nsamt_mj.controllers.phases import ShiftPhase
+from nsamt_mj.controllers.estimator import DrivelineEstimator
+from nsamt_mj.controllers.phases import ENGAGE_I, SYNCHRONIZE_I
 from nsamt_mj.controllers.sequencer import ShiftSequencer
 from nsamt_mj.driveline import gear_ratios
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Commands, Measurements, Readings
 
 # Module constants: an Enum member's lookup costs about a microsecond.
-_DISENGAGE_I, _SYNCHRONIZE_I = int(ShiftPhase.DISENGAGE), int(ShiftPhase.SYNCHRONIZE)
-_ENGAGE_I, _TORQUE_RECOVERY_I = int(ShiftPhase.ENGAGE), int(ShiftPhase.TORQUE_RECOVERY)
 
 
 class Tcu:
@@ -63,10 +61,7 @@ class Tcu:
         self.i_old, self.i_new = gear_ratios(params.driveline, sequencer.direction)
         self._prev_shift = None
         self.delta_theta_std_rad = np.zeros(self.nsim)
-        self._last: tuple[Estimate, np.ndarray] | None = None
-        """the last tick's estimate and the phases then, for :attr:`road_load_estimate_n_m`."""
         self.output_inertia_kg_m2 = driveline.output_inertia_kg_m2(params)
-        self._nan_current = np.full(self.nsim, np.nan)
 
     @classmethod
     def after_driving(cls, sequencer: ShiftSequencer, output_speed_rad_per_s: np.ndarray, *,
@@ -82,25 +77,11 @@ class Tcu:
     def done(self) -> np.ndarray:
         return self.sequencer.done
 
-    def _coupled_ratio(self, ph: np.ndarray) -> np.ndarray:
-        """The gear the TCU knows to be engaged in the phases ``ph`` (0 in neutral)."""
-        return np.where(ph <= _DISENGAGE_I, self.i_old, np.where(ph >= _TORQUE_RECOVERY_I, self.i_new, 0.0))
-
-    @property
-    def road_load_estimate_n_m(self) -> np.ndarray:
-        """The road load [N·m] (nsim,) the last tick's estimate shows, in the gear the TCU knew engaged then
-        (:meth:`~nsamt_mj.controllers.estimator.Estimate.road_load_n_m`); zeros before the first tick. Made when
-        asked: nothing in the tick reads it."""
-        if self._last is None:
-            return np.zeros(self.nsim)
-        est, ph = self._last
-        return est.road_load_n_m(self._coupled_ratio(ph))
-
     def step(self, readings: Readings) -> Commands:
         t = float(readings.time_s) + self.command_delay_s  # when this tick's commands act
         # The drive motor turns free (only the idlers on it) while the sleeve is in neutral: there its acceleration
         # shows the motor's real torque gain (the estimator fits it).
-        self.estimator.set_motor_free(self.sequencer.phase == _SYNCHRONIZE_I)
+        self.estimator.set_motor_free(self.sequencer.phase == SYNCHRONIZE_I)
         self.estimator.step(readings)
         est = self.estimator.at(t)
         shift_read = readings.shift_shaft_angle_rad
@@ -113,7 +94,7 @@ class Tcu:
             time_s=np.full(self.nsim, t), shift_shaft_angle_rad=shift_angle, shift_shaft_speed_rad_per_s=shift_speed,
             motor_angle_rad=est.motor[:, 0], motor_speed_rad_per_s=est.motor[:, 1],
             output_angle_rad=est.output[:, 0], output_speed_rad_per_s=est.output[:, 1],
-            shift_motor_current_a=self._nan_current.copy() if current is None else current,
+            shift_motor_current_a=np.full(self.nsim, np.nan) if current is None else current,
             drive_torque_n_m=est.drive_torque_n_m)
         rel = est.relative(self.i_new, self.estimator.j_in)
         # The sequencer takes Eq. 20's Δf as a road load on the output inertia: give it the output's estimated
@@ -122,10 +103,9 @@ class Tcu:
         # In gear the output's acceleration is the drive torque's and the driveline's doing, so until the sleeve is
         # in neutral the TCU plans with its calibrated nominal road load (``driveline.road_load_n_m``).
         ph = self.sequencer.phase
-        neutral = (ph == _SYNCHRONIZE_I) | (ph == _ENGAGE_I)
+        neutral = (ph == SYNCHRONIZE_I) | (ph == ENGAGE_I)
         measured = -est.output[:, 2] * self.output_inertia_kg_m2 * np.sign(est.output[:, 1])
         self.sequencer.road_load_n_m = np.where(neutral, measured, self.params.driveline.road_load_n_m)
-        self._last = est, ph.copy()
         self.delta_theta_std_rad = rel.delta_theta_std_rad
         self.sequencer.set_motor_model(self.estimator.torque_lag_s, self.estimator.torque_gain)
         self.sequencer.set_estimate_uncertainty(rel.delta_theta_std_rad, rel.delta_omega_std_rad_per_s)
