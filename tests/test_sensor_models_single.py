@@ -36,7 +36,8 @@ def _readings(nsim: int, sim_ids: np.ndarray, ticks: int) -> list:
 
 
 def test_a_single_simulation_reads_what_its_row_of_a_batch_reads():
-    # A batch of 100 draws its noise 81 ticks at a time, a single simulation 256 (NOISE_BLOCK_SAMPLES).
+    # A batch of 100 draws its noise 81 ticks at a time (NOISE_BLOCK_SAMPLES // 100), a single simulation 256
+    # (TICK_NOISE_BLOCK).
     ids = np.arange(100)
     ticks = 2 * TICK_NOISE_BLOCK + 40
     batch = _readings(len(ids), ids, ticks)
