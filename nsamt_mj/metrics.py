@@ -106,6 +106,12 @@ def _update(ufunc: np.ufunc, state: np.ndarray, rows: np.ndarray | slice, values
         state[rows] = ufunc(state[rows], values)
 
 
+def _batch_rows(r: np.ndarray | slice, sel: np.ndarray) -> np.ndarray:
+    """The batch's rows of ``sel`` (indices or a mask of the rows ``r`` a tick computes: all of them as a slice, or
+    an index array)."""
+    return sel if isinstance(r, slice) else r[sel]
+
+
 class ContactMetricsRecorder:
     """Observer accumulating :class:`ContactMetrics` of ring ``target_ring`` at every physics step.
 
@@ -201,13 +207,13 @@ class ContactMetricsRecorder:
         touching = record.sensordata[r, :, self._found].any(axis=1)
         if not touching.all():
             quiet = np.flatnonzero(~touching)
-            self._final_t[quiet if isinstance(r, slice) else r[quiet]] = 0.0
+            self._final_t[_batch_rows(r, quiet)] = 0.0
         if touching.any():
             if touching.all():
                 c, xc = r, xi
             else:
                 local = np.flatnonzero(touching)
-                c, xc = (local if isinstance(r, slice) else r[local]), xi[local]
+                c, xc = _batch_rows(r, local), xi[local]
             axial, torque = net_contact_wrench(record.sensordata[c, :, self._wrench], self.ring)
             self._contacts(axial, np.abs(torque), xc, xi_max, time_s, c)
         self._step += len(time_s)
@@ -232,7 +238,7 @@ class ContactMetricsRecorder:
         if not len(local):
             return None
         step = (xi[local] >= level).argmax(axis=1)
-        rows = local if isinstance(r, slice) else r[local]
+        rows = _batch_rows(r, local)
         store[rows] = time_s[step]
         self._open[name] = bool(np.isnan(store).any())
         return rows, step
@@ -261,7 +267,7 @@ class ContactMetricsRecorder:
         self._events[r] += starts.sum(axis=1)
         first_step = np.where(starts.any(axis=1), starts.argmax(axis=1), -1)
         new_first = (first_step >= 0) & np.isnan(self._first[r])
-        rows = new_first if isinstance(r, slice) else r[new_first]
+        rows = _batch_rows(r, new_first)
         self._first[rows] = time_s[first_step[new_first]]
         self._last_clash_step[r] = np.maximum(self._last_clash_step[r], last[:, -1])
 
@@ -315,7 +321,7 @@ class ContactMetricsRecorder:
             ref = self._torque_ref[r]
             new_ref = np.isnan(ref)
             if new_ref.any():
-                rows = new_ref if isinstance(r, slice) else r[new_ref]
+                rows = _batch_rows(r, new_ref)
                 self._torque_ref[rows] = torque[new_ref, shifting.argmax()]
                 self._open_torque_ref = bool(np.isnan(self._torque_ref).any())
         below = torque < INTERRUPTION_TORQUE_FRACTION * self._torque_ref[r][:, None]  # False while NaN
@@ -331,7 +337,7 @@ class ContactMetricsRecorder:
             if not every_below:
                 first &= any_below
             if first.any():
-                rows = first if isinstance(r, slice) else r[first]
+                rows = _batch_rows(r, first)
                 self._below_first[rows] = record.time_s[below[first].argmax(axis=1)] - self.dt
                 self._open_below = bool(np.isnan(self._below_first).any())
         if every_below:
