@@ -188,25 +188,24 @@ class JerkFilter:
     def step(self, acceleration: np.ndarray, active: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Filter one block of samples (nsim, nstep); rows not ``active`` (nsim,) keep their state.
 
-        Returns (filtered acceleration, jerk), each (nsim, nstep), the filter's state after each sample.
+        Returns (filtered acceleration, jerk), each (nsim, nstep), the filter's state after each sample (NaN in the
+        rows not ``active``): :meth:`step_rows` of the active rows.
         """
         acc = np.asarray(acceleration, float)
-        act = np.ones(len(acc), bool) if active is None else np.asarray(active, bool)
-        first = act & ~self._started
-        for zi, rest in zip(self._zi, self._rest, strict=True):
-            zi[first] = acc[first, :1] * rest
-        self._started |= act
-        out = []
-        for zi, num in zip(self._zi, self._num, strict=True):
-            y, zf = lfilter(num, self._den, acc, axis=1, zi=zi)
-            zi[act] = zf[act]
-            out.append(y)
-        return out[0], out[1]
+        if active is None:
+            return self.step_rows(acc, slice(None))
+        rows = np.flatnonzero(active)
+        filtered, jerk = np.full(acc.shape, np.nan), np.full(acc.shape, np.nan)
+        filtered[rows], jerk[rows] = self.step_rows(acc[rows], rows)
+        return filtered, jerk
 
     def step_rows(self, acceleration: np.ndarray, rows: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`step` of the rows ``rows`` alone (an index array or a slice of the batch), acceleration
-        (len(rows), nstep); the other rows keep their state. Each row is filtered on its own, so a row's numbers do
-        not depend on the rows filtered with it."""
+        """Filter one block of samples of the rows ``rows`` alone (an index array or a slice of the batch),
+        acceleration (len(rows), nstep); the other rows keep their state. Each row is filtered on its own, so a
+        row's numbers do not depend on the rows filtered with it.
+
+        Returns (filtered acceleration, jerk), each (len(rows), nstep), the filter's state after each sample.
+        """
         acc = np.asarray(acceleration, float)
         started = self._started[rows]
         if not started.all():

@@ -133,8 +133,10 @@ class ContactGate:
         """Gated simulations whose recorded steps qpos (n, substeps, nq) came where a tooth can touch: (n,) bool."""
         # Only the simulations that came axially within reach of a ring (s·x < tips missed at some step, NaN
         # included) need the full check; the others are free whatever their angles.
-        x = qpos[..., self.index.qpos["sleeve"]]
-        near = gated & ~((x.max(axis=1) < self.tips_m) & (x.min(axis=1) > -self.tips_m))
+        if not gated.any():
+            return np.zeros(len(gated), bool)
+        # max |x| < tips: every step inside both rings' reach (a NaN maximum is not).
+        near = gated & ~(np.abs(qpos[..., self.index.qpos["sleeve"]]).max(axis=1) < self.tips_m)
         if near.any():
             near[near] = ~self.free(qpos[near]).all(axis=1)
         return near
@@ -181,12 +183,15 @@ class ClosedLoop:
                      "act": np.zeros((n, s, model.na)), "ctrl": np.zeros((n, s, model.nu)),
                      "sensordata": np.zeros((n, s, model.nsensordata)), "xpos": np.zeros((n, s, model.nbody, 3)),
                      "xquat": np.zeros((n, s, model.nbody, 4))}
-        # Where a call on n < nsim simulations records: the first n rows of these (allocated once, C-contiguous).
-        self._scratch = {k: np.zeros_like(v) for k, v in self._buffers.items()}
+        # Where a call on n < nsim simulations records: the first n rows of these (each allocated at its field's first
+        # such call, then kept; C-contiguous).
+        self._scratch: dict[str, np.ndarray] = {}
         # Live view, refreshed by every batch call on a simulation (the forward after each tick's rollout).
         self._sensordata = self.batch.bind("sensordata")
         # Live views of the state and the inputs, bound once (each Batch attribute access is a bind() lookup).
         self._qpos, self._qvel, self._act, self._ctrl = (self.batch.bind(f) for f in ("qpos", "qvel", "act", "ctrl"))
+        # MuJoCo's warning counters of every simulation (nsim, nwarning), live.
+        self._warnings = self.batch.warning[:, :, 1]
         q, v = self.index.qpos, self.index.qvel
         self._meas_qpos = [q[j] for j in ("shift_shaft", "drive_motor", "output_shaft")]
         self._meas_qvel = [v[j] for j in ("shift_shaft", "drive_motor", "output_shaft")]
@@ -272,7 +277,7 @@ class ClosedLoop:
         reasons = [""] * self.nsim
         end_time = np.full(self.nsim, nticks * period)
         steps = 0
-        warn_before = b.warning[:, :, 1].copy()
+        warn_before = self._warnings.copy()
         # The gate's accelerations: each simulation's last step of the previous tick (none before the first tick).
         gate_acc = np.full((self.nsim, self.model.nv), np.nan) if self.contact_gate is not None else None
         for k in range(nticks):
@@ -295,24 +300,23 @@ class ClosedLoop:
             ctrl[:, idx.ctrl["road_load"]] = env.road_load_n_m
             ctrl[:, idx.ctrl["sleeve_disturbance"]] = env.sleeve_disturbance_n
             everyone = len(ids) == self.nsim
-            out = self._out if everyone else {k: self._scratch[k][:len(ids)] for k in self._out}
-            if self.contact_gate is None:
-                gated = self._ungated[:len(ids)]
-            elif everyone:
-                gated = self.contact_gate.free(self._qpos, self._qvel, reach_s=period, qacc=gate_acc)
+            out = self._out if everyone else self._subset_out(len(ids))
+            gate = self.contact_gate
+            if gate is None:
+                gated = self._ungated[:len(ids)]  # detection_off stays as run() set it: all False
             else:
-                gated = self.contact_gate.free(self._qpos[ids], self._qvel[ids], reach_s=period, qacc=gate_acc[ids])
-            if self._flags is not None:
-                self._flags[ids] = np.where(gated, self._detect_off, self._detect_on)
-            if everyone:
-                self.detection_off[:] = gated
-            else:
-                self.detection_off[:] = False
-                self.detection_off[ids] = gated
-            if self.contact_gate is not None:
-                self.gated_steps += int(gated.sum()) * self.substeps
+                if everyone:
+                    gated = gate.free(self._qpos, self._qvel, reach_s=period, qacc=gate_acc)
+                    self._flags[:] = np.where(gated, self._detect_off, self._detect_on)
+                    self.detection_off[:] = gated
+                else:
+                    gated = gate.free(self._qpos[ids], self._qvel[ids], reach_s=period, qacc=gate_acc[ids])
+                    self._flags[ids] = np.where(gated, self._detect_off, self._detect_on)
+                    self.detection_off[:] = False
+                    self.detection_off[ids] = gated
+                self.gated_steps += np.count_nonzero(gated) * self.substeps
             try:
-                rec = self._rollout(ids, out)
+                rec = self._rollout(None if everyone else ids, out)
             except mjbatch.SimulationError as exc:
                 # The others ran to completion into ``out``; the failed ones keep their state and stop here.
                 for i in exc.ids:
@@ -320,9 +324,9 @@ class ClosedLoop:
                     reasons[i] = f"MuJoCo error in the tick starting at t = {t0:.6f} s: {b.error(int(i))}"
                     end_time[i] = t0
                 rec = out
-            warn_now = b.warning[:, :, 1]
+            warn_now = self._warnings
             # The full checks only where a counter changed or a state is not finite (never, in a healthy tick).
-            if not np.array_equal(warn_now, warn_before):
+            if (warn_now != warn_before).any():
                 rising = np.any(warn_now > warn_before, axis=1) & active
                 for i in np.flatnonzero(rising):
                     names = [self._warn_names[w] for w in np.flatnonzero(warn_now[i] > warn_before[i])]
@@ -331,25 +335,26 @@ class ClosedLoop:
                     end_time[i] = t0
                 warn_before = warn_now.copy()
             last_qpos, last_qvel = rec["qpos"][:, -1], rec["qvel"][:, -1]
-            if not (np.isfinite(last_qpos).all() and np.isfinite(last_qvel).all()):
+            # A sum of finite numbers is finite unless it overflows (then the full check finds them all finite).
+            if not math.isfinite(last_qpos.sum() + last_qvel.sum()):
                 finite = np.all(np.isfinite(last_qpos), axis=1) & np.all(np.isfinite(last_qvel), axis=1)
                 for j in np.flatnonzero(~finite):
                     i = ids[j]
                     failed[i] = True
                     reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
-            if self.contact_gate is not None:
+            if gate is not None:
                 qv = rec["qvel"]
                 # One physics step a tick has no last-step difference: the accelerations stay NaN (never gated).
                 if self.substeps > 1 and everyone:
                     np.divide(np.subtract(qv[:, -1], qv[:, -2], out=gate_acc), dt, out=gate_acc)
                 elif self.substeps > 1:
                     gate_acc[ids] = (qv[:, -1] - qv[:, -2]) / dt
-                for j in np.flatnonzero(self.contact_gate.verify(rec["qpos"], gated)):
+                for j in np.flatnonzero(gate.verify(rec["qpos"], gated)):
                     i = ids[j]
                     failed[i] = True
                     reasons[i] = reasons[i] or (f"contact gate: a tooth came within reach with the collision detection "
                                                 f"off in the tick starting at t = {t0:.6f} s")
-            full = self._expand(rec, ids)
+            full = rec if everyone else self._expand(rec, ids)
             self._shift_force[ids] = rec["sensordata"][:, -1, self._force_column]
             if self._drive_gain is None:
                 # The sensors at the state after the tick (rollout's derived fields are one step behind it):
@@ -385,8 +390,8 @@ class ClosedLoop:
         self.sensors.observe(StepAngles(times - self.model.opt.timestep, sensordata[:, :, output],
                                         sensordata[:, :, motor], sensordata[:, :, torque]))
 
-    def _rollout(self, ids: np.ndarray, out: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        """One tick's ``Batch.rollout`` of the simulations ``ids`` into ``out``.
+    def _rollout(self, ids: np.ndarray | None, out: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """One tick's ``Batch.rollout`` of the simulations ``ids`` (None: all) into ``out``.
 
         For the whole batch, after a first call through ``Batch.rollout`` (which checks the buffers), later calls
         go to its C call with the same list of records: the wrapper makes a template of every recorded field from
@@ -394,9 +399,9 @@ class ClosedLoop:
         and its failure report (``SimulationError``) are the wrapper's.
         """
         b = self.batch
-        if len(ids) < self.nsim or self._records is None:
+        if ids is not None or self._records is None:
             rec = b.rollout(self.substeps, record=self.recorded, ids=ids, out=out)
-            if len(ids) == self.nsim and _DIRECT_ROLLOUT[0]:
+            if ids is None and _DIRECT_ROLLOUT[0]:
                 self._records = [(item, 0, rec[item]) for item in self.recorded]
             return rec
         try:
@@ -409,10 +414,16 @@ class ClosedLoop:
         b._check(None, status)
         return out
 
+    def _subset_out(self, n: int) -> dict[str, np.ndarray]:
+        """Where a rollout of n < nsim simulations records: the first n rows of the scratch buffers."""
+        scratch = self._scratch
+        for k in self._out:
+            if k not in scratch:
+                scratch[k] = np.zeros_like(self._buffers[k])
+        return {k: scratch[k][:n] for k in self._out}
+
     def _expand(self, rec: dict, ids: np.ndarray) -> dict[str, np.ndarray]:
-        """Records of a subset of simulations placed into the full (nsim, ...) buffers."""
-        if len(ids) == self.nsim:
-            return rec
+        """Records of a subset of simulations (``ids``, fewer than nsim) placed into the full (nsim, ...) buffers."""
         for name, arr in rec.items():
             self._out[name][ids] = arr
         return self._out

@@ -2,9 +2,28 @@
 
 import numpy as np
 import pytest
+from scipy.signal import lfilter
 
 from nsamt_mj import driveline
 from nsamt_mj.driveline import JerkFilter
+
+
+class LfilterJerkFilter(JerkFilter):
+    """The reference: every row filtered by scipy's lfilter, the rows not active keeping their state."""
+
+    def step(self, acceleration, active=None):
+        acc = np.asarray(acceleration, float)
+        act = np.ones(len(acc), bool) if active is None else np.asarray(active, bool)
+        first = act & ~self._started
+        for zi, rest in zip(self._zi, self._rest, strict=True):
+            zi[first] = acc[first, :1] * rest
+        self._started |= act
+        out = []
+        for zi, num in zip(self._zi, self._num, strict=True):
+            y, zf = lfilter(num, self._den, acc, axis=1, zi=zi)
+            zi[act] = zf[act]
+            out.append(y)
+        return out[0], out[1]
 
 
 def _blocks(seed: int, nsim: int = 7, nblocks: int = 8):
@@ -18,7 +37,7 @@ def _blocks(seed: int, nsim: int = 7, nblocks: int = 8):
 def test_filtering_some_rows_is_filtering_all_with_the_others_paused(monkeypatch, direct):
     if not direct:
         monkeypatch.setattr(driveline, "_linear_filter", None)
-    whole, some = JerkFilter(7, 2e-5), JerkFilter(7, 2e-5)
+    whole, some, masked = LfilterJerkFilter(7, 2e-5), JerkFilter(7, 2e-5), JerkFilter(7, 2e-5)
     for rows, block in _blocks(4):
         active = np.zeros(7, bool)
         active[rows] = True
@@ -26,15 +45,18 @@ def test_filtering_some_rows_is_filtering_all_with_the_others_paused(monkeypatch
         sel = slice(None) if len(rows) == 7 else rows
         acc_rows, jerk_rows = some.step_rows(block[sel], sel)
         assert acc_rows.tobytes() == acc[rows].tobytes() and jerk_rows.tobytes() == jerk[rows].tobytes()
-    for a, b in zip(whole._zi, some._zi, strict=True):
-        assert a.tobytes() == b.tobytes()
+        acc_all, jerk_all = masked.step(block, active)
+        assert acc_all[rows].tobytes() == acc[rows].tobytes() and jerk_all[rows].tobytes() == jerk[rows].tobytes()
+        assert np.isnan(acc_all[~active]).all() and np.isnan(jerk_all[~active]).all()
+    for a, b, c in zip(whole._zi, some._zi, masked._zi, strict=True):
+        assert a.tobytes() == b.tobytes() == c.tobytes()
 
 
 def test_a_c_loop_taking_other_arguments_falls_back_to_lfilter(monkeypatch):
     def other(*args):
         raise TypeError("takes 4 arguments")
 
-    reference = JerkFilter(3, 2e-5)
+    reference = LfilterJerkFilter(3, 2e-5)
     monkeypatch.setattr(driveline, "_linear_filter", other)
     filt = JerkFilter(3, 2e-5)
     block = np.random.default_rng(1).normal(size=(3, 50))

@@ -76,7 +76,7 @@ def test_the_history_keeps_the_last_samples_as_a_shifted_window_would():
     for h in slow:  # filled, as after SensorModels.reset
         h.append(np.arange(-keep + 1, 1) * 1e-3, np.zeros((nsim, keep)))
     # The last 5 * keep are single samples pushed in a row: the buffer fills by pushes alone and moves back.
-    for i, n in enumerate([1, 5, 1, 1, 10, 3, 11, 12, 1, 7, 7, 7, 2, 1, 1, 1, 9] * 3 + [1] * (5 * keep)):
+    for i, n in enumerate([1, 5, 1, 1, 10, 3, 11, 11, 1, 7, 7, 7, 2, 1, 1, 1, 9] * 3 + [1] * (5 * keep)):
         times = t + np.arange(1, n + 1) * 1e-3
         t = float(times[-1])
         values = rng.normal(size=(2, nsim, n))
