@@ -3,23 +3,13 @@ the study-throughput benchmark's replay retraces the closed loop exactly."""
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
+from helpers import load_experiment
 
 from nsamt_mj.sim import ClosedLoop
 
-EXPERIMENTS = Path(__file__).resolve().parents[1] / "experiments"
-
-
-def _script(name: str):
-    spec = importlib.util.spec_from_file_location(name, EXPERIMENTS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
 
 def test_the_loop_breakdown_parts_add_up_and_the_loop_is_left_as_it_was():
-    lb = _script("loop_breakdown")
+    lb = load_experiment("loop_breakdown")
     init, run, rollout = ClosedLoop.__init__, ClosedLoop.run, ClosedLoop._rollout
     r = lb.breakdown("conventional", 2)
     assert (ClosedLoop.__init__, ClosedLoop.run, ClosedLoop._rollout) == (init, run, rollout)
@@ -33,7 +23,7 @@ def test_the_loop_breakdown_parts_add_up_and_the_loop_is_left_as_it_was():
 
 
 def test_the_study_throughput_replay_retraces_the_closed_loop():
-    bench = _script("benchmarks")
+    bench = load_experiment("benchmarks")
     rollout = ClosedLoop._rollout
     r = bench.bench_study_throughput(2, "t", repeats=1)
     assert ClosedLoop._rollout is rollout

@@ -3,21 +3,15 @@ table and the figure from given rows, and two halves of a run joined by --from-j
 
 from __future__ import annotations
 
-import importlib.util
 import json
-from pathlib import Path
 
 import pytest
-
-SCRIPT = Path(__file__).resolve().parents[1] / "experiments" / "robustness_sensing.py"
+from helpers import load_experiment
 
 
 @pytest.fixture(scope="module")
 def rs():
-    spec = importlib.util.spec_from_file_location("robustness_sensing", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_experiment("robustness_sensing")
 
 
 def _row(sweep: str, level: str, strategy: str, clashes: int, failed: int = 0) -> dict:

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from helpers import interpolate_held
 
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
@@ -92,14 +93,7 @@ def test_the_history_keeps_the_last_samples_as_a_shifted_window_would():
         for q in (t - 0.02, t - 4.5e-3, t - 1e-3, t, t + 1.0):
             got = fast.at(q)
             for c, h in enumerate(slow):
-                j = int(np.searchsorted(h.times, q, side="right"))
-                if 0 < j < keep:
-                    t0, t1 = h.times[j - 1], h.times[j]
-                    w = 0.0 if t1 <= t0 else (q - t0) / (t1 - t0)
-                    want = h.values[:, j - 1] + w * (h.values[:, j] - h.values[:, j - 1])
-                else:
-                    want = h.values[:, min(max(j, 1), keep) - 1] if j > 0 else h.values[:, 0]
-                np.testing.assert_array_equal(got[c], want)
+                np.testing.assert_array_equal(got[c], interpolate_held(h.times, h.values, q))
 
 
 @pytest.mark.parametrize("ids", [[4], [0, 3, 7, 2**40]])
@@ -252,15 +246,8 @@ def test_the_inverter_reads_its_formulas_on_every_sample(latency_s, first_step):
         times = np.concatenate(all_t)
         t_res = t - latency_s
         if k >= 4:
-            j = int(np.searchsorted(times, t_res, side="right"))
-            if j >= len(times):
-                m_ref, q_ref = np.concatenate(all_m, axis=1)[:, -1], np.concatenate(all_q, axis=1)[:, -1]
-            else:
-                t0, t1 = times[j - 1], times[j]
-                wt = 0.0 if t1 <= t0 else (t_res - t0) / (t1 - t0)
-                m, q = np.concatenate(all_m, axis=1), np.concatenate(all_q, axis=1)
-                m_ref = m[:, j - 1] + wt * (m[:, j] - m[:, j - 1])
-                q_ref = q[:, j - 1] + wt * (q[:, j] - q[:, j - 1])
+            m_ref = interpolate_held(times, np.concatenate(all_m, axis=1), t_res)
+            q_ref = interpolate_held(times, np.concatenate(all_q, axis=1), t_res)
             sp = p.sensors
             theta = quantise(m_ref + sp.resolver_noise_electrical_rad / sp.resolver_pole_pairs
                              * standard_normal(sp.seed, ids, 1, k), sp.resolver_step_rad)
