@@ -116,20 +116,53 @@ class ThroughBatchRollout(ClosedLoop):
         return self.batch.rollout(self.substeps, record=self.recorded, ids=ids, out=out)
 
 
-def test_the_loops_rollout_records_what_batch_rollout_records():
-    """After its first tick the loop calls the batch's C rollout directly: the same records, bit for bit."""
+class CountedCalls:
+    """A batch's C object (``Batch._b``) that counts its rollout calls."""
+
+    def __init__(self, inner):
+        self._inner, self.rollouts = inner, 0
+
+    def rollout(self, *args):
+        self.rollouts += 1
+        return self._inner.rollout(*args)
+
+    def __getattr__(self, name):
+        return getattr(self._inner, name)
+
+
+def _counted_run(cls, init):
+    """Runs ``cls`` for 10 ticks with two tracers: the records, and how many ticks went through ``Batch.rollout``
+    and how many straight to its C call."""
+    loop = cls(MODEL, P, 2)
+    c_calls, public, public_rollout = CountedCalls(loop.batch._b), [0], loop.batch.rollout
+
+    def counted_public(*args, **kwargs):
+        public[0] += 1
+        return public_rollout(*args, **kwargs)
+
+    loop.batch._b, loop.batch.rollout = c_calls, counted_public
+    tracers = [TraceRecorder(loop, i) for i in range(2)]
+    loop.run(Push(2, bad=-1, t_bad=np.inf), init, 0.01, tracers)
+    return [c for t in tracers for c in t.raw_chunks()], public[0], c_calls.rollouts - public[0]
+
+
+def test_the_loops_rollout_records_what_batch_rollout_records(monkeypatch):
+    """After its first tick the loop calls the batch's C rollout directly: the same records, bit for bit, as the
+    loop whose every tick goes through ``Batch.rollout``."""
+    import nsamt_mj.sim as sim_mod
+
+    monkeypatch.setattr(sim_mod, "_DIRECT_ROLLOUT", [True])
     init = make_state(MODEL, P, sleeve_position_m=-0.5e-3, output_speed_rad_per_s=[30.0, 60.0],
                       motor_speed_rad_per_s=[60.0, 90.0], nsim=2)
-    chunks = []
-    for cls in (ClosedLoop, ThroughBatchRollout):
-        loop = cls(MODEL, P, 2)
-        tracers = [TraceRecorder(loop, i) for i in range(2)]
-        loop.run(Push(2, bad=-1, t_bad=np.inf), init, 0.01, tracers)
-        chunks.append([c for t in tracers for c in t.raw_chunks()])
-    assert len(chunks[0]) == len(chunks[1]) == 20
-    for ours, reference in zip(*chunks, strict=True):
-        assert ours.keys() == reference.keys()
-        assert all(np.array_equal(ours[k], reference[k]) for k in ours)
+    ours, public, direct = _counted_run(ClosedLoop, init)
+    assert (public, direct) == (1, 9)  # the first tick through the wrapper, the other nine straight to C
+    reference, public, direct = _counted_run(ThroughBatchRollout, init)
+    assert (public, direct) == (10, 0)
+    assert sim_mod._DIRECT_ROLLOUT == [True]
+    assert len(ours) == len(reference) == 20
+    for a, b in zip(ours, reference, strict=True):
+        assert a.keys() == b.keys()
+        assert all(np.array_equal(a[k], b[k]) for k in a)
 
 
 def test_a_mujoco_whose_batch_internals_differ_takes_the_public_rollout(monkeypatch):
