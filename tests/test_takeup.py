@@ -84,25 +84,93 @@ def test_a_hold_stops_the_ring_short_of_the_flank(lag_s):
 
 
 def test_a_zero_hold_is_the_law_bit_for_bit():
+    """Rows without a hold follow the law bit for bit, also in a batch whose other rows are held (as the active
+    strategy holds only the sleeves still in the lead-in); a held row follows the law's braking curve ended h short
+    of the flank with the reference at rest there (the law with the flank moved by h and no contact speed)."""
     rng = np.random.default_rng(3)
-    d_omega, theta, d_f = rng.normal(0, 2, 64), FLANK + rng.uniform(-0.01, 0.1, 64), rng.normal(0, 5, 64)
-    a, b = BacklashTakeup(GAIN, 60.0, FLANK), BacklashTakeup(GAIN, 60.0, FLANK)
-    a.start(np.ones(64, bool), d_omega)
-    b.start(np.ones(64, bool), d_omega)
+    n, lead, hold = 64, 0.004, 1e-3
+    d_omega, d_f = rng.normal(0, 2, n), rng.normal(0, 5, n)
+    # predicted gaps from inside the hold to the curve's top speed (1.5 rad/s at 3.75 mrad) and beyond
+    gap = np.concatenate([rng.uniform(-2e-3, 3e-3, n // 2), rng.uniform(-0.01, 0.1, n - n // 2)])
+    theta = FLANK + gap - d_omega * lead
+    held = np.arange(n) % 2 == 1
+    assert np.any(held & (gap < hold)) and np.any(held & (gap > hold)) and np.any(~held & (gap < 0.0))
+    law, zero, mixed = (BacklashTakeup(GAIN, 60.0, FLANK) for _ in range(3))
+    moved = BacklashTakeup(GAIN, 60.0, FLANK + hold, contact_speed_rad_per_s=1e-300)  # > 0 as it must be; adds 0
+    for tu in (law, zero, mixed, moved):
+        tu.start(np.ones(n, bool), d_omega)
     for _ in range(5):
-        np.testing.assert_array_equal(a.command(d_omega, theta, d_f, dt=DT, lead_s=0.004),
-                                      b.command(d_omega, theta, d_f, dt=DT, lead_s=0.004, hold_rad=np.zeros(64)))
+        want = law.command(d_omega, theta, d_f, dt=DT, lead_s=lead)
+        np.testing.assert_array_equal(zero.command(d_omega, theta, d_f, dt=DT, lead_s=lead, hold_rad=np.zeros(n)),
+                                      want)
+        got = mixed.command(d_omega, theta, d_f, dt=DT, lead_s=lead, hold_rad=np.where(held, hold, 0.0))
+        np.testing.assert_array_equal(got[~held], want[~held])
+        np.testing.assert_allclose(got[held], moved.command(d_omega, theta, d_f, dt=DT, lead_s=lead)[held],
+                                   rtol=1e-12, atol=1e-9)
+        assert np.any(got[held] != want[held])  # the hold acts (where the reference's rate is not at its bound)
+        ref = mixed.reference_speed_rad_per_s
+        np.testing.assert_array_equal(ref[~held], law.reference_speed_rad_per_s[~held])
+
+
+def _engage_through_the_lead_in(lead_in_ticks: int):
+    """An active sequencer's take-up from 30 mrad short of the flank on an exact lagged ring (the motor's nominal
+    lag) while the sleeve moves at an even speed from the flanks' overlap to ``engaged_m`` in ``lead_in_ticks``
+    ticks and then stays there: per tick, whether the sleeve is past the lead-in, the gap to the flank [rad] and
+    Δω [rad/s] at the tick's end, and whether the take-up is done (the torque recovery may start)."""
+    from nsamt_mj.controllers.strategy import ShiftTick
+
+    p = Params()
+    seq = ShiftSequencer(p, 1, "active")
+    seq.tracker.reset(np.full(1, -3.5e-3 / p.shift_actuator.finger_length_m), 0.0)
+    strategy, geo = seq.strategy_impl, seq.strategy_impl.geo
+    flank = -geometry.engagement_half_window_rad(p.teeth)
+    g, lag = geo.accel_gain, p.drive_motor.torque_time_constant_s
+    dt, h, d_f = p.simulation.control_period_s, 1e-5, -2.4
+    theta, omega, torque, t0 = flank + 0.03, 0.0, 0.0, 0.2
+
+    def tick(t, xi):
+        return ShiftTick(t=np.full(1, t), xi=np.full(1, xi), d_omega=np.full(1, omega), d_theta=np.full(1, theta),
+                         d_f=np.full(1, d_f), delivered_torque_n_m=np.full(1, torque))
+
+    strategy.start_synchronize(np.ones(1, bool), tick(t0, geo.flanks_m))
+    seq.machine.enter(np.ones(1, bool), ShiftPhase.ENGAGE, np.full(1, t0))
+    rows = []
+    for k in range(lead_in_ticks + 30):
+        xi = geo.engaged_m if k >= lead_in_ticks else geo.flanks_m + (geo.engaged_m - geo.flanks_m) * k / lead_in_ticks
+        demand = float(strategy.drive_torque(tick(t0 + k * dt, xi), np.zeros(1))[0])
+        done = bool(strategy.ready_to_recover()[0])
+        for _ in range(round(dt / h)):
+            torque = demand + (torque - demand) * math.exp(-h / lag)
+            omega += (-g * torque + d_f) * h
+            theta += omega * h
+        rows.append((xi >= geo.engaged_m, theta - flank, omega, done))
+    return rows
 
 
 def test_the_take_up_lands_once_the_sleeve_is_past_the_lead_in():
-    """The active strategy holds the take-up short of the flank until the sleeve reaches ``engaged_m``: that is
-    where the ring teeth's lead-in runs out to the flanks (its depth below the chamfer's base, travelled from the
-    flanks' overlap)."""
+    """The active strategy holds the take-up short of the flank until the sleeve reaches ``engaged_m`` (the ring at
+    rest there, the take-up not done), then lets it land at about the contact speed: ``engaged_m`` is where the ring
+    teeth's lead-in runs out to the flanks (its depth below the chamfer's base, travelled from the flanks'
+    overlap)."""
+    from nsamt_mj.controllers.active import TAKEUP_LEAD_IN_HOLD_RAD
+
     p = Params()
     z_lead, _, z_base = tooth_contact.lead_in_levels_m(p.teeth)
     lead_in_end_m = geometry.axial_layout(p.teeth).flanks_overlap_m + (z_base - z_lead)
     for direction in ShiftDirection:
         assert ShiftGeometry.of(p, direction).engaged_m == pytest.approx(lead_in_end_m, abs=1e-12)
+    lead_in_ticks = 60  # longer than the take-up needs to cross 30 mrad (≈ 25 ms), shorter than its time-out
+    rows = _engage_through_the_lead_in(lead_in_ticks)
+    in_lead_in = [r for r in rows if not r[0]]
+    assert len(in_lead_in) == lead_in_ticks
+    assert all(gap > 0.0 and not done for _, gap, _, done in in_lead_in), "landed in the lead-in"
+    _, gap, omega, _ = in_lead_in[-1]
+    assert 0.0 < gap <= TAKEUP_LEAD_IN_HOLD_RAD + 1e-4 and abs(omega) < 0.05  # at rest at the hold
+    past = rows[lead_in_ticks:]
+    assert past[0][3], "the take-up is not done as the sleeve leaves the lead-in"
+    landing = next((r for r in past if r[1] <= 0.0), None)
+    assert landing is not None, "the take-up never landed past the lead-in"
+    assert -0.35 < landing[2] < 0.0  # meets the flank at about the contact speed
 
 
 def test_take_up_rejects_bad_parameters():
