@@ -34,7 +34,7 @@ import scipy.optimize
 from ruckig import InputParameter, Ruckig, Trajectory
 
 from nsamt_mj.controllers.sleeve_limits import SleeveLimits
-from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, reachable_velocity, ruckig_profile
+from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, reachable_velocity, ruckig_solve
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
 
 _MIN_CROSSING_SPEED_M_PER_S = 1e-4
@@ -405,14 +405,20 @@ class _RunUpSolver:
         inp.minimum_duration = None
         self._start: tuple[float, float, float] | None = None
 
-    def segment_lists(self, start: tuple[float, float, float], v: float) -> tuple[list[float], list[float], float]:
-        """Durations (11,) and jerks (11,) of the profile from ``start`` to (0, v, 0) and its duration [s]."""
+    def run_up(self, start: tuple[float, float, float], v: float) -> tuple[float, bool]:
+        """The duration [s] of the profile from ``start`` to (0, v, 0) and whether it moves forward only
+        (:func:`_forward_only` of its 2 brake + 7 main + 2 accel phases: where the brake and accel phases are empty,
+        which that test skips, of the 7 main ones alone, without reading the others)."""
         inp = self._inp
         if start is not self._start:  # the very tuple: (0.0, …) == (-0.0, …), which ruckig might tell apart
             inp.current_position, inp.current_velocity, inp.current_acceleration = [start[0]], [start[1]], [start[2]]
             self._start = start
         inp.target_velocity = [v]
-        return ruckig_profile(self._otg, inp, self._traj, start, (0.0, v, 0.0))
+        prof = ruckig_solve(self._otg, inp, self._traj, start, (0.0, v, 0.0))
+        brake, accel = prof.brake.t, prof.accel.t
+        if brake[0] <= 0 and brake[1] <= 0 and accel[0] <= 0 and accel[1] <= 0:
+            return self._traj.duration, _forward_only(start, prof.t, prof.j)
+        return self._traj.duration, _forward_only(start, brake + prof.t + accel, prof.brake.j + prof.j + prof.accel.j)
 
 
 class _RunUps:
@@ -434,8 +440,7 @@ class _RunUps:
         """(run-up duration [s], moves forward only) at crossing speed v."""
         made = self._made.get(v)
         if made is None:
-            d1, j1, t1 = self._solver.segment_lists(self._start, v)
-            made = self._made[v] = (t1, _forward_only(self._start, d1, j1))
+            made = self._made[v] = self._solver.run_up(self._start, v)
         return made
 
     def on_grid(self, v_lo: float, v_hi: float) -> tuple[np.ndarray, np.ndarray]:
@@ -776,25 +781,21 @@ def _crossing_time_1(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray
 
 def _forward_only(start: Sequence[float], durations: Sequence[float], jerks: Sequence[float]) -> bool:
     """Does a constant-jerk profile keep its velocity at or above −1e-9 m/s (ends and vertices of each quadratic)?
-    Decided at the first velocity below, the same arithmetic as a full pass (lists of Python floats: several times
-    faster than arrays)."""
+    Decided at the first velocity below (lists of Python floats: several times faster than arrays)."""
     _, v, a = start
-    lowest = v
+    if not v >= -1e-9:
+        return False
     for dt_seg, j in zip(durations, jerks, strict=True):
         if dt_seg <= 0:
             continue
         if j != 0:
             tv = -a / j
-            if 0 < tv < dt_seg:
-                vertex = v + tv * (a + tv * j / 2)
-                if vertex < lowest:  # min() without its call
-                    lowest = vertex
+            if 0 < tv < dt_seg and v + tv * (a + tv * j / 2) < -1e-9:
+                return False
         v, a = v + dt_seg * (a + dt_seg * j / 2), a + dt_seg * j
-        if v < lowest:
-            lowest = v
-        if lowest < -1e-9:  # the lowest only falls
+        if v < -1e-9:
             return False
-    return lowest >= -1e-9
+    return True
 
 
 def _beyond(tau: float, dx: float, v: float, a: float, j: float) -> float:

@@ -14,7 +14,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
-from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
+from ruckig import InputParameter, Profile, Result, Ruckig, RuckigError, Trajectory
 
 from nsamt_mj.checks import batch_array
 from nsamt_mj.errors import InfeasibleRequestError, ParameterError
@@ -203,14 +203,24 @@ def ruckig_profile(otg: Ruckig, inp: InputParameter, traj: Trajectory, start: tu
                    target: tuple[float, float, float]) -> tuple[list[float], list[float], float]:
     """ruckig's profile for ``inp`` (one degree of freedom): its durations (11) and jerks (11) as lists (2 brake + 7
     main + 2 accel phases) and its duration [s]; ``start`` and ``target`` only name the request in an error."""
+    prof = ruckig_solve(otg, inp, traj, start, target)
+    return prof.brake.t + prof.t + prof.accel.t, prof.brake.j + prof.j + prof.accel.j, traj.duration
+
+
+_SOLVED = (Result.Working, Result.Finished)
+
+
+def ruckig_solve(otg: Ruckig, inp: InputParameter, traj: Trajectory, start: tuple[float, float, float],
+                 target: tuple[float, float, float]) -> Profile:
+    """ruckig's profile for ``inp`` (one degree of freedom), its duration in ``traj``; ``start`` and ``target`` only
+    name the request in an error."""
     try:
         result = otg.calculate(inp, traj)
     except RuckigError as exc:
         raise ParameterError(f"ruckig rejected the request {start} -> {target}: {exc}") from None
-    if result not in (Result.Working, Result.Finished):
+    if result not in _SOLVED:
         raise InfeasibleRequestError(f"ruckig found no trajectory {start} -> {target}: {result}")
-    prof = traj.profiles[0][0]
-    return prof.brake.t + prof.t + prof.accel.t, prof.brake.j + prof.j + prof.accel.j, traj.duration
+    return traj.profiles[0][0]
 
 
 def plan_move(x0: np.ndarray | float, x1: np.ndarray | float, *, limits: SleeveLimits,

@@ -111,6 +111,26 @@ def test_forward_only_is_the_smallest_velocity_at_or_above_the_tolerance():
     assert 100 < sum(answers) < len(answers) - 100
 
 
+def test_a_run_up_is_its_profiles_duration_and_admissibility():
+    # The planner's run-ups read only the 7 main phases of ruckig's profile where its brake and accel phases are
+    # empty (which the admissibility test skips): the same duration and answer as the whole profile, also from
+    # states beyond the limits (where ruckig brakes first) and with the start changed between requests.
+    planner = _planner()
+    lim = planner.limits
+    segments = SegmentPlanner(lim)
+    solver = shift_plan._RunUpSolver(lim)
+    vmax, amax = lim.max_velocity_m_per_s, lim.max_acceleration_m_per_s2
+    braking = 0
+    for x in [(-2.0e-3, 0.02, 0.0), (-1.5e-3, 0.01, 0.3), (-3.0e-3, 0.03, -0.5), (-1.3e-3, 0.0297, -0.148),
+              (-3.5e-3, 0.0, 0.0), (-3.0e-3, 1.3 * vmax, 0.0), (-3.0e-3, 0.5 * vmax, 1.5 * amax),
+              (-2.0e-3, 0.9 * vmax, -1.4 * amax)]:
+        for v in np.geomspace(1e-4, 0.05, 120):
+            d1, j1, t1 = segments.segment_lists(x, (0.0, float(v), 0.0))
+            braking += any(d > 0 for d in d1[:2] + d1[-2:])
+            assert solver.run_up(x, float(v)) == (t1, _min_velocity(x, d1, j1) >= -1e-9)
+    assert braking > 0
+
+
 def _outcome(planner: EngagementPlanner, start: np.ndarray, t0: np.ndarray, arrival: np.ndarray):
     """Everything a plan request gives: the plan's arrays, or the refusal's message."""
     try:
