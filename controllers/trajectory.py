@@ -81,6 +81,10 @@ class SleeveTrajectory:
         table[:, :, 5] = jerk
         self._segments = table
         self._rows = np.arange(nsim)
+        self._sampled_at: bytes | None = None
+        """the times of the last :meth:`sample` (their bytes) ..."""
+        self._sampled = np.empty((nsim, 4))
+        """... and its result."""
         for arr in (self._t0, self._dur, self._ends, self._jerk, self._states, self._end, self._segments):
             arr.setflags(write=False)
 
@@ -127,6 +131,9 @@ class SleeveTrajectory:
     def sample(self, t: np.ndarray) -> np.ndarray:
         """[x, ẋ, ẍ, x'''] (nsim, 4) [m, m/s, m/s², m/s³] of each trajectory at its own time t (nsim,) [s]."""
         t = np.array(t, dtype=float)
+        key = t.tobytes()
+        if key == self._sampled_at:  # the TCU's strategy and its tracker sample one trajectory at one tick's times
+            return self._sampled.copy()
         if t.shape != (self.nsim,) or np.count_nonzero(np.isfinite(t)) != self.nsim:
             t = batch_array("t", t, (self.nsim,))  # the error
         tau = t - self._t0
@@ -150,6 +157,7 @@ class SleeveTrajectory:
         if np.count_nonzero(after):
             out[after, :3] = self._states[after, -1]
             out[after, 3] = 0.0
+        self._sampled_at, self._sampled = key, out.copy()
         return out
 
 

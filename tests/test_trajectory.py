@@ -201,3 +201,21 @@ def test_sampling_is_bit_for_bit_the_plain_formula():
     for t in [*np.linspace(-0.01, end + 0.01, 200), *traj.end_time_s[:5], *traj.start_time_s[:5]]:
         times = np.full(n, t) + rng.uniform(-1e-3, 1e-3, n) * (rng.uniform(size=n) < 0.5)
         assert np.array_equal(traj.sample(times), _reference_sample(traj, times))
+
+
+def test_sampling_again_at_the_same_times_gives_the_same_numbers():
+    """sample() keeps its last result for a second request at the same times (the strategy and the tracker ask in
+    one tick); a caller changing the array it got changes neither that nor the next answer."""
+    rng = np.random.default_rng(12)
+    n = 16
+    traj = plan_move(rng.uniform(-X_END, X_END, n), rng.uniform(-X_END, X_END, n), limits=LIMITS,
+                     start_time_s=rng.uniform(0, 0.05, n))
+    for t in np.linspace(-0.01, traj.end_time_s.max() + 0.01, 30):
+        times = np.full(n, t) + rng.uniform(-1e-3, 1e-3, n)
+        first = traj.sample(times)
+        want = first.copy()
+        first[:] = np.nan
+        again = traj.sample(times.copy())
+        assert np.array_equal(again, want) and np.array_equal(want, _reference_sample(traj, times))
+        again[:] = np.nan
+        assert np.array_equal(traj.sample(times), want)
