@@ -362,18 +362,23 @@ class EngagementPlanner:
         if rest.any():
             ids = np.flatnonzero(rest)
             dist, w, v = -start_xi[ids, 0], want[ids], v_his[ids].copy()
-            slow = w > self._rest_arrival(dist, v) + 1e-9
+            # (the arrivals at v_lo and v_best are the searched t_lo and t_best: the same operations on each row in
+            # any batch, so the same bits; tests/test_shift_plan_batch.py)
+            slow = w > t_his[ids] + 1e-9
             if slow.any():
                 # the arrival falls monotonically from v_lo to v_best: bisect all the stretched rows at once
                 lo, hi = v_los[ids][slow], v[slow]
                 d_s, w_s = dist[slow], w[slow]
-                at_lo = self._rest_arrival(d_s, lo) - w_s <= 0
+                late_lo, late_hi = t_los[ids][slow] - w_s, t_his[ids][slow] - w_s
+                at_lo = late_lo <= 0
                 if len(d_s) == 1:  # a re-plan: the same root in Python floats, numpy's per-call cost is most of it
                     d1, w1, b = float(d_s[0]), float(w_s[0]), self.point_b_m
                     root = np.array([_falling_root_1(lambda x: _rest_duration_1(d1, x, self.limits) + b / x - w1,
-                                                     float(lo[0]), float(hi[0]), _SPEED_XTOL_REL * float(lo[0]))])
+                                                     float(lo[0]), float(hi[0]), _SPEED_XTOL_REL * float(lo[0]),
+                                                     float(late_lo[0]), float(late_hi[0]))])
                 else:
-                    root = _falling_root(lambda x: self._rest_arrival(d_s, x) - w_s, lo, hi, _SPEED_XTOL_REL * lo)
+                    root = _falling_root(lambda x: self._rest_arrival(d_s, x) - w_s, lo, hi, _SPEED_XTOL_REL * lo,
+                                         late_lo, late_hi)
                 v[slow] = np.where(at_lo, lo, root)
             dur, jerk, t_b, clear = self._rest_plans(dist, v)
             dur[slow, _CRUISE] += w[slow] - t_b[slow]  # the cruise closes the root's tolerance: exact arrival
@@ -506,8 +511,16 @@ def _rest_to_speed(dist: np.ndarray, v: np.ndarray, limits: SleeveLimits
         jerks = np.broadcast_to(np.array([j, 0.0, -j, 0.0, -j, 0.0, j]), durations.shape).copy()
         return durations, jerks, durations.sum(axis=-1)
 
+    # The distance of the pulse up to a peak vp and of the pulse down to v, both in one pass of
+    # :func:`_pulse_distance` over speeds (from, to) = [(0, vp), (vp, v)]: the same operations on every element as a
+    # call per pulse, half the calls (the peak's search runs this thousands of times per chunk).
+    ends = np.empty((2, 2, *v.shape))
+    ends[0, 0], ends[1, 1] = 0.0, v
+
     def cover(vp: np.ndarray) -> np.ndarray:
-        return _pulse_distance(np.zeros_like(vp), vp, limits) + _pulse_distance(vp, v, limits)
+        ends[1, 0] = ends[0, 1] = vp
+        both = _pulse_distance(ends[0], ends[1], limits)
+        return both[0] + both[1]
 
     top = cover(np.full(v.shape, v_max)) <= dist
     # No peak to find where v_max fits or v is infeasible (masked by the callers): brackets that hold no root.
@@ -540,12 +553,14 @@ def _golden_minimum(f, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return 0.5 * (a + b)
 
 
-def _falling_root(f, lo: np.ndarray, hi: np.ndarray, xtol: np.ndarray) -> np.ndarray:
+def _falling_root(f, lo: np.ndarray, hi: np.ndarray, xtol: np.ndarray, f_lo: np.ndarray | None = None,
+                  f_hi: np.ndarray | None = None) -> np.ndarray:
     """The root of the falling vectorised f between lo and hi (f(lo) ≥ 0 ≥ f(hi)), every row at once: the
     Illinois variant of false position, each row until its estimate moves by no more than ``xtol`` (n,). A row that
     has converged is frozen, so its root does not depend on the other rows of the batch (a simulation's plan is the
-    same in any batch)."""
-    f_lo, f_hi = f(lo), f(hi)
+    same in any batch). ``f_lo`` and ``f_hi``: f(lo) and f(hi) where the caller has them."""
+    f_lo = f(lo) if f_lo is None else f_lo
+    f_hi = f(hi) if f_hi is None else f_hi
     x = 0.5 * (lo + hi)
     side = np.zeros(lo.shape, int)
     done = np.zeros(np.shape(x), bool)
@@ -702,9 +717,11 @@ def _rest_duration_1(dist: float, v: float, limits: SleeveLimits) -> float:
     return total
 
 
-def _falling_root_1(f, lo: float, hi: float, xtol: float) -> float:
+def _falling_root_1(f, lo: float, hi: float, xtol: float, f_lo: float | None = None, f_hi: float | None = None
+                    ) -> float:
     """:func:`_falling_root` of one row with a scalar f, in Python floats: the same iterates, so the same bits."""
-    f_lo, f_hi = f(lo), f(hi)
+    f_lo = f(lo) if f_lo is None else f_lo
+    f_hi = f(hi) if f_hi is None else f_hi
     x = 0.5 * (lo + hi)
     side = 0
     for _ in range(_BISECTIONS):
@@ -748,10 +765,14 @@ def _crossing_times(start: np.ndarray, durations: np.ndarray, jerks: np.ndarray,
     x, v, a = states[rows, seg].T
     jk, length = jerks[rows, seg], durations[rows, seg]
     lo, hi = np.zeros(n), length.copy()
-    for _ in range(_BISECTIONS):
+    for k in range(_BISECTIONS):
         mid = 0.5 * (lo + hi)
         past = _beyond(mid, x - xi, v, a, jk) >= 0
+        was = lo, hi
         lo, hi = np.where(past, lo, mid), np.where(past, mid, hi)
+        # Once no bracket moves (the halves are neighbouring floats) none ever will: the steps left change nothing.
+        if k % 8 == 7 and (lo == was[0]).all() and (hi == was[1]).all():
+            break
     t = np.concatenate([np.zeros((n, 1)), np.cumsum(durations, axis=1)], axis=1)[rows, seg] + 0.5 * (lo + hi)
     t = np.where(reached.any(axis=1), t, np.inf)
     return np.where(start[:, 0] >= xi, 0.0, t)

@@ -226,6 +226,22 @@ def test_one_rows_float_path_equals_the_array_path_bit_for_bit():
             np.testing.assert_array_equal(a[0], b[i])
 
 
+def test_the_searched_arrivals_from_rest_are_the_arrivals_at_their_speeds_bit_for_bit():
+    # A plan from rest reads its arrivals at the slowest and the earliest crossing speed from the search (which made
+    # them on a grid of speeds or in the refinement): they are the arrivals computed afresh at those speeds, for the
+    # rows alone and in batches of any size.
+    planner = _planner()
+    rng = np.random.default_rng(9)
+    for n in (1, 2, 7, 77, 128):
+        dist = rng.uniform(1e-4, 4e-3, n)
+        v_lo, t_lo, v_best, t_best = planner._search_rest(dist)
+        np.testing.assert_array_equal(planner._rest_arrival(dist, v_lo), t_lo)
+        np.testing.assert_array_equal(planner._rest_arrival(dist, v_best), t_best)
+        for i in range(min(n, 3)):
+            np.testing.assert_array_equal(planner._rest_arrival(dist[i:i + 1], v_best[i:i + 1]), t_best[i:i + 1])
+            np.testing.assert_array_equal(planner._rest_arrival(dist[i:i + 1], v_lo[i:i + 1]), t_lo[i:i + 1])
+
+
 def test_one_rows_crossing_time_equals_the_array_path_bit_for_bit():
     planner = _planner()
     rng = np.random.default_rng(7)
