@@ -53,7 +53,8 @@ class BacksteppingGains:
 
 
 def backstepping_voltage(reference: np.ndarray, state: np.ndarray, disturbance: np.ndarray, model: NominalModel,
-                         gains: BacksteppingGains, voltage_limit_v: float) -> tuple[np.ndarray, np.ndarray]:
+                         gains: BacksteppingGains, voltage_limit_v: float, *, lyapunov: bool = True
+                         ) -> tuple[np.ndarray, np.ndarray | None]:
     """Corrected backstepping voltage and the Lyapunov function V3 for a batch.
 
     Args:
@@ -63,9 +64,11 @@ def backstepping_voltage(reference: np.ndarray, state: np.ndarray, disturbance: 
         model: nominal model providing a, b, c.
         gains: λ1, λ2, λ3.
         voltage_limit_v: V > 0, the output is saturated to [-V, V] [V].
+        lyapunov: whether to compute V3 (None in its place if not).
 
     Returns:
-        u (nsim,) [V] within ±V, and V3 = (e² + δ² + η²)/2 (nsim,) before saturation is taken into account.
+        u (nsim,) [V] within ±V, and V3 = (e² + δ² + η²)/2 (nsim,) before saturation is taken into account (or
+        None if ``lyapunov`` is false).
         Both are finite for any physically meaningful input (magnitudes far below 1e100 in SI units).
     """
     if not (isinstance(voltage_limit_v, int | float) and math.isfinite(voltage_limit_v) and voltage_limit_v > 0):
@@ -91,5 +94,5 @@ def backstepping_voltage(reference: np.ndarray, state: np.ndarray, disturbance: 
         batch_array("reference", ref, (nsim, 4))
         batch_array("state", x, (nsim, 3))
         batch_array("disturbance", d, (nsim,))
-    lyapunov = 0.5 * (e**2 + delta**2 + eta**2)
-    return u.clip(-voltage_limit_v, voltage_limit_v), lyapunov
+    v3 = 0.5 * (e**2 + delta**2 + eta**2) if lyapunov else None
+    return u.clip(-voltage_limit_v, voltage_limit_v), v3

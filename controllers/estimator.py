@@ -115,6 +115,10 @@ class KinematicFilter:
       nsim: batch size.
       jerk_density: q [rad²/s⁵], one for all or one per filter (nsim,).
       x0: initial states (nsim, 3); p0: initial covariances (nsim, 3, 3) or (3, 3); time_s: their time (nsim,).
+
+    :meth:`predict` and :meth:`update` work on the filters of a mask; :meth:`rows`, :meth:`propagate`,
+    :func:`joseph_update` and :meth:`set_rows` are their steps, for a caller that predicts and updates the same
+    rows at once (only the rows a sample reaches are computed: each row's numbers do not depend on the others).
     """
 
     def __init__(self, nsim: int, jerk_density: float | np.ndarray, x0: np.ndarray, p0: np.ndarray,
@@ -125,59 +129,77 @@ class KinematicFilter:
         self.p = np.broadcast_to(np.asarray(p0, float), (nsim, 3, 3)).copy()
         self.t = np.broadcast_to(np.asarray(time_s, float), (nsim,)).copy()
 
-    def propagate(self, x: np.ndarray, p: np.ndarray, h: np.ndarray, input_increment: np.ndarray | None = None
-                  ) -> tuple[np.ndarray, np.ndarray]:
-        """(x, P) carried h (nsim,) [s] ahead; ``input_increment`` (m, 3) adds a known input's effect to the first m
-        filters."""
+    def rows(self, rows: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, np.ndarray, float | np.ndarray]:
+        """(x, P, t, q) of the filters ``rows`` (an index array, sorted; all if None: the arrays themselves)."""
+        if rows is None:
+            return self.x, self.p, self.t, self.q
+        return self.x[rows], self.p[rows], self.t[rows], self.q if np.ndim(self.q) == 0 else self.q[rows]
+
+    def set_rows(self, rows: np.ndarray | None, x: np.ndarray, p: np.ndarray, t: np.ndarray) -> None:
+        """Store (x, P, t) of the filters ``rows`` (all if None)."""
+        if rows is None:
+            self.x, self.p, self.t = x, p, t
+        else:
+            self.x[rows], self.p[rows], self.t[rows] = x, p, t
+
+    def propagate(self, x: np.ndarray, p: np.ndarray, h: np.ndarray, input_increment: np.ndarray | None = None,
+                  q: float | np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(x, P) carried h (n,) [s] ahead under the jerk density q (the filters': ``self.q``, which then must have
+        n rows); ``input_increment`` (m, 3) adds a known input's effect to the first m rows."""
         f, ft = _transition(h)
         x = np.einsum("nij,nj->ni", f, x)
         if input_increment is not None:
             x[:len(input_increment)] += input_increment
         p = f @ p @ ft
-        p += white_jerk_covariance(h, self.q)
+        p += white_jerk_covariance(h, self.q if q is None else q)
         return x, p
 
     def predict(self, time_s: np.ndarray | float, mask: np.ndarray | None,
                 input_increment: np.ndarray | None = None) -> None:
         """Advance the filters in ``mask`` (all if None) to ``time_s`` (nsim,) (not backwards); ``input_increment``
-        (m, 3) as in :meth:`propagate`."""
-        if mask is None:
-            self.x, self.p = self.propagate(self.x, self.p, np.maximum(time_s - self.t, 0.0), input_increment)
-            self.t = np.maximum(time_s, self.t)
-            return
-        h = np.where(mask, np.maximum(time_s - self.t, 0.0), 0.0)
-        x, p = self.propagate(self.x, self.p, h, input_increment)  # (rows outside the mask are not taken)
-        self.x = np.where(mask[:, None], x, self.x)
-        self.p = np.where(mask[:, None, None], p, self.p)
-        self.t = np.where(mask, np.maximum(time_s, self.t), self.t)
+        (m, 3) as in :meth:`propagate`, of all filters (the rows outside the mask are not taken)."""
+        rows = None if mask is None else np.flatnonzero(mask)
+        x, p, t, q = self.rows(rows)
+        if rows is not None:
+            time_s = np.broadcast_to(time_s, (self.nsim,))[rows]
+            if input_increment is not None:
+                input_increment = input_increment[rows[:np.searchsorted(rows, len(input_increment))]]
+        x, p = self.propagate(x, p, np.maximum(time_s - t, 0.0), input_increment, q)
+        self.set_rows(rows, x, p, np.maximum(time_s, t))
 
     def update(self, row: int, z: np.ndarray, variance: np.ndarray | float, mask: np.ndarray | None) -> None:
         """Measurement z (nsim,) of state component ``row`` with ``variance``, for the filters in ``mask`` (all if
         None)."""
-        p0 = self.p
-        s = p0[:, row, row] + variance
-        k = p0[:, :, row] / s[:, None]
-        innov = z - self.x[:, row]
-        if mask is None:
-            self.x = self.x + k * innov[:, None]
-        else:
-            innov = np.where(mask, innov, 0.0)
-            self.x = self.x + np.where(mask[:, None], k * innov[:, None], 0.0)
-        # Joseph form: P = (I − K H) P (I − K H)^T + K R K^T stays symmetric and positive.
-        a = np.empty_like(p0)
-        a[...] = _EYE3
-        at = a.copy()
-        at[:, row] = a[:, :, row] = _EYE3[row] - k
-        krk = k[:, :, None] * k[:, None, :]
-        krk *= np.asarray(variance)[..., None, None]
-        p = a @ p0 @ at
-        p += krk
-        self.p = p if mask is None else np.where(mask[:, None, None], p, p0)
+        rows = None if mask is None else np.flatnonzero(mask)
+        x, p, t, _ = self.rows(rows)
+        if rows is not None:
+            z = z[rows]
+            variance = variance if np.ndim(variance) == 0 else variance[rows]
+        x, p = joseph_update(x, p, row, z, variance)
+        self.set_rows(rows, x, p, t)
+
+
+def joseph_update(x: np.ndarray, p: np.ndarray, row: int, z: np.ndarray, variance: np.ndarray | float
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """(x, P) (n, 3), (n, 3, 3) after the measurement z (n,) of state component ``row`` with ``variance``."""
+    s = p[:, row, row] + variance
+    k = p[:, :, row] / s[:, None]
+    x = x + k * (z - x[:, row])[:, None]
+    # Joseph form: P = (I − K H) P (I − K H)^T + K R K^T stays symmetric and positive.
+    a = np.empty_like(p)
+    a[...] = _EYE3
+    at = a.copy()
+    at[:, row] = a[:, :, row] = _EYE3[row] - k
+    krk = k[:, :, None] * k[:, None, :]
+    krk *= np.asarray(variance)[..., None, None]
+    p = a @ p @ at
+    p += krk
+    return x, p
 
 
 @dataclass
 class Estimate:
-    """Both sides' estimated state at one instant ``time_s`` (nsim,), with standard deviations.
+    """Both sides' estimated state at one instant ``time_s`` (nsim,), with covariances.
 
     ``motor``/``output``: (nsim, 3) of (θ [rad], ω [rad/s], a [rad/s²]); ``motor_std``/``output_std`` likewise.
     The relative state towards a ring of ratio i follows from :meth:`relative`.
@@ -185,15 +207,21 @@ class Estimate:
 
     time_s: np.ndarray
     motor: np.ndarray
-    motor_std: np.ndarray
     output: np.ndarray
-    output_std: np.ndarray
     motor_cov: np.ndarray
     output_cov: np.ndarray
     drive_torque_n_m: np.ndarray
     """the torque the estimator believes the motor delivers at ``time_s`` [N·m]."""
     output_inertia_kg_m2: float
     input_inertia_kg_m2: float
+
+    @property
+    def motor_std(self) -> np.ndarray:
+        return np.sqrt(self.motor_cov.diagonal(0, 1, 2))
+
+    @property
+    def output_std(self) -> np.ndarray:
+        return np.sqrt(self.output_cov.diagonal(0, 1, 2))
 
     def road_load_n_m(self, coupled_ratio: np.ndarray | float = 0.0) -> np.ndarray:
         r"""The road load at the output shaft [N·m] (nsim,), positive opposing the motion, from the output's
@@ -262,6 +290,7 @@ class DrivelineEstimator:
         self._w0 = (np.broadcast_to(np.asarray(initial_motor_speed_rad_per_s, float), (nsim,)),
                     np.broadcast_to(np.asarray(initial_output_speed_rad_per_s, float), (nsim,)))
         self._w_std = initial_speed_std_rad_per_s
+        self._motor_rows = np.arange(nsim)
         self.filters: KinematicFilter | None = None
         """both sides' filters in one batch (they are independent; one array operation serves both): rows
         [0, nsim) the drive motor's, [nsim, 2 nsim) the output shaft's."""
@@ -280,6 +309,8 @@ class DrivelineEstimator:
         self.torque_gain = np.ones(nsim)
         """the motor's real torque gain κ̂ fitted to its acceleration (module docstring) [-] (nsim,)."""
         self._free = np.zeros(nsim, bool)
+        self._input_factor: np.ndarray | None = None
+        """κ̂/J_in where the motor is free, 1/J_in elsewhere (nsim,): :meth:`_input_increment`'s factor."""
         # Double integral Φ of the believed torque (and its single integral Ω) at the motor filter's time, and the
         # last resolver samples (t, θ, Φ, free) for the second differences; the least-squares sums of the fit.
         self._phi = np.zeros(nsim)
@@ -293,6 +324,7 @@ class DrivelineEstimator:
         gear's are on it (the sleeve in neutral). The torque gain is fitted there only; in gear the vehicle's
         inertia is on the motor."""
         self._free = np.asarray(free, bool).copy()
+        self._input_factor = None
 
     # ------------------------------------------------------------------------------------------ torque belief
     def command(self, time_s: float, demand_n_m: np.ndarray) -> None:
@@ -336,7 +368,7 @@ class DrivelineEstimator:
             rise = 1 - e
             gap_tau = gap * tau
             int1 = demand * seg + gap_tau * rise
-            int2 = demand * seg**2 / 2 + gap_tau * (seg - tau * rise)
+            int2 = demand * (seg**2 / 2) + gap_tau * (seg - tau * rise)  # (/2 is exact wherever it is taken)
             rest = t_b - (t + seg)
             # rest is 0 in the last segment: int1·0 adds a zero, which leaves the sum's bits as they are
             second += int2 + int1 * rest if rest != 0.0 else int2
@@ -398,37 +430,51 @@ class DrivelineEstimator:
                 self._fit_lag(t_q, r.drive_torque_n_m)
             self._report_t, self._report = t_q, r.drive_torque_n_m.copy()
         # Output side: every delivered edge in time order (the angle of its tooth at the edge's time); the motor's
-        # resolver sample with the first.
+        # resolver sample with the first. Only the filters a sample reaches are computed (rows: the motor's
+        # [0, n) with the first edges, the output's n + the simulations with an edge).
+        motor_z = self.motor_var + IDEAL_NOISE**2
+        edge_z = self.edge_var
         for j in range(r.output_time_s.shape[1]):
             motor = increment is not None and j == 0
             tj = r.output_time_s[:, j]
-            valid = ~np.isnan(tj) & (tj >= kf.t[n:] - 1e-12)
-            count = np.count_nonzero(valid)
+            t_out = kf.t[n:]
+            valid = tj >= t_out - 1e-12  # (False where no edge: NaN)
+            edges = np.flatnonzero(valid)
+            count = len(edges)
             if not (count or motor):
                 continue
-            time_s, z, variance = np.empty(2 * n), np.empty(2 * n), np.empty(2 * n)
-            time_s[:n], z[:n], variance[:n] = (t_m, r.motor_angle_rad, self.motor_var + IDEAL_NOISE**2) if motor \
-                else (kf.t[:n], 0.0, 1.0)
-            mask = None
-            if motor and count == n:  # the masks would select everything
-                time_s[n:] = tj
-                z[n:] = r.output_angle_rad[:, j]
+            nm = n if motor else 0
+            if count == n:
+                out_rows, t_e = slice(n, None), tj
+                rows = None if motor else out_rows
             else:
-                mask = np.empty(2 * n, bool)
-                mask[:n] = motor
-                mask[n:] = valid
-                time_s[n:] = np.where(valid, tj, kf.t[n:])
-                z[n:] = np.where(valid, r.output_angle_rad[:, j], 0.0)
-            kf.predict(time_s, mask, increment if motor else None)
-            w = np.abs(kf.x[n:, 1])
-            variance[n:] = self.edge_var + (w * self.timer_res) ** 2 / 12 + IDEAL_NOISE**2
-            kf.update(0, z, variance, mask)
+                out_rows, t_e = edges + n, tj[edges]
+                t_out = t_out[edges]
+                rows = np.concatenate([self._motor_rows, out_rows]) if motor else out_rows
+            x, p, _, q = kf.rows(rows)
+            m = len(x)
+            h = np.empty(m)
+            if motor:
+                h[:n] = max(t_m - t_f, 0.0)
+            np.maximum(t_e - t_out, 0.0, out=h[nm:])
+            x, p = kf.propagate(x, p, h, increment if motor else None, q)
+            z, variance = np.empty(m), np.empty(m)
+            if motor:
+                z[:n], variance[:n] = r.motor_angle_rad, motor_z
+            z[nm:] = r.output_angle_rad[:, j] if count == n else r.output_angle_rad[edges, j]
+            variance[nm:] = edge_z + (np.abs(x[nm:, 1]) * self.timer_res) ** 2 / 12 + IDEAL_NOISE**2
+            x, p = joseph_update(x, p, 0, z, variance)
             if self.ideal:
-                speed = np.empty(2 * n)
-                speed[:n] = r.motor_speed_rad_per_s if motor else 0.0
-                speed[n:] = r.output_speed_rad_per_s[:, j] if mask is None else np.where(
-                    valid, r.output_speed_rad_per_s[:, j], 0.0)
-                kf.update(1, speed, IDEAL_NOISE**2, mask)
+                speed = np.empty(m)
+                if motor:
+                    speed[:n] = r.motor_speed_rad_per_s
+                speed[nm:] = r.output_speed_rad_per_s[:, j] if count == n else r.output_speed_rad_per_s[edges, j]
+                x, p = joseph_update(x, p, 1, speed, IDEAL_NOISE**2)
+            t_new = np.empty(m)
+            if motor:
+                t_new[:n] = max(t_m, t_f)
+            np.maximum(t_e, t_out, out=t_new[nm:])
+            kf.set_rows(rows, x, p, t_new)
 
     def _fit_lag(self, t_q: float, torque_q: np.ndarray) -> None:
         """Update the lag fit with the report (t_q, torque_q) after the previous one, under the demand sent
@@ -451,7 +497,8 @@ class DrivelineEstimator:
     def _fit_gain(self, t_m: float, theta: np.ndarray) -> None:
         """Add the second divided difference ending at the resolver sample (t_m, θ) to the torque-gain fit."""
         span = GAIN_FIT_SPAN_TICKS
-        self._gain_samples.append((t_m, np.asarray(theta, float).copy(), self._phi.copy(), self._free.copy()))
+        # (Φ and the free mask are replaced, never written in place: the samples keep them as they are.)
+        self._gain_samples.append((t_m, np.asarray(theta, float).copy(), self._phi, self._free))
         if len(self._gain_samples) > 2 * span + 1:
             del self._gain_samples[0]
         if len(self._gain_samples) < 2 * span + 1:
@@ -473,6 +520,7 @@ class DrivelineEstimator:
             self._gain_sxx = np.where(use, self._gain_sxx + x * x / var, self._gain_sxx)
             self._gain_sxy = np.where(use, self._gain_sxy + x * y / var, self._gain_sxy)
         self.torque_gain = (self._gain_sxy / self._gain_sxx).clip(*GAIN_RANGE)
+        self._input_factor = None
 
     def _torque_from_report(self, t: float) -> np.ndarray:
         """The delivered torque at t ≥ the last report's time, from that report through the nominal lag."""
@@ -493,15 +541,14 @@ class DrivelineEstimator:
         h[:n] = max(time_s - t_f, 0.0)
         h[n:] = np.maximum(time_s - kf.t[n:], 0.0)
         x, p = kf.propagate(kf.x, kf.p, h, self._input_increment(i1, i2))
-        std = np.sqrt(p.diagonal(0, 1, 2))
-        return Estimate(np.full(n, time_s), x[:n], std[:n], x[n:], std[n:], p[:n], p[n:], torque_now, self.j_out,
-                        self.j_in)
+        return Estimate(np.full(n, time_s), x[:n], x[n:], p[:n], p[n:], torque_now, self.j_out, self.j_in)
 
     def _input_increment(self, i1: np.ndarray, i2: np.ndarray) -> np.ndarray:
         """The drive torque's effect (∫∫T, ∫T, 0)·κ̂/J_in (nsim, 3) on the motor's (θ, ω, a), κ̂ where it is free."""
+        if self._input_factor is None:  # (computed once after each change of the gain or of where it applies)
+            self._input_factor = np.where(self._free, self.torque_gain, 1.0) / self.j_in
         inc = np.empty((self.nsim, 3))
-        inc[:, 0] = i2
-        inc[:, 1] = i1
-        inc[:, 2] = 0.0
-        inc *= (np.where(self._free, self.torque_gain, 1.0) / self.j_in)[:, None]
+        np.multiply(i2, self._input_factor, out=inc[:, 0])
+        np.multiply(i1, self._input_factor, out=inc[:, 1])
+        inc[:, 2] = 0.0  # (0 times the positive factor)
         return inc

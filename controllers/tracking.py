@@ -116,7 +116,6 @@ class ShiftActuatorTracker:
         self._u = np.zeros(nsim)
         self.estimate = np.zeros((nsim, 4))
         self.reference = np.zeros((nsim, 4))
-        self.lyapunov = np.zeros(nsim)
 
     def reset(self, theta0_rad: np.ndarray, time_s: float = 0.0) -> None:
         """Start at rest at shaft angle ``theta0_rad`` (nsim,), holding it."""
@@ -150,8 +149,8 @@ class ShiftActuatorTracker:
         ref = ref_x / self.finger_m
         z = self.eso.update(shaft_angle_rad, self._u)
         if self.law is _BACKSTEPPING:
-            u, self.lyapunov = backstepping_voltage(ref, z[:, :3], z[:, 3], self.model, self.gains,
-                                                    self.voltage_limit_v)
+            u, _ = backstepping_voltage(ref, z[:, :3], z[:, 3], self.model, self.gains, self.voltage_limit_v,
+                                        lyapunov=False)
         else:
             u = self.pid.update(ref[:, 0], shaft_angle_rad)
         self._u = u
