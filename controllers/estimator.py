@@ -81,14 +81,26 @@ _Q_PLACES = np.array([0, 1, 2, 1, 3, 4, 2, 4, 5])
 """Q(h) row by row from its distinct numbers h⁵/20, h⁴/8, h³/6, h³/3, h²/2, h (each times q)."""
 
 
+_IDENTITIES = np.zeros((2, 0, 3, 3))
+"""Two stacks of identity matrices to copy from (grown when a larger one is asked for)."""
+
+
+def _identity_pair(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Two (n, 3, 3) stacks of identity matrices, each contiguous, from one copy."""
+    global _IDENTITIES
+    if _IDENTITIES.shape[1] < n:
+        _IDENTITIES = np.broadcast_to(_EYE3, (2, 2 * n, 3, 3)).copy()
+    pair = _IDENTITIES[:, :n].copy()
+    return pair[0], pair[1]
+
+
 def _transition(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """F(h) of (θ, ω, a) over h (n,) [s] and its transpose, each (n, 3, 3) and contiguous (a product with a
     transposed view costs twice as much)."""
-    f = np.empty((*h.shape, 3, 3))
-    f[...] = _EYE3
-    ft = f.copy()
-    f[..., 0, 1] = f[..., 1, 2] = ft[..., 1, 0] = ft[..., 2, 1] = h
-    f[..., 0, 2] = ft[..., 2, 0] = 0.5 * h * h
+    f, ft = _identity_pair(len(h))
+    f[:, 0, 1] = f[:, 1, 2] = ft[:, 1, 0] = ft[:, 2, 1] = h
+    np.multiply(0.5 * h, h, out=f[:, 0, 2])
+    ft[:, 2, 0] = f[:, 0, 2]
     return f, ft
 
 
@@ -129,11 +141,11 @@ class KinematicFilter:
         self.p = np.broadcast_to(np.asarray(p0, float), (nsim, 3, 3)).copy()
         self.t = np.broadcast_to(np.asarray(time_s, float), (nsim,)).copy()
 
-    def rows(self, rows: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, np.ndarray, float | np.ndarray]:
-        """(x, P, t, q) of the filters ``rows`` (an index array, sorted; all if None: the arrays themselves)."""
+    def rows(self, rows: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, float | np.ndarray]:
+        """(x, P, q) of the filters ``rows`` (an index array, sorted; all if None: the arrays themselves)."""
         if rows is None:
-            return self.x, self.p, self.t, self.q
-        return self.x[rows], self.p[rows], self.t[rows], self.q if np.ndim(self.q) == 0 else self.q[rows]
+            return self.x, self.p, self.q
+        return self.x[rows], self.p[rows], self.q if np.ndim(self.q) == 0 else self.q[rows]
 
     def set_rows(self, rows: np.ndarray | None, x: np.ndarray, p: np.ndarray, t: np.ndarray) -> None:
         """Store (x, P, t) of the filters ``rows`` (all if None)."""
@@ -159,7 +171,8 @@ class KinematicFilter:
         """Advance the filters in ``mask`` (all if None) to ``time_s`` (nsim,) (not backwards); ``input_increment``
         (m, 3) as in :meth:`propagate`, of all filters (the rows outside the mask are not taken)."""
         rows = None if mask is None else np.flatnonzero(mask)
-        x, p, t, q = self.rows(rows)
+        x, p, q = self.rows(rows)
+        t = self.t if rows is None else self.t[rows]
         if rows is not None:
             time_s = np.broadcast_to(time_s, (self.nsim,))[rows]
             if input_increment is not None:
@@ -171,7 +184,8 @@ class KinematicFilter:
         """Measurement z (nsim,) of state component ``row`` with ``variance``, for the filters in ``mask`` (all if
         None)."""
         rows = None if mask is None else np.flatnonzero(mask)
-        x, p, t, _ = self.rows(rows)
+        x, p, _ = self.rows(rows)
+        t = self.t if rows is None else self.t[rows]
         if rows is not None:
             z = z[rows]
             variance = variance if np.ndim(variance) == 0 else variance[rows]
@@ -186,10 +200,9 @@ def joseph_update(x: np.ndarray, p: np.ndarray, row: int, z: np.ndarray, varianc
     k = p[:, :, row] / s[:, None]
     x = x + k * (z - x[:, row])[:, None]
     # Joseph form: P = (I − K H) P (I − K H)^T + K R K^T stays symmetric and positive.
-    a = np.empty_like(p)
-    a[...] = _EYE3
-    at = a.copy()
-    at[:, row] = a[:, :, row] = _EYE3[row] - k
+    a, at = _identity_pair(len(p))
+    np.subtract(_EYE3[row], k, out=a[:, :, row])
+    at[:, row] = a[:, :, row]
     krk = k[:, :, None] * k[:, None, :]
     krk *= np.asarray(variance)[..., None, None]
     p = a @ p @ at
@@ -355,14 +368,17 @@ class DrivelineEstimator:
             yield demand, t, seg
             t += seg
 
-    def _torque_integrals(self, t_a: float, t_b: float, torque_a: np.ndarray
-                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(∫T, ∫(t_b − s)T(s) ds, T(t_b)) over [t_a, t_b] of the torque through the nominal lag from T(t_a)."""
+    def _torque_integrals(self, t_a: float, t_b: float, torque_a: np.ndarray, *, final_torque: bool = True
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """(∫T, ∫(t_b − s)T(s) ds, T(t_b)) over [t_a, t_b] of the torque through the nominal lag from T(t_a)
+        (T(t_b) None unless ``final_torque``)."""
         first = np.zeros(self.nsim)
         second = np.zeros(self.nsim)
-        torque = torque_a.copy()
-        for demand, t, seg in self._segments(t_a, t_b):
-            tau = self.torque_lag_s
+        torque = torque_a  # (replaced below, never written in place)
+        tau = self.torque_lag_s
+        segments = list(self._segments(t_a, t_b))
+        last = len(segments) - 1
+        for i, (demand, t, seg) in enumerate(segments):
             e = np.exp(-seg / tau)
             gap = torque - demand
             rise = 1 - e
@@ -373,12 +389,15 @@ class DrivelineEstimator:
             # rest is 0 in the last segment: int1·0 adds a zero, which leaves the sum's bits as they are
             second += int2 + int1 * rest if rest != 0.0 else int2
             first += int1
-            torque = demand + gap * e
-        return first, second, torque
+            if i < last or final_torque:
+                torque = demand + gap * e
+        if not final_torque:
+            return first, second, None
+        return first, second, torque.copy() if torque is torque_a else torque
 
     def _torque_at(self, t_a: float, t_b: float, torque_a: np.ndarray) -> np.ndarray:
         """T(t_b) of :meth:`_torque_integrals` alone."""
-        torque = torque_a.copy()
+        torque = torque_a
         for demand, _, seg in self._segments(t_a, t_b):
             torque = demand + (torque - demand) * np.exp(-seg / self.torque_lag_s)
         return torque
@@ -419,7 +438,7 @@ class DrivelineEstimator:
         increment = None
         if t_m > t_f:
             torque_f = self._torque_from_report(t_f)
-            i1, i2, _ = self._torque_integrals(t_f, t_m, torque_f)
+            i1, i2, _ = self._torque_integrals(t_f, t_m, torque_f, final_torque=False)
             increment = self._input_increment(i1, i2)
             self._phi = self._phi + self._omega_int * (t_m - t_f) + i2
             self._omega_int = self._omega_int + i1
@@ -451,7 +470,7 @@ class DrivelineEstimator:
                 out_rows, t_e = edges + n, tj[edges]
                 t_out = t_out[edges]
                 rows = np.concatenate([self._motor_rows, out_rows]) if motor else out_rows
-            x, p, _, q = kf.rows(rows)
+            x, p, q = kf.rows(rows)
             m = len(x)
             h = np.empty(m)
             if motor:
@@ -523,9 +542,10 @@ class DrivelineEstimator:
         self._input_factor = None
 
     def _torque_from_report(self, t: float) -> np.ndarray:
-        """The delivered torque at t ≥ the last report's time, from that report through the nominal lag."""
+        """The delivered torque at t ≥ the last report's time, from that report through the nominal lag (the
+        report itself at its time: it is replaced by the next one, never written in place)."""
         if t <= self._report_t:
-            return self._report.copy()
+            return self._report
         return self._torque_at(self._report_t, t, self._report)
 
     def at(self, time_s: float) -> Estimate:
@@ -536,7 +556,7 @@ class DrivelineEstimator:
         t_f = float(kf.t[0])
         torque_f = self._torque_from_report(t_f)
         i1, i2, torque_now = self._torque_integrals(t_f, time_s, torque_f) if time_s > t_f else (
-            np.zeros(n), np.zeros(n), torque_f)
+            np.zeros(n), np.zeros(n), torque_f.copy())
         h = np.empty(2 * n)
         h[:n] = max(time_s - t_f, 0.0)
         h[n:] = np.maximum(time_s - kf.t[n:], 0.0)

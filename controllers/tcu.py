@@ -28,8 +28,6 @@ from nsamt_mj.driveline import gear_ratios
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.interfaces import Commands, Measurements, Readings
 
-# Module constants: an Enum member's lookup costs about a microsecond.
-
 
 class Tcu:
     """A shift sequencer behind the state estimator (module docstring).
@@ -102,10 +100,14 @@ class Tcu:
         # bang-bang torque faster than the filter follows, and the alignment's feedback handles it as before.
         # In gear the output's acceleration is the drive torque's and the driveline's doing, so until the sleeve is
         # in neutral the TCU plans with its calibrated nominal road load (``driveline.road_load_n_m``).
-        ph = self.sequencer.phase
-        neutral = (ph == SYNCHRONIZE_I) | (ph == ENGAGE_I)
-        measured = -est.output[:, 2] * self.output_inertia_kg_m2 * np.sign(est.output[:, 1])
-        self.sequencer.road_load_n_m = np.where(neutral, measured, self.params.driveline.road_load_n_m)
+        machine = self.sequencer.machine
+        if machine.count(SYNCHRONIZE_I) or machine.count(ENGAGE_I):
+            ph = machine.phase
+            neutral = (ph == SYNCHRONIZE_I) | (ph == ENGAGE_I)
+            measured = -est.output[:, 2] * self.output_inertia_kg_m2 * np.sign(est.output[:, 1])
+            self.sequencer.road_load_n_m = np.where(neutral, measured, self.params.driveline.road_load_n_m)
+        else:
+            self.sequencer.road_load_n_m = np.full(self.nsim, self.params.driveline.road_load_n_m)
         self.delta_theta_std_rad = rel.delta_theta_std_rad
         self.sequencer.set_motor_model(self.estimator.torque_lag_s, self.estimator.torque_gain)
         self.sequencer.set_estimate_uncertainty(rel.delta_theta_std_rad, rel.delta_omega_std_rad_per_s)

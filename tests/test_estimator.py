@@ -239,3 +239,128 @@ def test_update_is_bit_for_bit_the_plain_joseph_form():
             every = KinematicFilter(n, 2e7, x0, p0, np.zeros(n))
             every.update(row, z, var, None)
             assert np.array_equal(every.x, x0 + k * (z - x0[:, row])[:, None]) and np.array_equal(every.p, want_p)
+
+
+def _plain_masked_predict(kf: KinematicFilter, time_s: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The masked prediction written plainly: every row propagated, the rows outside the mask kept."""
+    h = np.where(mask, np.maximum(time_s - kf.t, 0.0), 0.0)
+    x, p = kf.propagate(kf.x, kf.p, h)
+    return (np.where(mask[:, None], x, kf.x), np.where(mask[:, None, None], p, kf.p),
+            np.where(mask, np.maximum(time_s, kf.t), kf.t))
+
+
+def test_masked_prediction_computes_only_its_rows_bit_for_bit():
+    """predict with a mask gathers the rows it selects; their numbers are those of propagating every row."""
+    rng = np.random.default_rng(3)
+    for n in (1, 5, 64):
+        for _ in range(10):
+            kf = _random_filter(rng, n)
+            kf.t = rng.uniform(0.0, 1e-3, n)
+            time_s = rng.uniform(0.0, 2e-3, n)
+            mask = rng.uniform(size=n) < 0.4
+            want = _plain_masked_predict(kf, time_s, mask)
+            kf.predict(time_s, mask)
+            for got, w in zip((kf.x, kf.p, kf.t), want, strict=True):
+                assert np.array_equal(got, w)
+
+
+def _plain_torque_integrals(est: DrivelineEstimator, t_a: float, t_b: float, torque_a: np.ndarray):
+    """The torque integrals written plainly (∫∫ with d·h²/2 taken left to right)."""
+    first, second, torque = np.zeros(est.nsim), np.zeros(est.nsim), torque_a.copy()
+    for demand, t, seg in est._segments(t_a, t_b):
+        tau = est.torque_lag_s
+        e = np.exp(-seg / tau)
+        gap = torque - demand
+        int1 = demand * seg + gap * tau * (1 - e)
+        int2 = demand * seg**2 / 2 + gap * tau * (seg - tau * (1 - e))
+        second += int2 + int1 * (t_b - (t + seg))
+        first += int1
+        torque = demand + gap * e
+    return first, second, torque
+
+
+def test_torque_integrals_are_bit_for_bit_the_plain_formula():
+    rng = np.random.default_rng(4)
+    n = 16
+    est = DrivelineEstimator(P, n)
+    est.torque_lag_s = rng.uniform(0.5e-3, 20e-3, n)
+    for k in range(12):
+        est.command(1e-3 * k, rng.uniform(-250.0, 250.0, n) * (rng.uniform(size=n) < 0.8))
+    for _ in range(30):
+        t_a = rng.uniform(0.0, 10e-3)
+        t_b = t_a + rng.uniform(1e-5, 3e-3)
+        torque_a = rng.uniform(-250.0, 250.0, n)
+        want = _plain_torque_integrals(est, t_a, t_b, torque_a)
+        got = est._torque_integrals(t_a, t_b, torque_a)
+        assert all(np.array_equal(g, w) for g, w in zip(got, want, strict=True))
+        first, second, none = est._torque_integrals(t_a, t_b, torque_a, final_torque=False)
+        assert none is None and np.array_equal(first, want[0]) and np.array_equal(second, want[1])
+
+
+def _readings(n: int, ticks: int) -> list:
+    """The sensor models' readings of n motors under a square-wave torque and decelerating output shafts of
+    different speeds (so the simulations get their tone-wheel edges at different times, one or two a tick)."""
+    p = P
+    dt, s_steps, period = p.simulation.timestep_s, p.simulation.substeps, p.simulation.control_period_s
+    tau = p.drive_motor.torque_time_constant_s
+    w_o = np.linspace(40.0, 190.0, n)
+    th_o, w_m, th_m, torque = np.full(n, 0.3), 2.5 * w_o, np.full(n, 1.0), np.zeros(n)
+    sm = SensorModels(p, n)
+
+    def truth(t: float) -> Truth:
+        return Truth(t, th_o.copy(), w_o.copy(), th_m.copy(), w_m.copy(), np.zeros(n), torque.copy())
+
+    sm.reset(truth(0.0))
+    out = []
+    for k in range(ticks):
+        t = k * period
+        out.append(sm.read(truth(t)))
+        demand = np.full(n, 200.0 * math.copysign(1.0, math.sin(2 * math.pi * t / 0.02))) * np.linspace(0.5, 1, n)
+        ts, o, m, q = [], [], [], []
+        for j in range(s_steps):
+            ts.append(t + j * dt)
+            o.append(th_o.copy())
+            m.append(th_m.copy())
+            q.append(torque.copy())
+            torque = demand + (torque - demand) * math.exp(-dt / tau)
+            w_m = w_m + torque / J_IN * dt
+            th_m = th_m + w_m * dt
+            w_o = w_o - 30.0 / J_OUT * dt
+            th_o = th_o + w_o * dt
+        sm.observe(StepAngles(np.array(ts), np.array(o).T, np.array(m).T, np.array(q).T))
+    return out
+
+
+def _one(r, i: int):
+    """The readings of simulation i alone."""
+    values = {name: (v if np.ndim(v) == 0 or v is None else v[i:i + 1]) for name, v in vars(r).items()}
+    return type(r)(**values)
+
+
+def test_each_simulations_estimate_is_bit_for_bit_its_own_estimators():
+    """The estimator computes only the filters a tick's samples reach, gathered by row: each simulation's
+    numbers are those of an estimator of that simulation alone."""
+    n = 6
+    readings = _readings(n, 60)
+    assert any(np.count_nonzero(~np.isnan(r.output_time_s[:, -1])) not in (0, n) for r in readings)
+    free = np.arange(n) % 2 == 0
+    batch = DrivelineEstimator(P, n, initial_output_speed_rad_per_s=np.linspace(40.0, 190.0, n))
+    alone = [DrivelineEstimator(P, 1, initial_output_speed_rad_per_s=np.linspace(40.0, 190.0, n)[i:i + 1])
+             for i in range(n)]
+    for k, r in enumerate(readings):
+        batch.set_motor_free(free)
+        batch.step(r)
+        e = batch.at(r.time_s)
+        demand = np.full(n, 150.0 * math.copysign(1.0, math.sin(2 * math.pi * k / 13)))
+        batch.command(r.time_s, demand)
+        for i, one in enumerate(alone):
+            one.set_motor_free(free[i:i + 1])
+            one.step(_one(r, i))
+            e1 = one.at(r.time_s)
+            one.command(r.time_s, demand[i:i + 1])
+            for got, want in ((e.motor[i], e1.motor[0]), (e.output[i], e1.output[0]),
+                              (e.motor_cov[i], e1.motor_cov[0]), (e.output_cov[i], e1.output_cov[0]),
+                              (e.drive_torque_n_m[i], e1.drive_torque_n_m[0]),
+                              (batch.torque_lag_s[i], one.torque_lag_s[0]),
+                              (batch.torque_gain[i], one.torque_gain[0])):
+                assert np.array_equal(got, want), (k, i)
