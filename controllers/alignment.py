@@ -372,15 +372,19 @@ class AlignmentController:
         best = _best_gap(z, y_abs, th, p, limit)
         tau_fixed = np.where(pre, tau_plan, h)  # a dummy horizon where no fixed-time plan is applied
         least_gap = _least_peak_gap(z, y_abs, th, p, tau_fixed)  # (plan_fixed_time's gap)
-        least, least_feasible = _least_peak(z, y_abs - (th + least_gap * p), tau_fixed, limit)
         least_k = least_gap.astype(np.int64)
-        lock_now = active & ~self._locked
-        k_new = np.where(pre & least_feasible, least_k, best.k)
         # Of the two gaps either side of where a constant deceleration would end, the least-peak one may start with
         # a short arc that speeds the rings apart (a torque reversal at the start of the synchronisation); the
         # other one, when it is also feasible, brakes from the first tick: prefer it.
         k_other = np.where(least_k * p + th > y_abs + 0.5 * z * tau_fixed, least_k - 1, least_k + 1)
-        other, other_feasible = _least_peak(z, y_abs - (th + k_other * p), tau_fixed, limit)
+        gaps = np.empty((2, n))  # the least-peak gap and the other one, their profiles in one pass
+        gaps[0], gaps[1] = least_gap, k_other
+        pair, pair_feasible = _least_peak(z, y_abs - (th + gaps * p), tau_fixed, limit)
+        least = BangBangProfile(pair.first_sign[0], pair.accel[0], pair.switch_time_s[0], tau_fixed)
+        other = BangBangProfile(pair.first_sign[1], pair.accel[1], pair.switch_time_s[1], tau_fixed)
+        least_feasible, other_feasible = pair_feasible
+        lock_now = active & ~self._locked
+        k_new = np.where(pre & least_feasible, least_k, best.k)
         # Only while synchronising (the rings move apart by more than a pitch over the horizon): near rest every
         # gap but the nearest lies beyond a tooth, which must not be crossed once the teeth overlap.
         reverses = (least.first_sign * z > 0) & (least.switch_time_s > 0) & (np.abs(z) * tau_fixed > p)

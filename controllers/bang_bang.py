@@ -194,15 +194,22 @@ class MinTimeSolution(NamedTuple):
 
 
 def _min_time(v: np.ndarray, x: np.ndarray, a: np.ndarray) -> MinTimeSolution:
+    sign, r, time = _min_time_parts(v, x, a, v * np.abs(v) / (2.0 * a))
+    switch = np.clip((r - sign * v) / a, 0.0, time)
+    return MinTimeSolution(time, switch, sign)
+
+
+def _min_time_parts(v: np.ndarray, x: np.ndarray, a: np.ndarray, stop: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`_min_time`'s first sign, switch speed r and minimum time, from ``stop`` = v·|v|/(2a) (broadcasting:
+    x may hold several targets for one state)."""
     # s: where the state would stop under full braking, relative to the target. s > 0 (beyond the target) needs
     # u = −A first, s < 0 needs +A first; on the switching curve (s = 0) a single arc against v remains.
-    s = x + v * np.abs(v) / (2.0 * a)
+    s = x + stop
     sign = -_signed_sign(s, v)
     # Speed at the switch: v_sw² = v²/2 − sign·A·x (energy balance of the two arcs), never negative for this sign.
     r = np.sqrt(np.maximum(0.5 * v * v - sign * a * x, 0.0))
-    time = np.maximum((2.0 * r - sign * v) / a, 0.0)
-    switch = np.clip((r - sign * v) / a, 0.0, time)
-    return MinTimeSolution(time, switch, sign)
+    return sign, r, np.maximum((2.0 * r - sign * v) / a, 0.0)
 
 
 def min_time_to_target(omega0: ArrayLike, theta_err0: ArrayLike, accel_limit: ArrayLike) -> MinTimeSolution:
@@ -246,14 +253,17 @@ def _best_gap(v: np.ndarray, d: np.ndarray, th: np.ndarray, p: np.ndarray, a: np
     # the last gap before the stop point and the first one after it, both in the direction of motion unless the
     # state is slow. Rounding in floor() can shift the pair by one only when q is within rounding of a gap, and that
     # gap, the optimum, is in either pair.
-    q = d + v * np.abs(v) / (2.0 * a)
-    k_lo = np.floor((q - th) / p)
-    t_lo = _min_time(v, d - (th + k_lo * p), a).time_s
-    t_hi = _min_time(v, d - (th + (k_lo + 1) * p), a).time_s
+    stop = v * np.abs(v) / (2.0 * a)
+    q = d + stop
+    k = np.empty((2, *np.shape(q)))  # the two gaps, their minimum times in one pass
+    k[0] = np.floor((q - th) / p)
+    k[1] = k[0] + 1
+    target = th + k * p
+    t_lo, t_hi = _min_time_parts(v, d - target, a, stop)[2]
     # A tie goes to the gap beyond the stop point: no reversal of Δω.
     hi = (t_hi < t_lo) | ((t_hi == t_lo) & (v >= 0))
-    k = np.where(hi, k_lo + 1, k_lo)
-    return GapChoice(k.astype(np.int64), th + k * p, np.where(hi, t_hi, t_lo))
+    return GapChoice(np.where(hi, k[1], k[0]).astype(np.int64), np.where(hi, target[1], target[0]),
+                     np.where(hi, t_hi, t_lo))
 
 
 def best_gap(omega0: ArrayLike, delta_theta0: ArrayLike, theta_aligned: ArrayLike, pitch: ArrayLike,
@@ -303,7 +313,7 @@ class FixedTimeSolution(NamedTuple):
 
 def _fixed_time(v: np.ndarray, x: np.ndarray, tau: np.ndarray, a: np.ndarray) -> FixedTimeSolution:
     profile, feasible = _least_peak(v, x, tau, a)
-    return FixedTimeSolution(profile, feasible, _min_time(v, x, a).time_s)
+    return FixedTimeSolution(profile, feasible, _min_time_parts(v, x, a, v * np.abs(v) / (2.0 * a))[2])
 
 
 def _least_peak(v: np.ndarray, x: np.ndarray, tau: np.ndarray, a: np.ndarray) -> tuple[BangBangProfile, np.ndarray]:

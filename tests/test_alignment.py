@@ -13,6 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import OptimizeResult, linprog
 
+from nsamt_mj.controllers import bang_bang
 from nsamt_mj.controllers.alignment import AlignmentController, AlignmentMode
 from nsamt_mj.controllers.bang_bang import (
     BangBangProfile,
@@ -550,3 +551,45 @@ def test_earliest_arrival_of_some_simulations_is_theirs_of_all_bit_for_bit():
     for ids in (np.arange(n), np.array([5]), np.array([63, 0, 17]), rng.permutation(n)[:40]):
         np.testing.assert_array_equal(ctl.earliest_arrival(t[ids], v[ids], x[ids], df[ids], sims=ids), whole[ids])
     assert ctl.earliest_arrival(t[:1], v[:1], x[:1], df[:1], sims=np.array([0])).shape == (1,)
+
+
+def _plain_best_gap(v, d, th, p, a):
+    """The best gap as first written: each candidate gap's minimum time by its own call (the reference)."""
+    q = d + v * np.abs(v) / (2.0 * a)
+    k_lo = np.floor((q - th) / p)
+    t_lo = bang_bang._min_time(v, d - (th + k_lo * p), a).time_s
+    t_hi = bang_bang._min_time(v, d - (th + (k_lo + 1) * p), a).time_s
+    hi = (t_hi < t_lo) | ((t_hi == t_lo) & (v >= 0))
+    k = np.where(hi, k_lo + 1, k_lo)
+    return k.astype(np.int64), th + k * p, np.where(hi, t_hi, t_lo)
+
+
+def test_both_gaps_and_profiles_made_in_one_pass_are_the_plain_formulas_bit_for_bit():
+    # The best gap's two candidates, a fixed-time solution's minimum time and the command's two least-peak profiles
+    # are made in one pass over stacked arrays: the same operations on every element as one call each, so the same
+    # bits, on random states, states at rest, on the switching curve, at gap centres and half a pitch off (ties),
+    # with signed zeros.
+    rng = np.random.default_rng(21)
+    n = 400
+    v, x = _random_states(22, n)
+    v[:40], x[40:80] = 0.0, 0.0
+    v[80:90], x[90:100] = -0.0, -0.0
+    a = rng.uniform(10.0, 3e3, n)
+    x[100:140] = -v[100:140] * np.abs(v[100:140]) / (2.0 * a[100:140])  # on the switching curve
+    x[140:160] = PITCH / 2 + rng.integers(-3, 3, 20) * PITCH  # half a pitch from the gap centres at 0
+    for th in (0.0, -0.0, PITCH / 2):
+        th_a, p = np.full(n, th), np.full(n, PITCH)
+        got = bang_bang._best_gap(v, x, th_a, p, a)
+        for g, w in zip(got, _plain_best_gap(v, x, th_a, p, a), strict=True):
+            assert g.dtype == w.dtype and g.tobytes() == w.tobytes()
+    tau = rng.uniform(0.0, 0.05, n)
+    tau[:20] = 0.0
+    fixed = bang_bang._fixed_time(v, x, tau, a)
+    assert fixed.min_time_s.tobytes() == bang_bang._min_time(v, x, a).time_s.tobytes()
+    targets = np.stack([x - PITCH, x + 0.3 * PITCH])
+    pair, pair_feasible = bang_bang._least_peak(v, targets, tau, a)
+    for row in range(2):
+        one, feasible = bang_bang._least_peak(v, targets[row], tau, a)
+        assert pair_feasible[row].tobytes() == feasible.tobytes()
+        for field in ("first_sign", "accel", "switch_time_s"):
+            assert getattr(pair, field)[row].tobytes() == getattr(one, field).tobytes()
