@@ -112,14 +112,25 @@ def _pair(loop, params, **kw):
 
 def test_a_study_batch_gives_the_plain_computations_numbers():
     """Shifts that end at different ticks (the active rows gathered), through contact, clash and engagement."""
-    made = []
+    made, gated = [], []
+
+    class Gated:
+        """Whether the loop stepped every active simulation of a tick without collision detection (the recorder
+        then reads no contact)."""
+
+        def __init__(self, loop):
+            self.loop = loop
+
+        def on_tick(self, record):
+            gated.append(bool(self.loop.detection_off[record.active].all()))
 
     def observers(loop):
         made.extend(_pair(loop, P))
-        return made
+        return [*made, Gated(loop)]
 
     run_shift(P, "conventional", np.radians([-9.0, -2.0, 4.0, 11.0]), trace_sim=None, nthread=1,
               observers=observers, output_speed_rad_per_s=[60.0, 90.0, 120.0, 150.0])
+    assert any(gated) and not all(gated)
     fast, plain = made
     _assert_same(fast.result(), plain.result())
     m = fast.result()
