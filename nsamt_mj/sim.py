@@ -343,12 +343,6 @@ class ClosedLoop:
                     failed[i] = True
                     reasons[i] = reasons[i] or f"state not finite at t = {t0 + period:.6f} s"
             if gate is not None:
-                qv = rec["qvel"]
-                # One physics step a tick has no last-step difference: the accelerations stay NaN (never gated).
-                if self.substeps > 1 and everyone:
-                    np.divide(np.subtract(qv[:, -1], qv[:, -2], out=gate_acc), dt, out=gate_acc)
-                elif self.substeps > 1:
-                    gate_acc[ids] = (qv[:, -1] - qv[:, -2]) / dt
                 for j in np.flatnonzero(gate.verify(rec["qpos"], gated)):
                     i = ids[j]
                     failed[i] = True
@@ -376,6 +370,15 @@ class ClosedLoop:
                 self._observe_sensors(times, full["sensordata"])
             for obs in observers:
                 obs.on_tick(record)
+            if gate is not None and self.substeps > 1:
+                # The next tick's gate: each simulation's acceleration at its last step (after the observers, which
+                # have read these records). One physics step a tick has no last-step difference: the accelerations
+                # stay NaN (never gated).
+                qv = rec["qvel"]
+                if everyone:
+                    np.divide(np.subtract(qv[:, -1], qv[:, -2], out=gate_acc), dt, out=gate_acc)
+                else:
+                    gate_acc[ids] = (qv[:, -1] - qv[:, -2]) / dt
         return RunResult(self.nsim, nticks * period, steps, failed, reasons, end_time)
 
     def _truth(self, meas: Measurements) -> Truth:
