@@ -155,11 +155,16 @@ class KinematicFilter:
             self.x[rows], self.p[rows], self.t[rows] = x, p, t
 
     def propagate(self, x: np.ndarray, p: np.ndarray, h: np.ndarray, input_increment: np.ndarray | None = None,
-                  q: float | np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                  q: float | np.ndarray | None = None, shared: np.ndarray | None = None
+                  ) -> tuple[np.ndarray, np.ndarray]:
         """(x, P) carried h (n,) [s] ahead under the jerk density q (the filters': ``self.q``, which then must have
-        n rows); ``input_increment`` (m, 3) adds a known input's effect to the first m rows."""
+        n rows); ``input_increment`` (m, 3) adds a known input's effect to the first m rows of x.
+
+        ``shared``: filters whose covariances are equal (the same prior, steps and measurement variances) share one
+        row of p and h: x then has a row per filter, and ``shared`` gives each its row of p (and h).
+        """
         f, ft = _transition(h)
-        x = np.einsum("nij,nj->ni", f, x)
+        x = np.einsum("nij,nj->ni", f if shared is None else f[shared], x)
         if input_increment is not None:
             x[:len(input_increment)] += input_increment
         p = f @ p @ ft
@@ -193,12 +198,13 @@ class KinematicFilter:
         self.set_rows(rows, x, p, t)
 
 
-def joseph_update(x: np.ndarray, p: np.ndarray, row: int, z: np.ndarray, variance: np.ndarray | float
-                  ) -> tuple[np.ndarray, np.ndarray]:
-    """(x, P) (n, 3), (n, 3, 3) after the measurement z (n,) of state component ``row`` with ``variance``."""
+def joseph_update(x: np.ndarray, p: np.ndarray, row: int, z: np.ndarray, variance: np.ndarray | float,
+                  shared: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(x, P) (n, 3), (n, 3, 3) after the measurement z (n,) of state component ``row`` with ``variance``
+    (one per row of p); ``shared`` as in :meth:`KinematicFilter.propagate`."""
     s = p[:, row, row] + variance
     k = p[:, :, row] / s[:, None]
-    x = x + k * (z - x[:, row])[:, None]
+    x = x + (k if shared is None else k[shared]) * (z - x[:, row])[:, None]
     # Joseph form: P = (I − K H) P (I − K H)^T + K R K^T stays symmetric and positive.
     a, at = _identity_pair(len(p))
     np.subtract(_EYE3[row], k, out=a[:, :, row])
@@ -304,6 +310,11 @@ class DrivelineEstimator:
                     np.broadcast_to(np.asarray(initial_output_speed_rad_per_s, float), (nsim,)))
         self._w_std = initial_speed_std_rad_per_s
         self._motor_rows = np.arange(nsim)
+        self._p_rows = np.arange(nsim - 1, 2 * nsim)
+        self._p_rows[0] = 0
+        """the rows of the filters' covariances that are computed: the motor's first and the output's."""
+        self._shared = np.concatenate([np.zeros(nsim, int), np.arange(1, nsim + 1)])
+        """each filter's row among ``_p_rows``."""
         self.filters: KinematicFilter | None = None
         """both sides' filters in one batch (they are independent; one array operation serves both): rows
         [0, nsim) the drive motor's, [nsim, 2 nsim) the output shaft's."""
@@ -417,6 +428,7 @@ class DrivelineEstimator:
         self.filters = KinematicFilter(2 * n, np.repeat([MOTOR_JERK_DENSITY, OUTPUT_JERK_DENSITY], n),
                                        np.concatenate([m0, o0]), np.concatenate([np.broadcast_to(pm, (n, 3, 3)), po]),
                                        np.concatenate([np.broadcast_to(r.motor_time_s, (n,)), o_time]))
+        self._p_q = self.filters.q[self._p_rows]
         self._report_t = float(r.drive_torque_time_s[0])
         self._report = r.drive_torque_n_m.copy()
         if self.ideal:
@@ -451,6 +463,8 @@ class DrivelineEstimator:
         # Output side: every delivered edge in time order (the angle of its tooth at the edge's time); the motor's
         # resolver sample with the first. Only the filters a sample reaches are computed (rows: the motor's
         # [0, n) with the first edges, the output's n + the simulations with an edge).
+        # The motor's filters all have one covariance (the same prior, steps and variance): it is computed in their
+        # first row's alone (P rows: 0 and the output's; ``shared`` maps the state rows onto them).
         motor_z = self.motor_var + IDEAL_NOISE**2
         edge_z = self.edge_var
         for j in range(r.output_time_s.shape[1]):
@@ -462,38 +476,54 @@ class DrivelineEstimator:
             count = len(edges)
             if not (count or motor):
                 continue
-            nm = n if motor else 0
             if count == n:
                 out_rows, t_e = slice(n, None), tj
-                rows = None if motor else out_rows
             else:
                 out_rows, t_e = edges + n, tj[edges]
                 t_out = t_out[edges]
-                rows = np.concatenate([self._motor_rows, out_rows]) if motor else out_rows
-            x, p, q = kf.rows(rows)
-            m = len(x)
-            h = np.empty(m)
+            shared = None
+            if not motor:
+                rows = p_rows = out_rows
+                x, p, q = kf.rows(rows)
+            else:
+                shared = self._shared[:n + count]
+                if count == n:
+                    rows, p_rows = None, self._p_rows
+                    x = kf.x
+                else:
+                    rows = np.concatenate([self._motor_rows, out_rows])
+                    p_rows = np.concatenate([self._p_rows[:1], out_rows])
+                    x = kf.x[rows]
+                p, q = kf.p[p_rows], self._p_q[:1 + count]
+            nm, pm = (n, 1) if motor else (0, 0)
+            h = np.empty(len(p))
             if motor:
-                h[:n] = max(t_m - t_f, 0.0)
-            np.maximum(t_e - t_out, 0.0, out=h[nm:])
-            x, p = kf.propagate(x, p, h, increment if motor else None, q)
-            z, variance = np.empty(m), np.empty(m)
+                h[0] = max(t_m - t_f, 0.0)
+            np.maximum(t_e - t_out, 0.0, out=h[pm:])
+            x, p = kf.propagate(x, p, h, increment if motor else None, q, shared)
+            z, variance = np.empty(len(x)), np.empty(len(p))
             if motor:
-                z[:n], variance[:n] = r.motor_angle_rad, motor_z
+                z[:n], variance[0] = r.motor_angle_rad, motor_z
             z[nm:] = r.output_angle_rad[:, j] if count == n else r.output_angle_rad[edges, j]
-            variance[nm:] = edge_z + (np.abs(x[nm:, 1]) * self.timer_res) ** 2 / 12 + IDEAL_NOISE**2
-            x, p = joseph_update(x, p, 0, z, variance)
+            variance[pm:] = edge_z + (np.abs(x[nm:, 1]) * self.timer_res) ** 2 / 12 + IDEAL_NOISE**2
+            x, p = joseph_update(x, p, 0, z, variance, shared)
             if self.ideal:
-                speed = np.empty(m)
+                speed = np.empty(len(x))
                 if motor:
                     speed[:n] = r.motor_speed_rad_per_s
                 speed[nm:] = r.output_speed_rad_per_s[:, j] if count == n else r.output_speed_rad_per_s[edges, j]
-                x, p = joseph_update(x, p, 1, speed, IDEAL_NOISE**2)
-            t_new = np.empty(m)
+                x, p = joseph_update(x, p, 1, speed, IDEAL_NOISE**2, shared)
+            t_new = np.empty(len(x))
             if motor:
                 t_new[:n] = max(t_m, t_f)
             np.maximum(t_e, t_out, out=t_new[nm:])
-            kf.set_rows(rows, x, p, t_new)
+            if rows is None:
+                kf.x, kf.t = x, t_new
+            else:
+                kf.x[rows], kf.t[rows] = x, t_new
+            kf.p[p_rows] = p
+            if motor:
+                kf.p[1:n] = p[0]
 
     def _fit_lag(self, t_q: float, torque_q: np.ndarray) -> None:
         """Update the lag fit with the report (t_q, torque_q) after the previous one, under the demand sent
@@ -557,11 +587,12 @@ class DrivelineEstimator:
         torque_f = self._torque_from_report(t_f)
         i1, i2, torque_now = self._torque_integrals(t_f, time_s, torque_f) if time_s > t_f else (
             np.zeros(n), np.zeros(n), torque_f.copy())
-        h = np.empty(2 * n)
-        h[:n] = max(time_s - t_f, 0.0)
-        h[n:] = np.maximum(time_s - kf.t[n:], 0.0)
-        x, p = kf.propagate(kf.x, kf.p, h, self._input_increment(i1, i2))
-        return Estimate(np.full(n, time_s), x[:n], x[n:], p[:n], p[n:], torque_now, self.j_out, self.j_in)
+        h = np.empty(n + 1)
+        h[0] = max(time_s - t_f, 0.0)
+        np.maximum(time_s - kf.t[n:], 0.0, out=h[1:])
+        x, p = kf.propagate(kf.x, kf.p[self._p_rows], h, self._input_increment(i1, i2), self._p_q, self._shared)
+        return Estimate(np.full(n, time_s), x[:n], x[n:], np.broadcast_to(p[0], (n, 3, 3)), p[1:], torque_now,
+                        self.j_out, self.j_in)
 
     def _input_increment(self, i1: np.ndarray, i2: np.ndarray) -> np.ndarray:
         """The drive torque's effect (∫∫T, ∫T, 0)·κ̂/J_in (nsim, 3) on the motor's (θ, ω, a), κ̂ where it is free."""
