@@ -370,33 +370,39 @@ class AlignmentController:
         post = active & ~pre & ~term
 
         best = _best_gap(z, y_abs, th, p, limit)
-        tau_fixed = np.where(pre, tau_plan, h)  # a dummy horizon where no fixed-time plan is applied
-        least_gap = _least_peak_gap(z, y_abs, th, p, tau_fixed)  # (plan_fixed_time's gap)
-        least_k = least_gap.astype(np.int64)
-        # Of the two gaps either side of where a constant deceleration would end, the least-peak one may start with
-        # a short arc that speeds the rings apart (a torque reversal at the start of the synchronisation); the
-        # other one, when it is also feasible, brakes from the first tick: prefer it.
-        k_other = np.where(least_k * p + th > y_abs + 0.5 * z * tau_fixed, least_k - 1, least_k + 1)
-        gaps = np.empty((2, n))  # the least-peak gap and the other one, their profiles in one pass
-        gaps[0], gaps[1] = least_gap, k_other
-        pair, pair_feasible = _least_peak(z, y_abs - (th + gaps * p), tau_fixed, limit)
-        least = BangBangProfile(pair.first_sign[0], pair.accel[0], pair.switch_time_s[0], tau_fixed)
-        other = BangBangProfile(pair.first_sign[1], pair.accel[1], pair.switch_time_s[1], tau_fixed)
-        least_feasible, other_feasible = pair_feasible
         lock_now = active & ~self._locked
-        k_new = np.where(pre & least_feasible, least_k, best.k)
-        # Only while synchronising (the rings move apart by more than a pitch over the horizon): near rest every
-        # gap but the nearest lies beyond a tooth, which must not be crossed once the teeth overlap.
-        reverses = (least.first_sign * z > 0) & (least.switch_time_s > 0) & (np.abs(z) * tau_fixed > p)
-        brakes = (other.first_sign * z <= 0) & other_feasible
-        k_new = np.where(pre & least_feasible & reverses & brakes, k_other, k_new)
-        k = np.where(lock_now, k_new, self._k)
-        fixed = _fixed_time(z, y_abs - (th + k * p), tau_fixed, limit)
-        relock = pre & self._locked & ~fixed.feasible & least_feasible
-        k = np.where(relock, least_k, k)
-        fixed = FixedTimeSolution(
-            BangBangProfile(*(np.where(relock, a, b) for a, b in zip(least, fixed.profile, strict=True))),
-            fixed.feasible | relock, fixed.min_time_s)
+        # Where no simulation applies a fixed-time plan (all hold or end theirs, as through the engagement) every
+        # where(pre, …) below takes its other side: the least-peak and fixed-time profiles are not made.
+        planning = pre.any()
+        if planning:
+            tau_fixed = np.where(pre, tau_plan, h)  # a dummy horizon where no fixed-time plan is applied
+            least_gap = _least_peak_gap(z, y_abs, th, p, tau_fixed)  # (plan_fixed_time's gap)
+            least_k = least_gap.astype(np.int64)
+            # Of the two gaps either side of where a constant deceleration would end, the least-peak one may start with
+            # a short arc that speeds the rings apart (a torque reversal at the start of the synchronisation); the
+            # other one, when it is also feasible, brakes from the first tick: prefer it.
+            k_other = np.where(least_k * p + th > y_abs + 0.5 * z * tau_fixed, least_k - 1, least_k + 1)
+            gaps = np.empty((2, n))  # the least-peak gap and the other one, their profiles in one pass
+            gaps[0], gaps[1] = least_gap, k_other
+            pair, pair_feasible = _least_peak(z, y_abs - (th + gaps * p), tau_fixed, limit)
+            least = BangBangProfile(pair.first_sign[0], pair.accel[0], pair.switch_time_s[0], tau_fixed)
+            other = BangBangProfile(pair.first_sign[1], pair.accel[1], pair.switch_time_s[1], tau_fixed)
+            least_feasible, other_feasible = pair_feasible
+            k_new = np.where(pre & least_feasible, least_k, best.k)
+            # Only while synchronising (the rings move apart by more than a pitch over the horizon): near rest every
+            # gap but the nearest lies beyond a tooth, which must not be crossed once the teeth overlap.
+            reverses = (least.first_sign * z > 0) & (least.switch_time_s > 0) & (np.abs(z) * tau_fixed > p)
+            brakes = (other.first_sign * z <= 0) & other_feasible
+            k_new = np.where(pre & least_feasible & reverses & brakes, k_other, k_new)
+            k = np.where(lock_now, k_new, self._k)
+            fixed = _fixed_time(z, y_abs - (th + k * p), tau_fixed, limit)
+            relock = pre & self._locked & ~fixed.feasible & least_feasible
+            k = np.where(relock, least_k, k)
+            fixed = FixedTimeSolution(
+                BangBangProfile(*(np.where(relock, a, b) for a, b in zip(least, fixed.profile, strict=True))),
+                fixed.feasible | relock, fixed.min_time_s)
+        else:
+            k = np.where(lock_now, best.k, self._k)
         target = th + k * p
         y = y_abs - target
 
@@ -404,26 +410,29 @@ class AlignmentController:
         # full torque, the reserve the plans leave included.
         full = np.maximum(self.accel_limit_rad_per_s2 - np.abs(df), 1e-9 * self.accel_limit_rad_per_s2)
         optimal = _min_time(z, y, full).profile(full)
-        u_fixed = _mean_accel(fixed.profile, h)
         w = self.hold_bandwidth_rad_per_s
         u_hold = -w * w * y - 2.0 * w * z
         # The last tick of the plan ends it (−z/dt), but no harder than the profile it ends: an unbounded deadbeat
         # step would turn any error of the lag-free state (a lag or torque unlike the model) into a kick of Δω at
         # the tips.
         u_term = np.clip(-z / h, -self._profile_accel, self._profile_accel)
-        u = np.where(pre, u_fixed, np.where(term, u_term, u_hold))
-        within = np.where(pre, fixed.feasible, np.abs(u) <= limit)
+        u = np.where(term, u_term, u_hold)
+        within = np.abs(u) <= limit
+        on_time = within
+        if planning:
+            u = np.where(pre, _mean_accel(fixed.profile, h), u)
+            within = np.where(pre, fixed.feasible, within)
+            # Less than one tick late counts as on schedule: the zero-order hold resolves no finer, and the settle
+            # time absorbs it.
+            on_time = np.where(pre, fixed.feasible | (fixed.min_time_s <= tau_plan + h), within)
         u = np.where(within, u, _mean_accel(optimal, h))
-        # Less than one tick late counts as on schedule: the zero-order hold resolves no finer, and the settle time
-        # absorbs it.
-        on_time = np.where(pre, fixed.feasible | (fixed.min_time_s <= tau_plan + h), within)
         demand = np.clip((df - u) / g, -self.torque_limit_n_m, self.torque_limit_n_m)
         demand = np.where(active, demand, 0.0)
 
         mode = np.where(~on_time, AlignmentMode.LATE,
                         np.where(post, AlignmentMode.HOLD, AlignmentMode.FIXED_TIME)).astype(np.int8)
         mode = np.where(active, mode, AlignmentMode.IDLE).astype(np.int8)
-        peak = np.where(~within, limit, np.where(pre, fixed.profile.accel, np.abs(u)))
+        peak = np.where(~within, limit, np.where(pre, fixed.profile.accel, np.abs(u)) if planning else np.abs(u))
 
         # One-step prediction through the exact lag and zero-order hold: the integrals of the delivered torque.
         tau = self._tau
@@ -441,7 +450,8 @@ class AlignmentController:
             predicted_delta_theta_rad=theta_next, torque_estimate_n_m=torque, torque_demand_n_m=demand)
 
         self._k = np.where(active, k, self._k)
-        self._profile_accel = np.where(pre, fixed.profile.accel, np.where(active, self._profile_accel, 0.0))
+        held = np.where(active, self._profile_accel, 0.0)
+        self._profile_accel = np.where(pre, fixed.profile.accel, held) if planning else held
         self._locked |= active
         self._fresh[:] = False
         self._t_meas, self._raw, self._omega, self._theta = t_now, raw, omega, theta

@@ -593,3 +593,44 @@ def test_both_gaps_and_profiles_made_in_one_pass_are_the_plain_formulas_bit_for_
         assert pair_feasible[row].tobytes() == feasible.tobytes()
         for field in ("first_sign", "accel", "switch_time_s"):
             assert getattr(pair, field)[row].tobytes() == getattr(one, field).tobytes()
+
+
+@pytest.mark.parametrize("later", [False, True], ids=["none plans", "some plan a few ticks"])
+def test_a_batch_without_fixed_time_plans_commands_its_rows_as_a_batch_with_them_bit_for_bit(later):
+    # Where no simulation applies a fixed-time plan (all at or past their plan's end, or idle) the command skips the
+    # least-peak and fixed-time profiles, whose values only the rows before their plan's end use: the rows holding
+    # in such a batch get the same bits as in a batch where other rows still plan, tick after tick (locked gaps,
+    # the last tick of a plan, holding, late, idle).
+    n = 24
+    rng = np.random.default_rng(31)
+    v, x = _random_states(32, n)
+    v[::3] *= 0.01  # near rest: on schedule
+    torque, lag = rng.uniform(-T_MAX, T_MAX, n), rng.uniform(0.0, 4e-3, n)
+    # The first half plans for long; the others end their plans within the first tick (4 lags settle), hold, or
+    # end them a few ticks later.
+    arrival = np.where(np.arange(n) < n // 2, 0.5, np.maximum(4.0 * lag + rng.uniform(-2e-3, 0.9 * DT, n), 0.0))
+    if later:
+        arrival[n // 2:n // 2 + 3] = 4.0 * lag[n // 2:n // 2 + 3] + np.array([3.2e-3, 5.5e-3, 8.3e-3])
+    idle = np.zeros(n, bool)
+    idle[-2:] = True
+
+    def controller(rows: np.ndarray) -> AlignmentController:
+        ctl = AlignmentController(GAIN, T_MAX, DT, len(rows), pitch_rad=PITCH, theta_aligned_rad=PITCH / 2,
+                                  torque_time_constant_s=LAG, plan_torque_fraction=0.75, gain_reserve=0.95)
+        ctl.set_torque_time_constant(lag[rows])
+        ctl.plan(0.0, arrival[rows], initial_torque_n_m=torque[rows], sims=~idle[rows])
+        return ctl
+
+    rows = np.arange(n // 2, n)
+    both, holding = controller(np.arange(n)), controller(rows)
+    for k in range(30):
+        t = k * DT
+        w, th = v * (1.0 - k / 40), x + v * t
+        got = holding.command(t, w[rows], th[rows], DISTURBANCE)
+        want = both.command(t, w, th, DISTURBANCE)
+        assert got.tobytes() == want[rows].tobytes()
+        for field in ("mode", "gap_index", "peak_accel_rad_per_s2", "feasible", "earliest_arrival_s",
+                      "predicted_omega_rad_per_s", "predicted_delta_theta_rad", "torque_estimate_n_m"):
+            assert getattr(holding.status, field).tobytes() == getattr(both.status, field)[rows].tobytes(), field
+    assert (both.status.mode[: n // 2] == AlignmentMode.FIXED_TIME).any()
+    assert {int(m) for m in holding.status.mode} >= {int(AlignmentMode.HOLD), int(AlignmentMode.IDLE)}
