@@ -9,6 +9,7 @@ import dataclasses
 import json
 import os
 import socket
+import struct
 import threading
 import time
 
@@ -94,12 +95,90 @@ def test_readings_cross_the_link_as_they_left_and_extra_edges_are_counted():
 
 def test_the_plants_readings_body_is_the_packed_payload_byte_for_byte():
     no_current = dataclasses.replace(_readings(2), shift_motor_current_a=None)
-    for r in (_readings(0), _readings(1), _readings(protocol.MAX_EDGES), _readings(protocol.MAX_EDGES + 3), no_current):
+    single = dataclasses.replace(_readings(3), output_angle_rad=_readings(3).output_angle_rad.astype(np.float32))
+    for r in (_readings(0), _readings(1), _readings(protocol.MAX_EDGES), _readings(protocol.MAX_EDGES + 3), no_current,
+              single):
         payload, dropped = protocol.pack_readings(r)
         body, dropped_too = protocol.readings_body(r)
         assert dropped_too == dropped
         assert protocol.encode(protocol.Kind.READINGS, 9, r.time_s, body, sent_ns=1) == protocol.encode(
             protocol.Kind.READINGS, 9, r.time_s, payload, sent_ns=1)
+
+
+def _unpack_readings_reference(time_s, payload):
+    # One array per field, each edge column copied out of the edge slots.
+    n = len(protocol.READING_FIELDS)
+    scalars = {name: np.array([payload[i]]) for i, name in enumerate(protocol.READING_FIELDS)}
+    edges = np.asarray(payload[n + 1:]).reshape(len(protocol.EDGE_FIELDS), protocol.MAX_EDGES)[:, :payload[n]]
+    return Readings(time_s=time_s, **scalars,
+                    **{name: edges[i][None, :].copy() for i, name in enumerate(protocol.EDGE_FIELDS)})
+
+
+def test_unpacked_readings_are_the_reference_unpacking_exactly():
+    rng = np.random.default_rng(3)
+    cases = [_readings(0), _readings(1), _readings(5), _readings(protocol.MAX_EDGES),
+             dataclasses.replace(_readings(2), shift_motor_current_a=None)]
+    for r in cases:
+        # Varied values: every scalar different, negative zero and NaN among them.
+        r = dataclasses.replace(r, motor_angle_rad=rng.normal(size=1), drive_torque_n_m=np.array([-0.0]),
+                                shift_shaft_angle_rad=rng.normal(size=1))
+        payload = protocol.decode(protocol.encode(protocol.Kind.READINGS, 3, r.time_s, protocol.pack_readings(r)[0]),
+                                  0).payload
+        got, want = protocol.unpack_readings(r.time_s, payload), _unpack_readings_reference(r.time_s, payload)
+        for f in dataclasses.fields(Readings):
+            a, b = getattr(got, f.name), getattr(want, f.name)
+            if f.name == "time_s":
+                assert a == b
+                continue
+            assert a.shape == b.shape and a.dtype == b.dtype, f.name
+            assert a.tobytes() == b.tobytes(), f.name
+
+
+def _pack_signals_reference(signals):
+    mask, values = 0, []
+    for i, name in enumerate(protocol.SIGNALS):
+        if name in signals:
+            mask |= 1 << i
+            values.append(float(np.asarray(signals[name]).reshape(-1)[0]))
+        else:
+            values.append(float("nan"))
+    return mask, values
+
+
+def test_packed_signals_are_the_reference_packing_exactly():
+    rng = np.random.default_rng(5)
+    names = list(protocol.SIGNALS)
+    for trial in range(40):
+        chosen = rng.choice(names, size=rng.integers(0, len(names) + 1), replace=False)
+        signals = {str(n): rng.normal(size=1) for n in chosen}
+        if trial % 4 == 1:
+            signals["not_a_logged_signal"] = np.array([7.0])
+        if trial % 4 == 2 and chosen.size:
+            signals[str(chosen[0])] = float(rng.normal())  # a Python float, as a controller may log it
+        if trial % 4 == 3 and chosen.size:
+            signals[str(chosen[-1])] = rng.normal(size=(1, 1))
+        mask, values = protocol.pack_signals(signals)
+        ref_mask, ref_values = _pack_signals_reference(signals)
+        assert mask == ref_mask
+        assert struct.pack(f"<{len(values)}d", *values) == struct.pack(f"<{len(ref_values)}d", *ref_values)
+
+
+def test_the_link_delivers_every_waiting_packet_in_order_with_kernel_times():
+    a, b = protocol.Link(0, 0), protocol.Link(0, 0)
+    a.peer, b.peer = (protocol.HOST, b.port), (protocol.HOST, a.port)
+    try:
+        assert b.poll() == []
+        for seq in range(3):
+            a.send(protocol.Kind.MEAS, seq, 0.001 * seq, tuple(float(i) for i in range(len(protocol.MEAS_FIELDS))))
+        b.sock.sendto(b"garbage", (protocol.HOST, b.port))
+        time.sleep(0.05)
+        got = b.poll()
+        assert [p.seq for p in got] == [0, 1, 2] and b.malformed == 1
+        assert all(p.recv_ns >= p.sent_ns for p in got)
+        assert b.poll() == []
+    finally:
+        a.close()
+        b.close()
 
 
 def test_clock_counts_a_late_tick_as_a_deadline_miss():
@@ -217,23 +296,29 @@ def test_both_processes_exchange_finish_and_stop(params, tmp_path):
     assert (tmp_path / "hil_track.png").stat().st_size > 0
 
 
-def test_dropped_packet_and_late_tick_are_counted(params):
-    job = HilJob("track", duration_s=0.06)
-    settings = _settings(real_time_factor=0.25, faults=Faults(drop_measurements=frozenset({20}),
-                                                              late_controller_ticks=frozenset({40}),
-                                                              late_by_s=10e-3))
+def _run_in_two_threads(job, params, settings, *, join_timeout_s):
+    """(plant outcome, controller outcome, plant) of ``job`` with the plant in a thread and the controller here."""
     fp = job_fingerprint(job.description(params))
     plant = make_plant(job, params)
     out = {}
 
     def plant_side():
-        out["plant"] = run_plant(job, params, plant, settings, real_time_factor=0.25, fingerprint=fp)
+        out["plant"] = run_plant(job, params, plant, settings, real_time_factor=settings.real_time_factor,
+                                  fingerprint=fp)
 
     th = threading.Thread(target=plant_side)
     th.start()
     ctrl = run_controller(job, params, settings, fingerprint=fp)
-    th.join(timeout=20)
-    p = out["plant"]
+    th.join(timeout=join_timeout_s)
+    return out["plant"], ctrl, plant
+
+
+def test_dropped_packet_and_late_tick_are_counted(params):
+    job = HilJob("track", duration_s=0.06)
+    settings = _settings(real_time_factor=0.25, faults=Faults(drop_measurements=frozenset({20}),
+                                                              late_controller_ticks=frozenset({40}),
+                                                              late_by_s=10e-3))
+    p, ctrl, _ = _run_in_two_threads(job, params, settings, join_timeout_s=20)
     assert p.counters["measurements_dropped_injected"] == 1
     assert ctrl.counters["measurements_lost"] == 1
     assert ctrl.counters["stale_ticks"] >= 1
@@ -248,18 +333,7 @@ def test_a_shift_runs_the_tcu_on_the_plants_sensor_readings(params):
     # Both sides in one process here (threads sharing the interpreter): slow enough that neither starves the other.
     job = HilJob("shift", duration_s=0.02)
     settings = _settings(real_time_factor=0.02)
-    fp = job_fingerprint(job.description(params))
-    plant = make_plant(job, params)
-    out = {}
-
-    def plant_side():
-        out["plant"] = run_plant(job, params, plant, settings, real_time_factor=0.02, fingerprint=fp)
-
-    th = threading.Thread(target=plant_side)
-    th.start()
-    ctrl = run_controller(job, params, settings, fingerprint=fp)
-    th.join(timeout=30)
-    p = out["plant"]
+    p, ctrl, plant = _run_in_two_threads(job, params, settings, join_timeout_s=30)
     assert p.ticks == 20 and p.counters["measurements_sent"] == 20 and p.counters["edges_dropped"] == 0
     assert 1 <= ctrl.counters["measurements_received"] <= 20
     assert ctrl.sequencer is not None and p.counters["commands_received"] >= 1

@@ -41,6 +41,8 @@ from nsamt_mj.hil.trace_log import StepLog
 from nsamt_mj.interfaces import Commands, Measurements, Observer, Readings, RunResult, TickRecord
 from nsamt_mj.params import Params
 
+_NCONTROL = len(CONTROL_FIELDS)
+
 START_LEAD_S = 0.2
 """Time from the handshake to the first tick [s]: both sides are ready (the controller built before its hello)."""
 
@@ -96,6 +98,8 @@ class BenchPlantSide:
         self.hold_drive_torque_n_m = hold_drive_torque_n_m
         self.k = 0
         self._done = np.zeros(1, bool)
+        self._done_now = False  # self._done[0]
+        self._drop = settings.faults.drop_measurements
         self._applied: Packet | None = None  # newest answer applied
         self._answers: dict[int, Packet] = {}
         self._sent_ns: dict[int, int] = {}
@@ -104,8 +108,7 @@ class BenchPlantSide:
         self._last_heard = time.perf_counter()
         self.rtt_ns: list[int] = []
         self.latency_ns: list[int] = []
-        self._answered: set[int] = set()
-        self._signals: dict[int, tuple] = {}  # (mask, values) of every answer, by the tick it answers
+        self._answered: dict[int, tuple] = {}  # the payload of every answer, by the tick it answers
         self.counters = {"measurements_sent": 0, "measurements_dropped_injected": 0, "commands_received": 0,
                          "commands_late": 0, "commands_lost": 0, "commands_superseded": 0,
                          "commands_applied_1_tick_old": 0, "commands_applied_older": 0,
@@ -117,61 +120,73 @@ class BenchPlantSide:
         return self._done
 
     def _receive(self) -> None:
+        counters, heard = self.counters, None
         for pkt in self.link.poll():
-            if pkt.kind is Kind.STOP:
-                why = StopReason(pkt.payload[0]).name.lower() if pkt.payload[0] in StopReason._value2member_map_ \
-                    else "unknown reason"
-                raise HilError(f"the controller stopped the run at plant tick {self.k} ({why})")
             if pkt.kind is not Kind.CMD:
+                if pkt.kind is Kind.STOP:
+                    why = StopReason(pkt.payload[0]).name.lower() if pkt.payload[0] in StopReason._value2member_map_ \
+                        else "unknown reason"
+                    raise HilError(f"the controller stopped the run at plant tick {self.k} ({why})")
                 continue
-            self._last_heard = time.perf_counter()
-            self.counters["commands_received"] += 1
+            heard = time.perf_counter()
+            counters["commands_received"] += 1
+            seq, payload = pkt.seq, pkt.payload
             self.latency_ns.append(pkt.recv_ns - pkt.sent_ns)
-            self._answered.add(pkt.seq)
-            if pkt.seq in self._sent_ns:
-                self.rtt_ns.append(pkt.recv_ns - self._sent_ns[pkt.seq])
-            n = len(CONTROL_FIELDS)
-            self._signals[pkt.seq] = (pkt.payload[n], pkt.payload[n + 1:])
-            if self._applied is not None and pkt.seq <= self._applied.seq:
+            self._answered[seq] = payload
+            sent = self._sent_ns.get(seq)
+            if sent is not None:
+                self.rtt_ns.append(pkt.recv_ns - sent)
+            if self._applied is not None and seq <= self._applied.seq:
                 # Arrived after a newer answer was applied: too late to be used.
-                self.counters["commands_superseded"] += 1
+                counters["commands_superseded"] += 1
                 continue
-            self._answers[pkt.seq] = pkt
+            self._answers[seq] = pkt
+        if heard is not None:
+            self._last_heard = heard
 
     def step(self, meas: Measurements | Readings) -> Commands:
         k = self.k
         self.clock.wait(k)
-        if k in self.settings.faults.drop_measurements:
-            self.counters["measurements_dropped_injected"] += 1
+        counters = self.counters
+        if k in self._drop:
+            counters["measurements_dropped_injected"] += 1
         elif isinstance(meas, Readings):
             body, dropped = readings_body(meas)
-            self.counters["edges_dropped"] += dropped
+            if dropped:
+                counters["edges_dropped"] += dropped
             self._sent_ns[k] = self.link.send(Kind.READINGS, k, meas.time_s, body)
-            self.counters["measurements_sent"] += 1
+            counters["measurements_sent"] += 1
         else:
             values = tuple(float(getattr(meas, name)[0]) for name in MEAS_FIELDS)
             self._sent_ns[k] = self.link.send(Kind.MEAS, k, float(meas.time_s[0]), values)
-            self.counters["measurements_sent"] += 1
-        t = k * self.params.simulation.control_period_s
+            counters["measurements_sent"] += 1
         self._receive()
         if k > 0 and time.perf_counter() - self._last_heard > self.settings.lost_timeout_s:
+            t = k * self.params.simulation.control_period_s
             raise HilError(f"the controller stopped answering: nothing for {self.settings.lost_timeout_s:g} s "
                            f"(plant tick {k}, t = {t:.3f} s)")
-        newest = max(self._answers) if self._answers else None
+        answers = self._answers
+        newest = max(answers) if answers else None
         if k > 0 and (newest is None or newest < k - 1):
-            self.counters["commands_late"] += 1  # the answer to the last tick is not there: the older one is held
-        self._forward()
-        if newest is not None and (self._applied is None or newest > self._applied.seq):
-            self._applied = self._answers[newest]
-        oldest = self._pending[0][0] if self._pending else k - 1
-        self._answers = {s: p for s, p in self._answers.items() if s >= min(oldest, k - 1)}
-        if self._applied is not None:
-            age = k - self._applied.seq
-            key = "commands_applied_1_tick_old" if age == 1 else (
-                "commands_applied_older" if age > 1 else "commands_applied_ahead_of_the_plant")
-            self.counters[key] += 1
-            volt, torque = self._applied.payload[:len(CONTROL_FIELDS)]
-            self._done[:] = bool(self._applied.flags & FLAG_DONE)
+            counters["commands_late"] += 1  # the answer to the last tick is not there: the older one is held
+        if self._pending:
+            self._forward()
+        applied = self._applied
+        if newest is not None and (applied is None or newest > applied.seq):
+            applied = self._applied = answers[newest]
+        # Keep the answers a pending record or the next tick may still need (from the oldest pending tick, else
+        # from the last tick on).
+        keep = min(self._pending[0][0], k - 1) if self._pending else k - 1
+        if answers and min(answers) < keep:
+            self._answers = {s: p for s, p in answers.items() if s >= keep}
+        if applied is not None:
+            age = k - applied.seq
+            counters["commands_applied_1_tick_old" if age == 1 else (
+                "commands_applied_older" if age > 1 else "commands_applied_ahead_of_the_plant")] += 1
+            volt, torque = applied.payload[:_NCONTROL]
+            done = bool(applied.flags & FLAG_DONE)
+            if done is not self._done_now:
+                self._done[0] = self._done_now = done
         else:
             # Before the first answer the bench's outputs hold the state they start in: no shift voltage, the
             # drive motor's present torque.
@@ -190,7 +205,7 @@ class BenchPlantSide:
     def _forward(self, final: bool = False) -> None:
         """Pass the pending records on, in order, each with the signals of its measurement's answer: once that has
         arrived, or a newer one (then the last signals are held; before any, the first answer's are used)."""
-        n = len(CONTROL_FIELDS)
+        n = _NCONTROL
         while self._pending:
             tick, rec = self._pending[0]
             answer = self._answers.get(tick)
@@ -216,19 +231,22 @@ class BenchPlantSide:
             self.link.wait(self.clock.period_ns * 1e-9)
             self._receive_quietly()
         self._forward(final=True)
-        self.counters["commands_lost"] = len(set(self._sent_ns) - self._answered)
+        self.counters["commands_lost"] = len(self._sent_ns.keys() - self._answered.keys())
         self._log_signals()
 
     def _log_signals(self) -> None:
         """Each logged tick's signals: those of the answer to its measurement, else the last tick's (what the
         controller had when the plant was at that tick); before the first answer, the first answer's."""
 
-        def values(tick: int) -> dict[str, float]:
-            return {name: float(v[0]) for name, v in unpack_signals(*self._signals[tick]).items()}
+        n = _NCONTROL
 
-        held = values(min(self._signals)) if self._signals else {}
+        def values(tick: int) -> dict[str, float]:
+            payload = self._answered[tick]
+            return {name: float(v[0]) for name, v in unpack_signals(payload[n], payload[n + 1:]).items()}
+
+        held = values(min(self._answered)) if self._answered else {}
         for tick in range(self.log.ticks):
-            if tick in self._signals:
+            if tick in self._answered:
                 held = values(tick)
             self.log.set_signals(tick, held)
 

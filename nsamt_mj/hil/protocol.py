@@ -26,6 +26,7 @@ from __future__ import annotations
 import dataclasses
 import enum
 import hashlib
+import operator
 import select
 import socket
 import struct
@@ -72,8 +73,11 @@ _START = struct.Struct("<QqqI")
 _MEAS = struct.Struct(f"<{len(MEAS_FIELDS)}d")
 _READINGS = struct.Struct(f"<{len(READING_FIELDS)}dB{len(EDGE_FIELDS) * MAX_EDGES}d")
 _READINGS_HEAD = struct.Struct(f"<{len(READING_FIELDS)}dB")
-_EDGE_SLOTS = [struct.Struct(f"<{k}d") for k in range(MAX_EDGES + 1)]
-"""By the number of edges kept: their values of one :data:`EDGE_FIELDS` column."""
+_F8 = np.dtype("<f8")
+_NAN = float("nan")
+_scalar_readings = operator.attrgetter(*READING_FIELDS[:-1])
+"""The (nsim,) values of :data:`READING_FIELDS` but the last (the current, which may be absent)."""
+_edge_columns = operator.attrgetter(*EDGE_FIELDS)
 _EDGE_PADS = [struct.pack(f"<{MAX_EDGES - k}d", *[float("nan")] * (MAX_EDGES - k)) for k in range(MAX_EDGES + 1)]
 """By the number of edges kept: the NaN slots after them in one column."""
 _CMD = struct.Struct(f"<{len(CONTROL_FIELDS)}dI{len(SIGNALS)}d")
@@ -124,6 +128,12 @@ def job_fingerprint(text: str) -> int:
 
 _BODY = {Kind.HELLO: _HELLO, Kind.START: _START, Kind.MEAS: _MEAS, Kind.CMD: _CMD, Kind.STOP: _STOP,
          Kind.READINGS: _READINGS}
+_ANCILLARY_BYTES = socket.CMSG_SPACE(16)
+"""Room for the receive time stamp (a struct timespec)."""
+_TIMESPEC = struct.Struct("qq")
+_SIGNAL_INDEX = {name: i for i, name in enumerate(SIGNALS)}
+_KINDS = {int(k): k for k in Kind}
+"""The kinds by their code."""
 _RECV_BYTES = _HEADER.size + max(b.size for b in _BODY.values())
 
 
@@ -140,24 +150,23 @@ def decode(data: bytes, recv_ns: int) -> Packet | None:
     if len(data) < _HEADER.size:
         return None
     magic, version, kind, flags, seq, sent_ns, sim_t = _HEADER.unpack_from(data)
-    if magic != MAGIC or version != VERSION or kind not in Kind.__members__.values():
+    known = _KINDS.get(kind)
+    if magic != MAGIC or version != VERSION or known is None:
         return None
-    kind = Kind(kind)
-    body = _BODY[kind]
+    body = _BODY[known]
     if len(data) != _HEADER.size + body.size:
         return None
-    return Packet(kind, flags, seq, sent_ns, sim_t, body.unpack_from(data, _HEADER.size), recv_ns)
+    return Packet(known, flags, seq, sent_ns, sim_t, body.unpack_from(data, _HEADER.size), recv_ns)
 
 
 def pack_signals(signals: dict[str, np.ndarray]) -> tuple[int, list[float]]:
     """(mask, values) of the :data:`SIGNALS` of simulation 0 (absent ones NaN, bit clear)."""
-    mask, values = 0, []
-    for i, name in enumerate(SIGNALS):
-        if name in signals:
+    mask, values = 0, [_NAN] * len(SIGNALS)
+    for name, v in signals.items():
+        i = _SIGNAL_INDEX.get(name)
+        if i is not None:
             mask |= 1 << i
-            values.append(float(np.asarray(signals[name]).reshape(-1)[0]))
-        else:
-            values.append(float("nan"))
+            values[i] = float((v if type(v) is np.ndarray else np.asarray(v)).flat[0])
     return mask, values
 
 
@@ -180,27 +189,33 @@ def pack_readings(readings: Readings) -> tuple[tuple, int]:
 
 def readings_body(readings: Readings) -> tuple[bytes, int]:
     """(body, edges dropped) of a READINGS packet: ``_READINGS.pack(*pack_readings(readings)[0])`` byte for byte
-    (tested), each edge column packed from its kept slots and the packed NaN after them (the plant sends one every
-    tick)."""
-    times = readings.output_time_s[0]
-    kept = min(times.shape[0], MAX_EDGES)
-    dropped = int(np.count_nonzero(~np.isnan(times[kept:]))) if times.shape[0] > kept else 0
-    head = _READINGS_HEAD.pack(*[float("nan") if (v := getattr(readings, n)) is None else float(v[0])
-                                 for n in READING_FIELDS], kept)
-    slot, pad = _EDGE_SLOTS[kept], _EDGE_PADS[kept]
-    parts = [head]
-    for n in EDGE_FIELDS:
-        parts += (slot.pack(*getattr(readings, n)[0, :kept].tolist()), pad)
-    return b"".join(parts), dropped
+    (tested), each edge column's kept slots as their little-endian float64 bytes followed by the packed NaN after them
+    (the plant sends one every tick)."""
+    angle, speed, times = _edge_columns(readings)
+    kept = times.shape[1]
+    dropped = 0
+    if kept > MAX_EDGES:
+        dropped = int(np.count_nonzero(~np.isnan(times[0, MAX_EDGES:])))
+        kept = MAX_EDGES
+        angle, speed, times = angle[:, :kept], speed[:, :kept], times[:, :kept]
+    if times.dtype != _F8 or angle.dtype != _F8 or speed.dtype != _F8:
+        angle, speed, times = (a.astype(_F8) for a in (angle, speed, times))
+    current = readings.shift_motor_current_a
+    pad = _EDGE_PADS[kept]
+    head = _READINGS_HEAD.pack(*[v.item(0) for v in _scalar_readings(readings)],
+                               _NAN if current is None else current.item(0), kept)
+    return b"".join((head, angle[0].tobytes(), pad, speed[0].tobytes(), pad, times[0].tobytes(), pad)), dropped
 
 
 def unpack_readings(time_s: float, payload: tuple) -> Readings:
-    """The :class:`~nsamt_mj.interfaces.Readings` (a batch of one) of a READINGS packet's payload."""
+    """The :class:`~nsamt_mj.interfaces.Readings` (a batch of one) of a READINGS packet's payload: each scalar a
+    (1,) view of one array of them, each edge column a (1, width) view of one array of the edges."""
     n = len(READING_FIELDS)
-    scalars = {name: np.array([payload[i]]) for i, name in enumerate(READING_FIELDS)}
+    scalars = np.array(payload[:n])
     width = payload[n]
-    edges = np.asarray(payload[n + 1:]).reshape(len(EDGE_FIELDS), MAX_EDGES)[:, :width]
-    return Readings(time_s=time_s, **scalars, **{name: edges[i][None, :].copy() for i, name in enumerate(EDGE_FIELDS)})
+    edges = np.array(payload[n + 1:]).reshape(len(EDGE_FIELDS), 1, MAX_EDGES)[:, :, :width]
+    return Readings(time_s, scalars[0:1], scalars[1:2], scalars[2:3], scalars[3:4], scalars[4:5], edges[0], edges[1],
+                    edges[2], scalars[5:6], scalars[6:7], scalars[7:8])
 
 
 def merged_readings(time_s: float, payloads: list[tuple]) -> Readings:
@@ -246,41 +261,49 @@ class Link:
         if sys.platform.startswith("linux"):
             self.sock.setsockopt(socket.SOL_SOCKET, SO_TIMESTAMPNS, 1)
         self.sock.setblocking(False)
+        self._ready = select.poll() if hasattr(select, "poll") else None
+        if self._ready is not None:
+            self._ready.register(self.sock, select.POLLIN)
         self.port = self.sock.getsockname()[1]
         self.peer = (HOST, peer_port)
         self.malformed = 0
         self.send_errors = 0
 
     def send(self, kind: Kind, seq: int, sim_time_s: float, payload: tuple | bytes, flags: int = 0) -> int:
-        """Send one packet; returns its ``sent_ns`` stamp."""
+        """Send one packet (:func:`encode`); returns its ``sent_ns`` stamp."""
         sent_ns = time.time_ns()
+        body = payload if type(payload) is bytes else _BODY[kind].pack(*payload)
         try:
-            self.sock.sendto(encode(kind, seq, sim_time_s, payload, flags, sent_ns), self.peer)
+            self.sock.sendto(_HEADER.pack(MAGIC, VERSION, kind, flags, seq, sent_ns, sim_time_s) + body, self.peer)
         except OSError:
             # Nobody listening yet (ICMP port unreachable on loopback) or a full buffer: a lost packet, counted.
             self.send_errors += 1
         return sent_ns
 
     def poll(self) -> list[Packet]:
-        """All packets waiting now, oldest first (non-blocking)."""
+        """All packets waiting now, oldest first (non-blocking). After each packet the socket is asked whether
+        another is waiting (a poll without timeout), which is cheaper than the failing receive that would say no."""
         out = []
+        recvmsg, ready = self.sock.recvmsg, None if self._ready is None else self._ready.poll
         while True:
             try:
-                data, anc, _, _ = self.sock.recvmsg(_RECV_BYTES, socket.CMSG_SPACE(16))
+                data, anc, _, _ = recvmsg(_RECV_BYTES, _ANCILLARY_BYTES)
             except (BlockingIOError, InterruptedError):
                 return out
             except ConnectionRefusedError:
                 continue  # the ICMP of an earlier send to a closed port: not a packet
-            recv_ns = time.time_ns()
+            recv_ns = None
             for level, typ, d in anc:
                 if level == socket.SOL_SOCKET and typ == SO_TIMESTAMPNS and len(d) >= 16:
-                    s, ns = struct.unpack_from("qq", d)
+                    s, ns = _TIMESPEC.unpack_from(d)
                     recv_ns = s * 1_000_000_000 + ns
-            pkt = decode(data, recv_ns)
+            pkt = decode(data, time.time_ns() if recv_ns is None else recv_ns)
             if pkt is None:
                 self.malformed += 1
             else:
                 out.append(pkt)
+            if ready is not None and not ready(0):
+                return out
 
     def wait(self, timeout_s: float) -> list[Packet]:
         """Packets arriving within ``timeout_s`` (returns as soon as there are any)."""

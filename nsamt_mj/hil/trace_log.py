@@ -7,6 +7,8 @@ so the two can be compared column by column (tested bit for bit on the same run)
 
 from __future__ import annotations
 
+import operator
+
 import numpy as np
 
 from nsamt_mj.driveline import sleeve_travel_m
@@ -27,6 +29,8 @@ _QVEL = {"shift_shaft_velocity_rad_per_s": "shift_shaft", "sleeve_velocity_m_per
 _CTRL = {"shift_voltage_v": "shift_motor", "drive_torque_demand_n_m": "drive_motor", "road_load_n_m": "road_load",
          "sleeve_disturbance_n": "sleeve_disturbance"}
 _ACT = {"shift_current_a": "shift_motor", "drive_torque_n_m": "drive_motor"}
+_record_fields = operator.attrgetter("qpos", "qvel", "ctrl", "act")
+"""The record fields the log gathers from, in the order of ``StepLog._fields``."""
 
 
 class StepLog:
@@ -54,8 +58,9 @@ class StepLog:
 
         self._time = np.full((nticks, substeps), 0.0)
         # Per record field: the log's column names, their addresses in the field, and a (nticks, substeps, n) log
-        # of them, written with one gather a tick.
-        self._fields = [(names, [addr[key] for key in keys], columns(len(names)))
+        # of them, written with one gather a tick (into the log: ``take`` with ``out``; the addresses are valid, so
+        # "clip" never clips and saves the buffered copy of "raise").
+        self._fields = [(names, np.array([addr[key] for key in keys], np.intp), columns(len(names)))
                         for names, keys, addr in ((tuple(_QPOS), _QPOS.values(), index.qpos),
                                                   (tuple(_QVEL), _QVEL.values(), index.qvel),
                                                   (tuple(_CTRL), _CTRL.values(), index.ctrl),
@@ -68,9 +73,8 @@ class StepLog:
             return
         k = self.ticks
         self._time[k] = record.time_s
-        for source, (_, addresses, out) in zip((record.qpos, record.qvel, record.ctrl, record.act), self._fields,
-                                               strict=True):
-            out[k] = source[0][:, addresses]
+        for source, (_, addresses, out) in zip(_record_fields(record), self._fields, strict=True):
+            source[0].take(addresses, 1, out[k], "clip")
         if record.commands.signals:
             self.set_signals(k, {n: float(np.asarray(v).reshape(-1)[0]) for n, v in record.commands.signals.items()})
         self.ticks += 1
