@@ -49,11 +49,6 @@ from nsamt_mj.sim import REFERENCE_SIGNALS, ClosedLoop, net_contact_wrench, refe
 CLASH_QUIET_S = 0.002
 """Time below the clash threshold that ends a clash episode [s]."""
 
-VEHICLE_BLOCK_TICKS = 8
-"""Ticks whose half-shaft torque and acceleration the recorder collects before it filters them and updates the vehicle
-metrics (one jerk filter call and one set of reductions per block instead of per tick; the same numbers: the filter
-is a recursion over the steps, the rest maxima, minima and first/last steps)."""
-
 INTERRUPTION_TORQUE_FRACTION = 0.5
 """The torque counts as interrupted while the half-shafts carry less than this fraction of their torque at the shift
 command: half the driving torque is where the occupants notice the loss of pull (the "torque hole")."""
@@ -117,13 +112,6 @@ def _batch_rows(r: np.ndarray | slice, sel: np.ndarray) -> np.ndarray:
     return sel if isinstance(r, slice) else r[sel]
 
 
-def _same_rows(a: np.ndarray | slice, b: np.ndarray | slice) -> bool:
-    """Whether two of a tick's row selections (every row as a slice, or an index array) are the same rows."""
-    if isinstance(a, slice) or isinstance(b, slice):
-        return isinstance(a, slice) and isinstance(b, slice)
-    return len(a) == len(b) and bool((a == b).all())
-
-
 class ContactMetricsRecorder:
     """Observer accumulating :class:`ContactMetrics` of ring ``target_ring`` at every physics step.
 
@@ -172,13 +160,6 @@ class ContactMetricsRecorder:
         self._below_first, self._below_last = np.full(n, np.nan), np.full(n, np.nan)
         self._below_now = np.zeros(n, bool)
         self._clunk = np.zeros(n)
-        # The vehicle's block: half-shaft torque and acceleration of the rows ``_block_rows`` at the steps filled so
-        # far (``_block_steps``), and their times.
-        width = VEHICLE_BLOCK_TICKS * loop.substeps
-        self._block_torque, self._block_acc = np.empty((n, width)), np.empty((n, width))
-        self._block_time = np.empty(width)
-        self._block_rows: np.ndarray | slice = slice(None)
-        self._block_nrows = self._block_steps = 0
         self._tips_t, self._flanks_t = np.full(n, np.nan), np.full(n, np.nan)
         self._tips_dtheta, self._tips_domega, self._tips_df = (np.full(n, np.nan) for _ in range(3))
         self.output_inertia_kg_m2 = output_inertia_kg_m2(params)
@@ -327,32 +308,10 @@ class ContactMetricsRecorder:
         self._tips_df[rows] = record.ctrl[rows, step, self._road] / self.output_inertia_kg_m2
 
     def _vehicle(self, record: TickRecord, r: np.ndarray | slice) -> None:
-        """The tick's half-shaft torque and acceleration into the vehicle's block (filtered and reduced when it is full
-        or the rows change: :meth:`_vehicle_block`)."""
+        """The low-passed acceleration's extremes, the jerk's peak and the torque interruption, from the command on."""
         torque, acc = vehicle_motion(self.vehicle, self.loop.index, record.qpos, record.qvel, record.ctrl, r)
-        j, s = self._block_steps, len(record.time_s)
-        if j and not (j + s <= len(self._block_time) and _same_rows(self._block_rows, r)):
-            self._vehicle_block()
-            j = 0
-        m = len(torque)
-        self._block_torque[:m, j:j + s] = torque
-        self._block_acc[:m, j:j + s] = acc
-        self._block_time[j:j + s] = record.time_s
-        self._block_rows, self._block_nrows, self._block_steps = r, m, j + s
-        if j + s == len(self._block_time):
-            self._vehicle_block()
-
-    def _vehicle_block(self) -> None:
-        """The low-passed acceleration's extremes, the jerk's peak and the torque interruption, from the command on,
-        over the vehicle's block (then emptied)."""
-        n, r = self._block_steps, self._block_rows
-        if not n:
-            return
-        self._block_steps = 0
-        m = self._block_nrows
-        torque, time_s = self._block_torque[:m, :n], self._block_time[:n]
-        filtered, jerk = self._jerk.step_rows(self._block_acc[:m, :n], r)
-        shifting = time_s >= self.command_s  # (nstep,), the same for every simulation
+        filtered, jerk = self._jerk.step_rows(acc, r)
+        shifting = record.time_s >= self.command_s  # (nstep,), the same for every simulation
         if not shifting.any():
             self._below_now[r] = False
             return
@@ -384,18 +343,17 @@ class ContactMetricsRecorder:
                 first &= any_below
             if first.any():
                 rows = _batch_rows(r, first)
-                self._below_first[rows] = time_s[below[first].argmax(axis=1)] - self.dt
+                self._below_first[rows] = record.time_s[below[first].argmax(axis=1)] - self.dt
                 self._open_below = bool(np.isnan(self._below_first).any())
         if every_below:
-            self._below_last[r] = time_s[-1]
+            self._below_last[r] = record.time_s[-1]
             self._below_now[r] = True
             return
         last_step = below.shape[1] - 1 - below[:, ::-1].argmax(axis=1)
-        self._below_last[r] = np.where(any_below, time_s[last_step], self._below_last[r])
+        self._below_last[r] = np.where(any_below, record.time_s[last_step], self._below_last[r])
         self._below_now[r] = below[:, -1]
 
     def result(self) -> ContactMetrics:
-        self._vehicle_block()
         cnt = np.maximum(self._count, 1)
         rms = np.where(self._count > 0, np.sqrt(self._sq / cnt) * 1e3, np.nan)
         rms_true = np.where(self._count > 0, np.sqrt(self._sq_true / cnt) * 1e3, np.nan)
