@@ -203,9 +203,10 @@ class ContactMetricsRecorder:
         self._tips(record, xi, xi_rows, xi_max, r)
         # A simulation whose target-ring sensor found no contact in the tick has force and torque ±0 at every step
         # (MuJoCo's contact sensor clears its outputs before it sums the contacts it finds): its peaks and clash
-        # episodes stay, its tick's mean |torque| is 0. Only the others' wrench is read. Where the loop stepped every
-        # one of them without collision detection (the contact gate's) none found a contact.
-        if self.loop.detection_off[r].all():
+        # episodes stay, its tick's mean |torque| is 0. Only the others' wrench is read. Where the record says that
+        # every one of them stepped without collision detection (the contact gate's) none found a contact.
+        off = record.detection_off
+        if off is not None and off[r].all():
             touching = None
             self._final_t[r] = 0.0
         else:

@@ -135,7 +135,7 @@ class ContactGate:
         # included) need the full check; the others are free whatever their angles.
         if not gated.any():
             return np.zeros(len(gated), bool)
-        # max |x| < tips: every step inside both rings' reach (a NaN maximum is not).
+        # max |x| < tips: short of both rings' tips at every step, out of either ring's reach (a NaN maximum is not).
         near = gated & ~(np.abs(qpos[..., self.index.qpos["sleeve"]]).max(axis=1) < self.tips_m)
         if near.any():
             near[near] = ~self.free(qpos[near]).all(axis=1)
@@ -364,7 +364,7 @@ class ClosedLoop:
                         reasons[i] = reasons[i] or f"MuJoCo error at t = {t0 + period:.6f} s: {b.error(int(i))}"
             times = t0 + self._step_offsets_s
             record = TickRecord(times, full["qpos"], full["qvel"], full["act"], full["ctrl"], full["sensordata"],
-                                full.get("xpos"), full.get("xquat"), cmd, active & ~failed)
+                                full.get("xpos"), full.get("xquat"), cmd, active & ~failed, self.detection_off)
             steps += self.substeps
             if self.sensors is not None:
                 self._observe_sensors(times, full["sensordata"])
@@ -592,9 +592,9 @@ def vehicle_columns(vehicle: VehicleCoefficients, jerk: JerkFilter, index: Index
     """The vehicle's longitudinal motion at every recorded state, (nsim, nstep) each (:data:`VEHICLE_COLUMNS`).
 
     qpos, qvel, ctrl (nsim, nstep, ·) as the rollout records them; ``jerk`` is advanced by the block (its rows
-    not ``active`` (nsim,) keep their state). The acceleration is computed from the state
-    (:class:`~nsamt_mj.driveline.VehicleCoefficients`), not differenced; the filtered acceleration and the jerk
-    are :class:`~nsamt_mj.driveline.JerkFilter`'s.
+    not ``active`` (nsim,) keep their state, and their filtered acceleration and jerk columns are NaN). The
+    acceleration is computed from the state (:class:`~nsamt_mj.driveline.VehicleCoefficients`), not differenced;
+    the filtered acceleration and the jerk are :class:`~nsamt_mj.driveline.JerkFilter`'s.
     """
     torque, acc = vehicle_motion(vehicle, index, qpos, qvel, ctrl)
     filtered, jerk_m_per_s3 = jerk.step(acc, active)
