@@ -163,18 +163,28 @@ def test_packed_signals_are_the_reference_packing_exactly():
         assert struct.pack(f"<{len(values)}d", *values) == struct.pack(f"<{len(ref_values)}d", *ref_values)
 
 
-def test_the_link_delivers_every_waiting_packet_in_order_with_kernel_times():
+def test_the_link_delivers_every_waiting_packet_in_order_as_it_was_sent():
+    """Every field of a sent packet arrives as sent (a measurement, a command with a flag, a stop), oldest first;
+    a datagram that is no packet is counted, not delivered; the receive time is not before the send time."""
     a, b = protocol.Link(0, 0), protocol.Link(0, 0)
     a.peer, b.peer = (protocol.HOST, b.port), (protocol.HOST, a.port)
     try:
         assert b.poll() == []
-        for seq in range(3):
-            a.send(protocol.Kind.MEAS, seq, 0.001 * seq, tuple(float(i) for i in range(len(protocol.MEAS_FIELDS))))
+        meas = tuple(0.5 * i - 1.0 for i in range(len(protocol.MEAS_FIELDS)))
+        mask, values = protocol.pack_signals({"sleeve_reference_m": np.array([1.25e-3])})
+        cmd = (3.5, -12.0, mask, *values)
+        sent = [(protocol.Kind.MEAS, 0, 0.0, meas, 0), (protocol.Kind.MEAS, 1, 0.001, meas[::-1], 0),
+                (protocol.Kind.CMD, 1, 0.001, cmd, protocol.FLAG_DONE), (protocol.Kind.STOP, 7, 0.25, (2,), 0)]
+        stamps = [a.send(kind, seq, t, payload, flags) for kind, seq, t, payload, flags in sent]
         b.sock.sendto(b"garbage", (protocol.HOST, b.port))
         time.sleep(0.05)
         got = b.poll()
-        assert [p.seq for p in got] == [0, 1, 2] and b.malformed == 1
-        assert all(p.recv_ns >= p.sent_ns for p in got)
+        assert b.malformed == 1 and len(got) == len(sent)
+        for p, (kind, seq, t, payload, flags), sent_ns in zip(got, sent, stamps, strict=True):
+            assert (p.kind, p.seq, p.sim_time_s, p.flags, p.sent_ns) == (kind, seq, t, flags, sent_ns)
+            assert struct.pack(f"<{len(p.payload)}d", *map(float, p.payload)) == \
+                struct.pack(f"<{len(payload)}d", *map(float, payload))
+            assert p.recv_ns >= p.sent_ns
         assert b.poll() == []
     finally:
         a.close()

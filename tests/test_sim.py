@@ -162,7 +162,8 @@ def test_the_loops_rollout_records_what_batch_rollout_records(monkeypatch):
     assert len(ours) == len(reference) == 20
     for a, b in zip(ours, reference, strict=True):
         assert a.keys() == b.keys()
-        assert all(np.array_equal(a[k], b[k]) for k in a)
+        for k in a:
+            assert a[k].dtype == b[k].dtype and a[k].shape == b[k].shape and a[k].tobytes() == b[k].tobytes(), k
 
 
 def test_a_mujoco_whose_batch_internals_differ_takes_the_public_rollout(monkeypatch):

@@ -272,9 +272,8 @@ class Link:
     def send(self, kind: Kind, seq: int, sim_time_s: float, payload: tuple | bytes, flags: int = 0) -> int:
         """Send one packet (:func:`encode`); returns its ``sent_ns`` stamp."""
         sent_ns = time.time_ns()
-        body = payload if type(payload) is bytes else _BODY[kind].pack(*payload)
         try:
-            self.sock.sendto(_HEADER.pack(MAGIC, VERSION, kind, flags, seq, sent_ns, sim_time_s) + body, self.peer)
+            self.sock.sendto(encode(kind, seq, sim_time_s, payload, flags, sent_ns), self.peer)
         except OSError:
             # Nobody listening yet (ICMP port unreachable on loopback) or a full buffer: a lost packet, counted.
             self.send_errors += 1
