@@ -128,9 +128,10 @@ class KinematicFilter:
       jerk_density: q [rad²/s⁵], one for all or one per filter (nsim,).
       x0: initial states (nsim, 3); p0: initial covariances (nsim, 3, 3) or (3, 3); time_s: their time (nsim,).
 
-    :meth:`predict` and :meth:`update` work on the filters of a mask; :meth:`rows`, :meth:`propagate`,
-    :func:`joseph_update` and :meth:`set_rows` are their steps, for a caller that predicts and updates the same
-    rows at once (only the rows a sample reaches are computed: each row's numbers do not depend on the others).
+    :meth:`predict` and :meth:`update` work on the filters of a mask (the plain steps, which the tests hold the
+    estimator's to); :meth:`rows`, :meth:`propagate` and :func:`joseph_update` are the steps of a caller that
+    predicts and updates the same rows at once, only the rows a sample reaches, filters that share a covariance
+    computed once (``shared``).
     """
 
     def __init__(self, nsim: int, jerk_density: float | np.ndarray, x0: np.ndarray, p0: np.ndarray,
@@ -316,8 +317,9 @@ class DrivelineEstimator:
         self._shared = np.concatenate([np.zeros(nsim, int), np.arange(1, nsim + 1)])
         """each filter's row among ``_p_rows``."""
         self.filters: KinematicFilter | None = None
-        """both sides' filters in one batch (they are independent; one array operation serves both): rows
-        [0, nsim) the drive motor's, [nsim, 2 nsim) the output shaft's."""
+        """both sides' filters in one batch (one array operation serves both): rows [0, nsim) the drive motor's,
+        [nsim, 2 nsim) the output shaft's. The motor's rows share one covariance, kept in row 0 (``p[1:nsim]``
+        mirror it; :class:`Estimate`'s ``motor_cov`` is a read-only view of it)."""
         # Torque timeline: demand d_k held from tick time t_k; reports of the delivered torque at their times.
         self._demand_t: list[float] = []
         self._demand: list[np.ndarray] = []
@@ -331,7 +333,8 @@ class DrivelineEstimator:
         self._lag_log_a: np.ndarray | None = None
         """log of the fitted one-report decay, kept while no report adds to the sums."""
         self.torque_gain = np.ones(nsim)
-        """the motor's real torque gain κ̂ fitted to its acceleration (module docstring) [-] (nsim,)."""
+        """the motor's real torque gain κ̂ fitted to its acceleration (module docstring) [-] (nsim,); read-only
+        (the predictions use a factor made from it after each fit)."""
         self._free = np.zeros(nsim, bool)
         self._input_factor: np.ndarray | None = None
         """κ̂/J_in where the motor is free, 1/J_in elsewhere (nsim,): :meth:`_input_increment`'s factor."""
@@ -395,7 +398,7 @@ class DrivelineEstimator:
             rise = 1 - e
             gap_tau = gap * tau
             int1 = demand * seg + gap_tau * rise
-            int2 = demand * (seg**2 / 2) + gap_tau * (seg - tau * rise)  # (/2 is exact wherever it is taken)
+            int2 = demand * (seg**2 / 2) + gap_tau * (seg - tau * rise)  # (/2 is exact unless the product is subnormal)
             rest = t_b - (t + seg)
             # rest is 0 in the last segment: int1·0 adds a zero, which leaves the sum's bits as they are
             second += int2 + int1 * rest if rest != 0.0 else int2
@@ -416,6 +419,12 @@ class DrivelineEstimator:
     # ------------------------------------------------------------------------------------------ the tick
     def _start(self, r: Readings) -> None:
         n = self.nsim
+        t_m = np.asarray(r.motor_time_s, float)
+        if not (t_m == t_m.flat[0]).all():
+            # The motor's filters share one covariance because they share the resolver's sample times (one
+            # resolver clock for the batch, as the sensor models and the bench give): it is the step's t_m too.
+            raise ParameterError(f"Readings.motor_time_s = {t_m!r}; valid: one finite resolver sample time for "
+                                 f"every simulation of the batch")
         w_m, w_o = self._w0
         m0 = np.stack([r.motor_angle_rad, w_m, np.zeros(n)], axis=1)
         o_angle = np.where(np.isnan(r.output_angle_rad[:, 0]), 0.0, r.output_angle_rad[:, 0])
@@ -427,7 +436,7 @@ class DrivelineEstimator:
         po[has_edge, 0, 0] = self.edge_var + IDEAL_NOISE**2
         self.filters = KinematicFilter(2 * n, np.repeat([MOTOR_JERK_DENSITY, OUTPUT_JERK_DENSITY], n),
                                        np.concatenate([m0, o0]), np.concatenate([np.broadcast_to(pm, (n, 3, 3)), po]),
-                                       np.concatenate([np.broadcast_to(r.motor_time_s, (n,)), o_time]))
+                                       np.concatenate([np.full(n, t_m.flat[0]), o_time]))
         self._p_q = self.filters.q[self._p_rows]
         self._report_t = float(r.drive_torque_time_s[0])
         self._report = r.drive_torque_n_m.copy()
@@ -463,8 +472,9 @@ class DrivelineEstimator:
         # Output side: every delivered edge in time order (the angle of its tooth at the edge's time); the motor's
         # resolver sample with the first. Only the filters a sample reaches are computed (rows: the motor's
         # [0, n) with the first edges, the output's n + the simulations with an edge).
-        # The motor's filters all have one covariance (the same prior, steps and variance): it is computed in their
-        # first row's alone (P rows: 0 and the output's; ``shared`` maps the state rows onto them).
+        # The motor's filters all have one covariance (the same prior, variance and steps: one resolver sample time
+        # for the batch, checked at the start): it is computed in their first row alone (P rows: 0 and the
+        # output's; ``shared`` maps the state rows onto them).
         motor_z = self.motor_var + IDEAL_NOISE**2
         edge_z = self.edge_var
         for j in range(r.output_time_s.shape[1]):

@@ -395,10 +395,11 @@ _CRUISE = 11
 
 
 class _RunUpSolver:
-    """ruckig's profiles from a start to neutral at a crossing speed v, as
-    :meth:`~nsamt_mj.controllers.trajectory.SegmentPlanner.segment_lists` makes them (the same request, so the same
-    profile), with the limits, the target's position and acceleration and the start set only when they change: a
-    search asks for hundreds of speeds from one start, and setting ruckig's inputs costs more than solving."""
+    """The run-up from a start to neutral at a crossing speed v (:meth:`run_up`: its duration and whether it moves
+    forward only), from ruckig's profile for the request :meth:`~nsamt_mj.controllers.trajectory.SegmentPlanner.
+    segment_lists` makes (the same request, so the same profile), with the limits, the target's position and
+    acceleration and the start set only when they change: a search asks for hundreds of speeds from one start, and
+    setting ruckig's inputs costs more than solving."""
 
     def __init__(self, limits: SleeveLimits) -> None:
         self._otg, self._inp, self._traj = Ruckig(1), InputParameter(1), Trajectory(1)

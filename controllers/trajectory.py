@@ -132,7 +132,8 @@ class SleeveTrajectory:
         """[x, ẋ, ẍ, x'''] (nsim, 4) [m, m/s, m/s², m/s³] of each trajectory at its own time t (nsim,) [s]."""
         t = np.array(t, dtype=float)
         key = t.tobytes()
-        if key == self._sampled_at:  # the TCU's strategy and its tracker sample one trajectory at one tick's times
+        # The TCU's strategy and its tracker sample one trajectory at one tick's times.
+        if t.shape == (self.nsim,) and key == self._sampled_at:
             return self._sampled.copy()
         if t.shape != (self.nsim,) or np.count_nonzero(np.isfinite(t)) != self.nsim:
             t = batch_array("t", t, (self.nsim,))  # the error

@@ -553,12 +553,20 @@ def test_earliest_arrival_of_some_simulations_is_theirs_of_all_bit_for_bit():
     assert ctl.earliest_arrival(t[:1], v[:1], x[:1], df[:1], sims=np.array([0])).shape == (1,)
 
 
+def _plain_min_time_s(v, x, a):
+    """The minimum time as first written (Eq. 20-22, its switch left out): the reference of the shared parts."""
+    s = x + v * np.abs(v) / (2.0 * a)
+    sign = -bang_bang._signed_sign(s, v)
+    r = np.sqrt(np.maximum(0.5 * v * v - sign * a * x, 0.0))
+    return np.maximum((2.0 * r - sign * v) / a, 0.0)
+
+
 def _plain_best_gap(v, d, th, p, a):
     """The best gap as first written: each candidate gap's minimum time by its own call (the reference)."""
     q = d + v * np.abs(v) / (2.0 * a)
     k_lo = np.floor((q - th) / p)
-    t_lo = bang_bang._min_time(v, d - (th + k_lo * p), a).time_s
-    t_hi = bang_bang._min_time(v, d - (th + (k_lo + 1) * p), a).time_s
+    t_lo = _plain_min_time_s(v, d - (th + k_lo * p), a)
+    t_hi = _plain_min_time_s(v, d - (th + (k_lo + 1) * p), a)
     hi = (t_hi < t_lo) | ((t_hi == t_lo) & (v >= 0))
     k = np.where(hi, k_lo + 1, k_lo)
     return k.astype(np.int64), th + k * p, np.where(hi, t_hi, t_lo)
@@ -585,7 +593,8 @@ def test_both_gaps_and_profiles_made_in_one_pass_are_the_plain_formulas_bit_for_
     tau = rng.uniform(0.0, 0.05, n)
     tau[:20] = 0.0
     fixed = bang_bang._fixed_time(v, x, tau, a)
-    assert fixed.min_time_s.tobytes() == bang_bang._min_time(v, x, a).time_s.tobytes()
+    assert fixed.min_time_s.tobytes() == _plain_min_time_s(v, x, a).tobytes()
+    assert bang_bang._min_time(v, x, a).time_s.tobytes() == _plain_min_time_s(v, x, a).tobytes()
     targets = np.stack([x - PITCH, x + 0.3 * PITCH])
     pair, pair_feasible = bang_bang._least_peak(v, targets, tau, a)
     for row in range(2):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -11,6 +12,7 @@ from filterpy.kalman import KalmanFilter
 
 from nsamt_mj import driveline
 from nsamt_mj.controllers.estimator import DrivelineEstimator, KinematicFilter, white_jerk_covariance
+from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.sensor_models import SensorModels, StepAngles, Truth
 
@@ -364,3 +366,13 @@ def test_each_simulations_estimate_is_bit_for_bit_its_own_estimators():
                               (batch.torque_lag_s[i], one.torque_lag_s[0]),
                               (batch.torque_gain[i], one.torque_gain[0])):
                 assert np.array_equal(got, want), (k, i)
+
+
+@pytest.mark.parametrize("motor_time_s", [[0.0, -1e-4, 0.0], [0.0, np.nan, 0.0]], ids=["unequal", "NaN"])
+def test_readings_whose_simulations_have_their_own_resolver_times_are_refused(motor_time_s):
+    """The motor's filters share one covariance because the batch shares one resolver clock: readings that give
+    the simulations different resolver sample times are an error naming the field, not a silent wrong estimate."""
+    r = _readings(3, 1)[0]
+    est = DrivelineEstimator(P, 3, initial_output_speed_rad_per_s=np.full(3, 50.0))
+    with pytest.raises(ParameterError, match="motor_time_s"):
+        est.step(dataclasses.replace(r, motor_time_s=np.asarray(motor_time_s)))

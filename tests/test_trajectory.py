@@ -219,3 +219,17 @@ def test_sampling_again_at_the_same_times_gives_the_same_numbers():
         assert np.array_equal(again, want) and np.array_equal(want, _reference_sample(traj, times))
         again[:] = np.nan
         assert np.array_equal(traj.sample(times), want)
+
+
+def test_a_kept_sample_does_not_answer_times_of_another_shape():
+    """The last result is reused only for times of the batch's shape: a scalar or a (2, 2) array with the same
+    bytes is refused, as on a fresh trajectory."""
+    one = plan_move(np.zeros(1), np.full(1, X_END), limits=LIMITS)
+    one.sample(np.array([0.003]))
+    with pytest.raises(ParameterError, match="shape"):
+        one.sample(0.003)
+    four = plan_move(np.zeros(4), np.full(4, X_END), limits=LIMITS)
+    four.sample(np.full(4, 0.003))
+    for t in (np.full((2, 2), 0.003), np.full((4, 1), 0.003)):
+        with pytest.raises(ParameterError, match="shape"):
+            four.sample(t)
