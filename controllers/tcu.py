@@ -100,10 +100,11 @@ class Tcu:
         # bang-bang torque faster than the filter follows, and the alignment's feedback handles it as before.
         # In gear the output's acceleration is the drive torque's and the driveline's doing, so until the sleeve is
         # in neutral the TCU plans with its calibrated nominal road load (``driveline.road_load_n_m``).
-        machine = self.sequencer.machine
-        if machine.count(SYNCHRONIZE_I) or machine.count(ENGAGE_I):
-            ph = machine.phase
-            neutral = (ph == SYNCHRONIZE_I) | (ph == ENGAGE_I)
+        # Decided from the phase array itself, not from the phase machine's counts: those are recounted only when the
+        # sequencer steps, and a phase written directly (``PhaseMachine.recount``) would leave them stale here.
+        ph = self.sequencer.machine.phase
+        neutral = (ph == SYNCHRONIZE_I) | (ph == ENGAGE_I)
+        if neutral.any():
             measured = -est.output[:, 2] * self.output_inertia_kg_m2 * np.sign(est.output[:, 1])
             self.sequencer.road_load_n_m = np.where(neutral, measured, self.params.driveline.road_load_n_m)
         else:

@@ -410,3 +410,41 @@ def test_phase_counts_and_pending_marks_follow_every_change():
     machine.phase[:] = ShiftPhase.DONE  # written directly: counted again when asked to
     machine.recount()
     assert machine.count(ShiftPhase.DONE) == 6
+
+
+def test_the_tcu_gives_a_directly_written_neutral_phase_the_measured_road_load(monkeypatch):
+    """The TCU plans with the measured road load wherever the sleeve is in neutral. It reads that from the phase
+    array, so a phase written directly (as above, without ``recount``) gets the measured load on the next tick,
+    the same as after a recount, and not the nominal one the phase machine's stale counts would give."""
+    from nsamt_mj.controllers.phases import SYNCHRONIZE_I
+    from nsamt_mj.controllers.tcu import Tcu
+    from nsamt_mj.interfaces import Commands
+    from nsamt_mj.params import controller_view
+    from nsamt_mj.sensor_models import SensorModels, Truth
+
+    n, w, decel = 2, P.driveline.output_speed_rad_per_s, 40.0
+
+    def truth(t):
+        return Truth(t, np.full(n, w * t - 0.5 * decel * t * t), np.full(n, w - decel * t), np.zeros(n),
+                     np.zeros(n), np.zeros(n), np.zeros(n))
+
+    def road_load_after_write(recount):
+        seq = ShiftSequencer(controller_view(P), n, "active")
+        tcu = Tcu.after_driving(seq, np.full(n, w))
+        sensors = SensorModels(P, n)
+        sensors.reset(truth(0.0))
+        period = P.simulation.control_period_s
+        for k in range(5):
+            tcu.step(sensors.read(truth(k * period)))
+        seen = []
+        monkeypatch.setattr(seq, "step", lambda meas: (seen.append(seq.road_load_n_m.copy()),
+                                                       Commands(np.zeros(n), np.zeros(n)))[1])
+        seq.machine.phase[:] = SYNCHRONIZE_I  # written directly
+        if recount:
+            seq.machine.recount()
+        tcu.step(sensors.read(truth(5 * period)))
+        return seen[0]
+
+    direct, recounted = road_load_after_write(False), road_load_after_write(True)
+    assert direct.tobytes() == recounted.tobytes()
+    assert np.all(np.abs(direct - P.driveline.road_load_n_m) > 1.0), direct  # measured, not the nominal load
