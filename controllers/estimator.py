@@ -128,10 +128,11 @@ class KinematicFilter:
       jerk_density: q [rad²/s⁵], one for all or one per filter (nsim,).
       x0: initial states (nsim, 3); p0: initial covariances (nsim, 3, 3) or (3, 3); time_s: their time (nsim,).
 
-    :meth:`predict` and :meth:`update` work on the filters of a mask (the plain steps, which the tests hold the
-    estimator's to); :meth:`rows`, :meth:`propagate` and :func:`joseph_update` are the steps of a caller that
-    predicts and updates the same rows at once, only the rows a sample reaches, filters that share a covariance
-    computed once (``shared``).
+    :meth:`predict` and :meth:`update` (through :meth:`set_rows`) work on the filters of a mask: they are the plain
+    steps, which the tests hold the estimator's to, and :class:`DrivelineEstimator` does not call them.
+    :meth:`rows`, :meth:`propagate` and :func:`joseph_update` are the steps of a caller that predicts and updates
+    the same rows at once, only the rows a sample reaches, filters that share a covariance computed once
+    (``shared``).
     """
 
     def __init__(self, nsim: int, jerk_density: float | np.ndarray, x0: np.ndarray, p0: np.ndarray,
@@ -143,7 +144,7 @@ class KinematicFilter:
         self.t = np.broadcast_to(np.asarray(time_s, float), (nsim,)).copy()
 
     def rows(self, rows: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, float | np.ndarray]:
-        """(x, P, q) of the filters ``rows`` (an index array, sorted; all if None: the arrays themselves)."""
+        """(x, P, q) of the filters ``rows`` (a sorted index array or a slice; all if None: the arrays themselves)."""
         if rows is None:
             return self.x, self.p, self.q
         return self.x[rows], self.p[rows], self.q if np.ndim(self.q) == 0 else self.q[rows]
@@ -187,14 +188,15 @@ class KinematicFilter:
         self.set_rows(rows, x, p, np.maximum(time_s, t))
 
     def update(self, row: int, z: np.ndarray, variance: np.ndarray | float, mask: np.ndarray | None) -> None:
-        """Measurement z (nsim,) of state component ``row`` with ``variance``, for the filters in ``mask`` (all if
-        None)."""
+        """Measurement z (nsim,) or one for all of state component ``row`` with ``variance`` (one for all, (1,) or
+        (nsim,)), for the filters in ``mask`` (all if None)."""
         rows = None if mask is None else np.flatnonzero(mask)
         x, p, _ = self.rows(rows)
         t = self.t if rows is None else self.t[rows]
         if rows is not None:
-            z = z[rows]
-            variance = variance if np.ndim(variance) == 0 else variance[rows]
+            z = np.broadcast_to(np.asarray(z, float), (self.nsim,))[rows]
+            if np.ndim(variance) != 0:
+                variance = np.broadcast_to(np.asarray(variance, float), (self.nsim,))[rows]
         x, p = joseph_update(x, p, row, z, variance)
         self.set_rows(rows, x, p, t)
 
@@ -221,8 +223,13 @@ def joseph_update(x: np.ndarray, p: np.ndarray, row: int, z: np.ndarray, varianc
 class Estimate:
     """Both sides' estimated state at one instant ``time_s`` (nsim,), with covariances.
 
-    ``motor``/``output``: (nsim, 3) of (θ [rad], ω [rad/s], a [rad/s²]); ``motor_std``/``output_std`` likewise.
+    ``motor``/``output``: (nsim, 3) of (θ [rad], ω [rad/s], a [rad/s²]); ``motor_cov``/``output_cov``: (nsim, 3, 3)
+    their covariances; ``motor_std``/``output_std`` (nsim, 3) the standard deviations, computed from those.
     The relative state towards a ring of ratio i follows from :meth:`relative`.
+
+    From :meth:`DrivelineEstimator.at`, ``motor_cov`` is a read-only broadcast view of one (3, 3) matrix, the same
+    memory for every row: the batch shares one resolver clock, so every simulation's motor filter has the same
+    covariance. Writing into it raises; copy it to change it.
     """
 
     time_s: np.ndarray

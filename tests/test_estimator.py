@@ -243,27 +243,47 @@ def test_update_is_bit_for_bit_the_plain_joseph_form():
             assert np.array_equal(every.x, x0 + k * (z - x0[:, row])[:, None]) and np.array_equal(every.p, want_p)
 
 
-def _plain_masked_predict(kf: KinematicFilter, time_s: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, ...]:
-    """The masked prediction written plainly: every row propagated, the rows outside the mask kept."""
+def test_a_masked_update_takes_one_measurement_or_variance_for_all():
+    """update with a mask takes a scalar z and a scalar or (1,) variance as one for every filter, the same
+    numbers as those values given per filter."""
+    rng = np.random.default_rng(6)
+    n = 4
+    mask = np.array([False, True, False, True])
+    for z, var in ((0.5, 1e-6), (0.5, np.array([1e-6])), (np.full(n, 0.5), np.array([1e-6]))):
+        kf = _random_filter(rng, n)
+        full = KinematicFilter(n, 2e7, kf.x, kf.p, kf.t)
+        kf.update(0, z, var, mask)
+        full.update(0, np.full(n, 0.5), np.full(n, 1e-6), mask)
+        assert kf.x.tobytes() == full.x.tobytes() and kf.p.tobytes() == full.p.tobytes()
+
+
+def _plain_masked_predict(kf: KinematicFilter, time_s: np.ndarray, mask: np.ndarray,
+                          input_increment: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+    """The masked prediction written plainly: every row propagated, the known input added to the first rows
+    (``input_increment`` (m, 3)), the rows outside the mask kept."""
     h = np.where(mask, np.maximum(time_s - kf.t, 0.0), 0.0)
-    x, p = kf.propagate(kf.x, kf.p, h)
+    x, p = _reference_propagate(kf.q, kf.x, kf.p, h)
+    if input_increment is not None:
+        x[:len(input_increment)] += input_increment
     return (np.where(mask[:, None], x, kf.x), np.where(mask[:, None, None], p, kf.p),
             np.where(mask, np.maximum(time_s, kf.t), kf.t))
 
 
 def test_masked_prediction_computes_only_its_rows_bit_for_bit():
-    """predict with a mask gathers the rows it selects; their numbers are those of propagating every row."""
+    """predict with a mask gathers the rows it selects, and the known input's rows among them (an input of the
+    first m filters, m from none to all); their numbers are those of propagating every row."""
     rng = np.random.default_rng(3)
     for n in (1, 5, 64):
-        for _ in range(10):
+        for trial in range(10):
             kf = _random_filter(rng, n)
             kf.t = rng.uniform(0.0, 1e-3, n)
             time_s = rng.uniform(0.0, 2e-3, n)
             mask = rng.uniform(size=n) < 0.4
-            want = _plain_masked_predict(kf, time_s, mask)
-            kf.predict(time_s, mask)
+            inc = None if trial == 0 else rng.standard_normal((int(rng.integers(0, n + 1)), 3)) * 1e-3
+            want = _plain_masked_predict(kf, time_s, mask, inc)
+            kf.predict(time_s, mask, inc)
             for got, w in zip((kf.x, kf.p, kf.t), want, strict=True):
-                assert np.array_equal(got, w)
+                assert got.tobytes() == w.tobytes()
 
 
 def _plain_torque_integrals(est: DrivelineEstimator, t_a: float, t_b: float, torque_a: np.ndarray):
@@ -299,10 +319,9 @@ def test_torque_integrals_are_bit_for_bit_the_plain_formula():
         assert none is None and np.array_equal(first, want[0]) and np.array_equal(second, want[1])
 
 
-def _readings(n: int, ticks: int) -> list:
+def _readings(n: int, ticks: int, p: Params = P) -> list:
     """The sensor models' readings of n motors under a square-wave torque and decelerating output shafts of
     different speeds (so the simulations get their tone-wheel edges at different times, one or two a tick)."""
-    p = P
     dt, s_steps, period = p.simulation.timestep_s, p.simulation.substeps, p.simulation.control_period_s
     tau = p.drive_motor.torque_time_constant_s
     w_o = np.linspace(40.0, 190.0, n)
@@ -339,15 +358,20 @@ def _one(r, i: int):
     return type(r)(**values)
 
 
-def test_each_simulations_estimate_is_bit_for_bit_its_own_estimators():
+@pytest.mark.parametrize("sensors", [{}, {"mode": "ideal"}, {"can_delay_ticks": 2, "local_delay_ticks": 1}],
+                         ids=["realistic", "ideal", "delayed"])
+def test_each_simulations_estimate_is_bit_for_bit_its_own_estimators(sensors):
     """The estimator computes only the filters a tick's samples reach, gathered by row: each simulation's
-    numbers are those of an estimator of that simulation alone."""
+    numbers are those of an estimator of that simulation alone, with realistic sensors, with ideal ones (which
+    add the speed updates) and with the inverter's and the TCU's own inputs late."""
     n = 6
-    readings = _readings(n, 60)
-    assert any(np.count_nonzero(~np.isnan(r.output_time_s[:, -1])) not in (0, n) for r in readings)
+    p = P.replace(sensors=sensors)
+    readings = _readings(n, 60, p)
+    if p.sensors.mode != "ideal":
+        assert any(np.count_nonzero(~np.isnan(r.output_time_s[:, -1])) not in (0, n) for r in readings)
     free = np.arange(n) % 2 == 0
-    batch = DrivelineEstimator(P, n, initial_output_speed_rad_per_s=np.linspace(40.0, 190.0, n))
-    alone = [DrivelineEstimator(P, 1, initial_output_speed_rad_per_s=np.linspace(40.0, 190.0, n)[i:i + 1])
+    batch = DrivelineEstimator(p, n, initial_output_speed_rad_per_s=np.linspace(40.0, 190.0, n))
+    alone = [DrivelineEstimator(p, 1, initial_output_speed_rad_per_s=np.linspace(40.0, 190.0, n)[i:i + 1])
              for i in range(n)]
     for k, r in enumerate(readings):
         batch.set_motor_free(free)
@@ -365,7 +389,7 @@ def test_each_simulations_estimate_is_bit_for_bit_its_own_estimators():
                               (e.drive_torque_n_m[i], e1.drive_torque_n_m[0]),
                               (batch.torque_lag_s[i], one.torque_lag_s[0]),
                               (batch.torque_gain[i], one.torque_gain[0])):
-                assert np.array_equal(got, want), (k, i)
+                assert np.asarray(got).tobytes() == np.asarray(want).tobytes(), (k, i)
 
 
 @pytest.mark.parametrize("motor_time_s", [[0.0, -1e-4, 0.0], [0.0, np.nan, 0.0]], ids=["unequal", "NaN"])
