@@ -605,11 +605,22 @@ def test_both_gaps_and_profiles_made_in_one_pass_are_the_plain_formulas_bit_for_
 
 
 @pytest.mark.parametrize("later", [False, True], ids=["none plans", "some plan a few ticks"])
-def test_a_batch_without_fixed_time_plans_commands_its_rows_as_a_batch_with_them_bit_for_bit(later):
+def test_a_batch_without_fixed_time_plans_commands_its_rows_as_a_batch_with_them_bit_for_bit(later, monkeypatch):
     # Where no simulation applies a fixed-time plan (all at or past their plan's end, or idle) the command skips the
     # least-peak and fixed-time profiles, whose values only the rows before their plan's end use: the rows holding
     # in such a batch get the same bits as in a batch where other rows still plan, tick after tick (locked gaps,
-    # the last tick of a plan, holding, late, idle).
+    # the last tick of a plan, holding, late, idle). The least-peak gap's calls are counted: the holding batch
+    # skips them in some commands (the branch under test) and the full batch makes them in every command.
+    from nsamt_mj.controllers import alignment
+
+    calls = [0]
+    least_peak_gap = alignment._least_peak_gap
+
+    def counted(*args, **kwargs):
+        calls[0] += 1
+        return least_peak_gap(*args, **kwargs)
+
+    monkeypatch.setattr(alignment, "_least_peak_gap", counted)
     n = 24
     rng = np.random.default_rng(31)
     v, x = _random_states(32, n)
@@ -632,14 +643,20 @@ def test_a_batch_without_fixed_time_plans_commands_its_rows_as_a_batch_with_them
 
     rows = np.arange(n // 2, n)
     both, holding = controller(np.arange(n)), controller(rows)
+    skipped = planned = 0
     for k in range(30):
         t = k * DT
         w, th = v * (1.0 - k / 40), x + v * t
+        before = calls[0]
         got = holding.command(t, w[rows], th[rows], DISTURBANCE)
+        skipped += calls[0] == before
+        before = calls[0]
         want = both.command(t, w, th, DISTURBANCE)
+        planned += calls[0] > before
         assert got.tobytes() == want[rows].tobytes()
         for field in ("mode", "gap_index", "peak_accel_rad_per_s2", "feasible", "earliest_arrival_s",
                       "predicted_omega_rad_per_s", "predicted_delta_theta_rad", "torque_estimate_n_m"):
             assert getattr(holding.status, field).tobytes() == getattr(both.status, field)[rows].tobytes(), field
     assert (both.status.mode[: n // 2] == AlignmentMode.FIXED_TIME).any()
     assert {int(m) for m in holding.status.mode} >= {int(AlignmentMode.HOLD), int(AlignmentMode.IDLE)}
+    assert skipped >= (15 if later else 25) and planned == 30, (skipped, planned)
