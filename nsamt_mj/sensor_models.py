@@ -197,8 +197,11 @@ class _History:
         self.values[:] = value[:, :, None] + rate[:, :, None] * (self.times - time_s)[None, None, :]
 
     def append(self, times: np.ndarray, *values: np.ndarray) -> None:
-        """Samples at ``times`` (n ≤ ``keep``,), one (nsim, n) array per channel."""
+        """Samples at ``times`` (n,), one (nsim, n) array per channel; of more than ``keep`` only the last ``keep``
+        are taken (the others would leave the history at once)."""
         n, keep = len(times), self.keep
+        if n > keep:
+            times, values, n = times[n - keep:], tuple(v[:, n - keep:] for v in values), keep
         if self._end + n > len(self._times):
             self._times[:keep - n] = self._times[self._end - keep + n:self._end]
             self._values[:keep - n] = self._values[self._end - keep + n:self._end]
@@ -312,9 +315,8 @@ class SensorModels:
         # resolver_latency_s before it: of this tick's samples it can use only the last one at or before
         # (last − latency) and those after it; one more is kept so that a read up to a step early (a sample time
         # an ulp after the read's) interpolates the same neighbours as with every sample kept.
-        # (At most the history's length of them: a tick has fewer samples than it keeps, but a caller may pass more.)
-        first = max(int(times.searchsorted(times[-1] - self.p.resolver_latency_s, side="right")) - 2,
-                    len(times) - self._keep, 0)
+        # (A tick has fewer samples than the history keeps; of a longer block the history takes only its last ones.)
+        first = max(int(times.searchsorted(times[-1] - self.p.resolver_latency_s, side="right")) - 2, 0)
         self._inverter.append(times[first:], steps.motor_angle_rad[:, first:], steps.drive_torque_n_m[:, first:])
         self._last_sample_s = float(times[-1])
         self._add_edges(times, steps.output_angle_rad)

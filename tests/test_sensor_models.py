@@ -170,3 +170,31 @@ def test_torque_estimate_does_not_see_the_plant_gain():
 def test_bad_sim_ids_are_rejected():
     with pytest.raises(ParameterError, match="sim_ids"):
         SensorModels(P, 2, sim_ids=np.array([0.5, 1.0]))
+
+
+@pytest.mark.parametrize("ticks", [4, 9])
+def test_a_block_longer_than_the_history_reads_as_the_same_samples_tick_by_tick(ticks):
+    """observe takes one block of several ticks' samples, more than the inverter's history keeps: the history takes
+    its last samples, and the readings after it equal those after the same samples observed a tick at a time."""
+    w, n = np.array([60.0, 100.0, 160.0]), 3
+    p = P.replace(sensors={"can_delay_ticks": 0})  # the one read shows the inverter's samples, not the reset's
+    assert ticks * S > SensorModels(p, n)._keep
+
+    def truth(t: float) -> Truth:
+        return Truth(t, 0.013 + w * t, w.copy(), 2.5 * w * t, 2.5 * w, 0.02 * t + np.zeros(n), 30.0 + 100.0 * t * w)
+
+    ts = DT * np.arange(ticks * S)
+    steps = StepAngles(ts, 0.013 + w[:, None] * ts, 2.5 * w[:, None] * ts, 30.0 + 100.0 * w[:, None] * ts)
+    block, pieces = SensorModels(p, n), SensorModels(p, n)
+    for sm in (block, pieces):
+        sm.reset(truth(0.0))
+    block.observe(steps)
+    for k in range(ticks):
+        part = slice(k * S, (k + 1) * S)
+        pieces.observe(StepAngles(ts[part], steps.output_angle_rad[:, part], steps.motor_angle_rad[:, part],
+                                  steps.drive_torque_n_m[:, part]))
+    got, want = block.read(truth(ticks * T)), pieces.read(truth(ticks * T))
+    t_res = ticks * T - p.sensors.resolver_latency_s
+    assert np.abs(got.motor_angle_rad - 2.5 * w * t_res).max() < 1e-3 and not np.isnan(got.output_time_s).all()
+    for name, value in vars(want).items():
+        assert np.asarray(getattr(got, name)).tobytes() == np.asarray(value).tobytes(), name

@@ -76,12 +76,14 @@ def test_the_history_keeps_the_last_samples_as_a_shifted_window_would():
     fast.append(np.arange(-keep + 1, 1) * 1e-3, np.zeros((nsim, keep)), np.zeros((nsim, keep)))
     for h in slow:  # filled, as after SensorModels.reset
         h.append(np.arange(-keep + 1, 1) * 1e-3, np.zeros((nsim, keep)))
-    # The last 5 * keep are single samples pushed in a row: the buffer fills by pushes alone and moves back.
-    for i, n in enumerate([1, 5, 1, 1, 10, 3, 11, 11, 1, 7, 7, 7, 2, 1, 1, 1, 9] * 3 + [1] * (5 * keep)):
+    # Appends of up to and of more than keep samples (12, 30: only their last keep are kept); the last 5 * keep are
+    # single samples pushed in a row: the buffer fills by pushes alone and moves back.
+    sizes = [1, 5, 1, 1, 10, 3, 11, 11, 1, 7, 7, 7, 2, 1, 1, 1, 9, 12, 30] * 3
+    for i, n in enumerate(sizes + [1] * (5 * keep)):
         times = t + np.arange(1, n + 1) * 1e-3
         t = float(times[-1])
         values = rng.normal(size=(2, nsim, n))
-        if n == 1 and (i % 2 or i >= 51):
+        if n == 1 and (i % 2 or i >= len(sizes)):
             fast.push(t, values[:, :, 0])
         else:
             fast.append(times, *values)
