@@ -110,6 +110,10 @@ class TickRecord:
 
 
 class Observer(Protocol):
+    """Told every tick's :class:`TickRecord`. The record is read-only: its arrays are the loop's buffers, reused
+    for the next tick and read by the loop after the observers (the next tick's contact gate reads ``qvel``), so an
+    observer that keeps values copies them and never writes into them."""
+
     def on_tick(self, record: TickRecord) -> None: ...
 
 
