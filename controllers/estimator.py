@@ -81,17 +81,11 @@ _Q_PLACES = np.array([0, 1, 2, 1, 3, 4, 2, 4, 5])
 """Q(h) row by row from its distinct numbers h⁵/20, h⁴/8, h³/6, h³/3, h²/2, h (each times q)."""
 
 
-_IDENTITIES = np.zeros((2, 0, 3, 3))
-"""Two stacks of identity matrices to copy from (grown when a larger one is asked for)."""
-
-
 def _identity_pair(n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Two (n, 3, 3) stacks of identity matrices, each contiguous, from one copy."""
-    global _IDENTITIES
-    if _IDENTITIES.shape[1] < n:
-        _IDENTITIES = np.broadcast_to(_EYE3, (2, 2 * n, 3, 3)).copy()
-    pair = _IDENTITIES[:, :n].copy()
-    return pair[0], pair[1]
+    """Two (n, 3, 3) stacks of identity matrices, each contiguous."""
+    a = np.empty((n, 3, 3))
+    a[...] = _EYE3
+    return a, a.copy()
 
 
 def _transition(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -340,11 +334,8 @@ class DrivelineEstimator:
         self._lag_log_a: np.ndarray | None = None
         """log of the fitted one-report decay, kept while no report adds to the sums."""
         self.torque_gain = np.ones(nsim)
-        """the motor's real torque gain κ̂ fitted to its acceleration (module docstring) [-] (nsim,); read-only
-        (the predictions use a factor made from it after each fit)."""
+        """the motor's real torque gain κ̂ fitted to its acceleration (module docstring) [-] (nsim,)."""
         self._free = np.zeros(nsim, bool)
-        self._input_factor: np.ndarray | None = None
-        """κ̂/J_in where the motor is free, 1/J_in elsewhere (nsim,): :meth:`_input_increment`'s factor."""
         # Double integral Φ of the believed torque (and its single integral Ω) at the motor filter's time, and the
         # last resolver samples (t, θ, Φ, free) for the second differences; the least-squares sums of the fit.
         self._phi = np.zeros(nsim)
@@ -358,7 +349,6 @@ class DrivelineEstimator:
         gear's are on it (the sleeve in neutral). The torque gain is fitted there only; in gear the vehicle's
         inertia is on the motor."""
         self._free = np.asarray(free, bool).copy()
-        self._input_factor = None
 
     # ------------------------------------------------------------------------------------------ torque belief
     def command(self, time_s: float, demand_n_m: np.ndarray) -> None:
@@ -389,17 +379,14 @@ class DrivelineEstimator:
             yield demand, t, seg
             t += seg
 
-    def _torque_integrals(self, t_a: float, t_b: float, torque_a: np.ndarray, *, final_torque: bool = True
-                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-        """(∫T, ∫(t_b − s)T(s) ds, T(t_b)) over [t_a, t_b] of the torque through the nominal lag from T(t_a)
-        (T(t_b) None unless ``final_torque``)."""
+    def _torque_integrals(self, t_a: float, t_b: float, torque_a: np.ndarray
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(∫T, ∫(t_b − s)T(s) ds, T(t_b)) over [t_a, t_b] of the torque through the nominal lag from T(t_a)."""
         first = np.zeros(self.nsim)
         second = np.zeros(self.nsim)
         torque = torque_a  # (replaced below, never written in place)
         tau = self.torque_lag_s
-        segments = list(self._segments(t_a, t_b))
-        last = len(segments) - 1
-        for i, (demand, t, seg) in enumerate(segments):
+        for demand, t, seg in self._segments(t_a, t_b):
             e = np.exp(-seg / tau)
             gap = torque - demand
             rise = 1 - e
@@ -410,10 +397,7 @@ class DrivelineEstimator:
             # rest is 0 in the last segment: int1·0 adds a zero, which leaves the sum's bits as they are
             second += int2 + int1 * rest if rest != 0.0 else int2
             first += int1
-            if i < last or final_torque:
-                torque = demand + gap * e
-        if not final_torque:
-            return first, second, None
+            torque = demand + gap * e
         return first, second, torque.copy() if torque is torque_a else torque
 
     def _torque_at(self, t_a: float, t_b: float, torque_a: np.ndarray) -> np.ndarray:
@@ -466,7 +450,7 @@ class DrivelineEstimator:
         increment = None
         if t_m > t_f:
             torque_f = self._torque_from_report(t_f)
-            i1, i2, _ = self._torque_integrals(t_f, t_m, torque_f, final_torque=False)
+            i1, i2, _ = self._torque_integrals(t_f, t_m, torque_f)
             increment = self._input_increment(i1, i2)
             self._phi = self._phi + self._omega_int * (t_m - t_f) + i2
             self._omega_int = self._omega_int + i1
@@ -586,7 +570,6 @@ class DrivelineEstimator:
             self._gain_sxx = np.where(use, self._gain_sxx + x * x / var, self._gain_sxx)
             self._gain_sxy = np.where(use, self._gain_sxy + x * y / var, self._gain_sxy)
         self.torque_gain = (self._gain_sxy / self._gain_sxx).clip(*GAIN_RANGE)
-        self._input_factor = None
 
     def _torque_from_report(self, t: float) -> np.ndarray:
         """The delivered torque at t ≥ the last report's time, from that report through the nominal lag (the
@@ -613,10 +596,9 @@ class DrivelineEstimator:
 
     def _input_increment(self, i1: np.ndarray, i2: np.ndarray) -> np.ndarray:
         """The drive torque's effect (∫∫T, ∫T, 0)·κ̂/J_in (nsim, 3) on the motor's (θ, ω, a), κ̂ where it is free."""
-        if self._input_factor is None:  # (computed once after each change of the gain or of where it applies)
-            self._input_factor = np.where(self._free, self.torque_gain, 1.0) / self.j_in
+        factor = np.where(self._free, self.torque_gain, 1.0) / self.j_in
         inc = np.empty((self.nsim, 3))
-        np.multiply(i2, self._input_factor, out=inc[:, 0])
-        np.multiply(i1, self._input_factor, out=inc[:, 1])
+        np.multiply(i2, factor, out=inc[:, 0])
+        np.multiply(i1, factor, out=inc[:, 1])
         inc[:, 2] = 0.0  # (0 times the positive factor)
         return inc

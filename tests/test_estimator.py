@@ -315,8 +315,6 @@ def test_torque_integrals_are_bit_for_bit_the_plain_formula():
         want = _plain_torque_integrals(est, t_a, t_b, torque_a)
         got = est._torque_integrals(t_a, t_b, torque_a)
         assert all(np.array_equal(g, w) for g, w in zip(got, want, strict=True))
-        first, second, none = est._torque_integrals(t_a, t_b, torque_a, final_torque=False)
-        assert none is None and np.array_equal(first, want[0]) and np.array_equal(second, want[1])
 
 
 def _readings(n: int, ticks: int, p: Params = P) -> list:
