@@ -90,9 +90,7 @@ class TickRecord:
     ``qpos``, ``qvel``, ``act``, ``ctrl`` are the state after each step. ``sensordata``, ``xpos`` (nsim, substeps,
     nbody, 3) [m] and ``xquat`` (…, nbody, 4) (w, x, y, z) are MuJoCo's derived fields of each step, computed at the
     state the step started from (as ``Batch.rollout`` records them): the contact forces that acted during the step,
-    and the body poses they acted at (None unless the loop records poses: traces, Rerun). ``detection_off`` (nsim,)
-    marks the simulations that stepped this tick with MuJoCo's collision detection off (the contact gate's: their
-    contact sensors found nothing); None where the producer does not know (then nothing may be inferred from it).
+    and the body poses they acted at (None unless the loop records poses: traces, Rerun).
     Records are read-only for observers: the loop reuses their buffers and reads them after the observers.
     """
 
@@ -106,7 +104,6 @@ class TickRecord:
     xquat: np.ndarray | None
     commands: Commands
     active: np.ndarray  # (nsim,) simulations that stepped in this tick
-    detection_off: np.ndarray | None = None
 
 
 class Observer(Protocol):

@@ -99,11 +99,8 @@ class ContactMetrics:
 
 
 def _update(ufunc: np.ufunc, state: np.ndarray, rows: np.ndarray | slice, values: np.ndarray | float) -> None:
-    """state[rows] = ufunc(state[rows], values), in place when ``rows`` is a slice."""
-    if isinstance(rows, slice):
-        ufunc(state[rows], values, out=state[rows])
-    else:
-        state[rows] = ufunc(state[rows], values)
+    """state[rows] = ufunc(state[rows], values)."""
+    state[rows] = ufunc(state[rows], values)
 
 
 def _batch_rows(r: np.ndarray | slice, sel: np.ndarray) -> np.ndarray:
@@ -203,18 +200,12 @@ class ContactMetricsRecorder:
         self._tips(record, xi, xi_rows, xi_max, r)
         # A simulation whose target-ring sensor found no contact in the tick has force and torque ±0 at every step
         # (MuJoCo's contact sensor clears its outputs before it sums the contacts it finds): its peaks and clash
-        # episodes stay, its tick's mean |torque| is 0. Only the others' wrench is read. Where the record says that
-        # every one of them stepped without collision detection (the contact gate's) none found a contact.
-        off = record.detection_off
-        if off is not None and off[r].all():
-            touching = None
-            self._final_t[r] = 0.0
-        else:
-            touching = record.sensordata[r, :, self._found].any(axis=1)
-            if not touching.all():
-                quiet = np.flatnonzero(~touching)
-                self._final_t[_batch_rows(r, quiet)] = 0.0
-        if touching is not None and touching.any():
+        # episodes stay, its tick's mean |torque| is 0. Only the others' wrench is read.
+        touching = record.sensordata[r, :, self._found].any(axis=1)
+        if not touching.all():
+            quiet = np.flatnonzero(~touching)
+            self._final_t[_batch_rows(r, quiet)] = 0.0
+        if touching.any():
             if touching.all():
                 c, xc = r, xi
             else:

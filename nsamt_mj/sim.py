@@ -364,7 +364,7 @@ class ClosedLoop:
                         reasons[i] = reasons[i] or f"MuJoCo error at t = {t0 + period:.6f} s: {b.error(int(i))}"
             times = t0 + self._step_offsets_s
             record = TickRecord(times, full["qpos"], full["qvel"], full["act"], full["ctrl"], full["sensordata"],
-                                full.get("xpos"), full.get("xquat"), cmd, active & ~failed, self.detection_off)
+                                full.get("xpos"), full.get("xquat"), cmd, active & ~failed)
             steps += self.substeps
             if self.sensors is not None:
                 self._observe_sensors(times, full["sensordata"])

@@ -115,15 +115,13 @@ def test_a_study_batch_gives_the_plain_computations_numbers():
     made, gated = [], []
 
     class Gated:
-        """Whether the loop stepped every active simulation of a tick without collision detection (the recorder
-        then reads no contact), as the record says and as the loop's own flags say."""
+        """Whether the loop stepped every active simulation of a tick without collision detection."""
 
         def __init__(self, loop):
             self.loop = loop
 
         def on_tick(self, record):
-            assert np.array_equal(record.detection_off, self.loop.detection_off)
-            gated.append(bool(record.detection_off[record.active].all()))
+            gated.append(bool(self.loop.detection_off[record.active].all()))
 
     def observers(loop):
         made.extend(_pair(loop, P))
@@ -213,10 +211,15 @@ def test_records_observed_late_give_the_numbers_of_records_observed_on_time():
     """A recorder fed copies of the ticks' records after the run (as the real-time plant passes them on once their
     commands' answers arrive), with the loop's collision-detection flags left as the last tick set them, gives the
     on-time recorder's numbers: what it skips it decides from the record, not from the loop's present state."""
-    kept, made = [], []
+    kept, gated, made = [], [], []
 
     class Keep:
+        def __init__(self, loop):
+            self.loop = loop
+
         def on_tick(self, record):
+            if record.active.any():
+                gated.append(bool(self.loop.detection_off[record.active].all()))
             kept.append(dataclasses.replace(record, **{
                 f.name: getattr(record, f.name).copy() for f in dataclasses.fields(record)
                 if isinstance(getattr(record, f.name), np.ndarray)}))
@@ -224,13 +227,12 @@ def test_records_observed_late_give_the_numbers_of_records_observed_on_time():
     def observers(loop):
         made.append(ContactMetricsRecorder(loop, P, 2, clash_threshold_n=P.shift.clash_force_threshold_n))
         made.append(ContactMetricsRecorder(loop, P, 2, clash_threshold_n=P.shift.clash_force_threshold_n))
-        return [made[0], Keep()]
+        return [made[0], Keep(loop)]
 
     run_shift(P, "conventional", np.radians([-9.0, 4.0]), trace_sim=None, nthread=1, observers=observers,
               output_speed_rad_per_s=[60.0, 120.0])
     on_time, late = made
-    assert any(r.detection_off[r.active].all() for r in kept if r.active.any())
-    assert not all(r.detection_off[r.active].all() for r in kept if r.active.any())
+    assert any(gated) and not all(gated)
     late.loop.detection_off[:] = True  # the loop's flags now say nothing about the kept ticks
     for record in kept:
         late.on_tick(record)

@@ -98,7 +98,6 @@ class BenchPlantSide:
         self.hold_drive_torque_n_m = hold_drive_torque_n_m
         self.k = 0
         self._done = np.zeros(1, bool)
-        self._done_now = False  # self._done[0]
         self._drop = settings.faults.drop_measurements
         self._applied: Packet | None = None  # newest answer applied
         self._answers: dict[int, Packet] = {}
@@ -184,9 +183,7 @@ class BenchPlantSide:
             counters["commands_applied_1_tick_old" if age == 1 else (
                 "commands_applied_older" if age > 1 else "commands_applied_ahead_of_the_plant")] += 1
             volt, torque = applied.payload[:_NCONTROL]
-            done = bool(applied.flags & FLAG_DONE)
-            if done is not self._done_now:
-                self._done[0] = self._done_now = done
+            self._done[0] = bool(applied.flags & FLAG_DONE)
         else:
             # Before the first answer the bench's outputs hold the state they start in: no shift voltage, the
             # drive motor's present torque.
