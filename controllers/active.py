@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from nsamt_mj import geometry
-from nsamt_mj.controllers.alignment import AlignmentController, AlignmentMode
+from nsamt_mj.controllers.alignment import HOLD_I, AlignmentController
 from nsamt_mj.controllers.phases import (
     DISENGAGE_I,
     ENGAGE_I,
@@ -116,8 +116,6 @@ in the default 1000-shift study every such repeat was refused again (they were m
 planning time)."""
 
 
-_HOLD = int(AlignmentMode.HOLD)
-"""The mode compared with every tick, as an int (an Enum's attribute costs a lookup each time)."""
 
 
 class ActiveStrategy:
@@ -461,7 +459,7 @@ class ActiveStrategy:
                                         f"{UNCERTAINTY_SIGMAS:g}σ = {1e3 * UNCERTAINTY_SIGMAS * self._theta_std[i]:.1f}"
                                         f" mrad exceeds {1e3 * ANGLE_WINDOW_SHARE * self._half_window:.1f} mrad"])
         st = self.alignment.status
-        holding = np.zeros(self.nsim, bool) if st is None else st.mode == _HOLD
+        holding = np.zeros(self.nsim, bool) if st is None else st.mode == HOLD_I
         resume = waiting & ~uncertain & holding
         if resume.any():
             ids = np.flatnonzero(resume)

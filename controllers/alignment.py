@@ -46,6 +46,10 @@ class AlignmentMode(enum.IntEnum):
     """after the planned arrival: PD regulation at Δω = 0 and the locked gap."""
 
 
+IDLE_I, FIXED_TIME_I, LATE_I, HOLD_I = (int(m) for m in AlignmentMode)
+"""The modes as plain ints, for the per-tick arrays (an Enum member costs an attribute lookup each time)."""
+
+
 @dataclass(frozen=True)
 class AlignmentStatus:
     """The last tick of :class:`AlignmentController`, for logging. Every field has shape (nsim,)."""
@@ -429,9 +433,8 @@ class AlignmentController:
         demand = np.clip((df - u) / g, -self.torque_limit_n_m, self.torque_limit_n_m)
         demand = np.where(active, demand, 0.0)
 
-        mode = np.where(~on_time, AlignmentMode.LATE,
-                        np.where(post, AlignmentMode.HOLD, AlignmentMode.FIXED_TIME)).astype(np.int8)
-        mode = np.where(active, mode, AlignmentMode.IDLE).astype(np.int8)
+        mode = np.where(~on_time, LATE_I, np.where(post, HOLD_I, FIXED_TIME_I))
+        mode = np.where(active, mode, IDLE_I).astype(np.int8)
         peak = np.where(~within, limit, np.where(pre, fixed.profile.accel, np.abs(u)) if planning else np.abs(u))
 
         # One-step prediction through the exact lag and zero-order hold: the integrals of the delivered torque.

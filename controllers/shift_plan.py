@@ -31,7 +31,6 @@ from functools import cached_property
 
 import numpy as np
 import scipy.optimize
-from ruckig import InputParameter, Ruckig, Trajectory
 
 from nsamt_mj.controllers.sleeve_limits import SleeveLimits
 from nsamt_mj.controllers.trajectory import SegmentPlanner, SleeveTrajectory, reachable_velocity, ruckig_solve
@@ -394,7 +393,7 @@ _CRUISE = 11
 """Index of the cruise segment: after the 11 phases of ruckig's run-up profile."""
 
 
-class _RunUpSolver:
+class _RunUpSolver(SegmentPlanner):
     """The run-up from a start to neutral at a crossing speed v (:meth:`run_up`: its duration and whether it moves
     forward only), from ruckig's profile for the request :meth:`~nsamt_mj.controllers.trajectory.SegmentPlanner.
     segment_lists` makes (the same request, so the same profile), with the limits, the target's position and
@@ -402,11 +401,8 @@ class _RunUpSolver:
     setting ruckig's inputs costs more than solving."""
 
     def __init__(self, limits: SleeveLimits) -> None:
-        self._otg, self._inp, self._traj = Ruckig(1), InputParameter(1), Trajectory(1)
+        super().__init__(limits)
         inp = self._inp
-        inp.max_velocity = [limits.max_velocity_m_per_s]
-        inp.max_acceleration = [limits.max_acceleration_m_per_s2]
-        inp.max_jerk = [limits.max_jerk_m_per_s3]
         inp.target_position, inp.target_acceleration = [0.0], [0.0]
         inp.minimum_duration = None
         self._start: tuple[float, float, float] | None = None

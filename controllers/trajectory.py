@@ -205,15 +205,8 @@ class SegmentPlanner:
         inp.current_position, inp.current_velocity, inp.current_acceleration = [start[0]], [start[1]], [start[2]]
         inp.target_position, inp.target_velocity, inp.target_acceleration = [target[0]], [target[1]], [target[2]]
         inp.minimum_duration = minimum_duration
-        return ruckig_profile(self._otg, inp, self._traj, start, target)
-
-
-def ruckig_profile(otg: Ruckig, inp: InputParameter, traj: Trajectory, start: tuple[float, float, float],
-                   target: tuple[float, float, float]) -> tuple[list[float], list[float], float]:
-    """ruckig's profile for ``inp`` (one degree of freedom): its durations (11) and jerks (11) as lists (2 brake + 7
-    main + 2 accel phases) and its duration [s]; ``start`` and ``target`` only name the request in an error."""
-    prof = ruckig_solve(otg, inp, traj, start, target)
-    return prof.brake.t + prof.t + prof.accel.t, prof.brake.j + prof.j + prof.accel.j, traj.duration
+        prof = ruckig_solve(self._otg, inp, self._traj, start, target)
+        return prof.brake.t + prof.t + prof.accel.t, prof.brake.j + prof.j + prof.accel.j, self._traj.duration
 
 
 _SOLVED = (Result.Working, Result.Finished)
