@@ -217,7 +217,7 @@ class ActiveStrategy:
         ok = ~refuse
         keep = np.zeros(self.nsim, bool)
         keep[ids[ok]] = True
-        self.tracker.follow_rows(plan.trajectory, ids, keep)
+        self.tracker.follow_segments(plan.segments, ids, keep)
         self._plan_arrival(ids, np.where(ok, plan.arrival_time_s, np.nan))
         self._clear_s[ids] = plan.clear_time_s
         stretch = (plan.arrival_time_s - fastest) > 1e-6
@@ -318,8 +318,8 @@ class ActiveStrategy:
                                         f"{1e3 * (want - t[i]):.1f} ms from now"])
         if kept:  # the tracker takes the tick's new plans at once
             segments = [plans[i].segments for i in kept]
-            self.tracker.follow_rows(SleeveTrajectory(*(np.concatenate([g[k] for g in segments]) for k in range(4))),
-                                     np.array(kept))
+            self.tracker.follow_segments(tuple(np.concatenate([g[k] for g in segments]) for k in range(4)),
+                                         np.array(kept))
 
     def _replan(self, tick: ShiftTick, rows: np.ndarray, wants: np.ndarray, refs: np.ndarray
                 ) -> list[EngagementPlan]:
@@ -512,7 +512,7 @@ class ActiveStrategy:
         can[ids[bad]] = False
         ids, arrival = ids[~bad], arrival[~bad]
         plan = self.planner.plan(ref[ids], t[ids], arrival, np.full(len(ids), s))
-        self.tracker.follow_rows(plan.trajectory, ids)
+        self.tracker.follow_segments(plan.segments, ids)
         old = self.arrival_s[ids].copy()
         self._plan_arrival(ids, plan.arrival_time_s)
         self.alignment.plan(t, np.where(can, self.arrival_s, t), sims=can)

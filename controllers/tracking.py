@@ -132,12 +132,21 @@ class ShiftActuatorTracker:
     def follow_rows(self, trajectory: SleeveTrajectory, ids: np.ndarray, mask: np.ndarray | None = None) -> None:
         """Follow ``trajectory``, one row per simulation of ``ids`` (n,), in those of them that ``mask`` (nsim,)
         bool selects (all of ``ids`` if None); the others keep their trajectories."""
-        nseg = trajectory.durations_s.shape[1]
+        self.follow_segments((trajectory.start_time_s, trajectory.start_state, trajectory.durations_s,
+                              trajectory.jerks_m_per_s3), ids, mask)
+
+    def follow_segments(self, segments: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray], ids: np.ndarray,
+                        mask: np.ndarray | None = None) -> None:
+        """:meth:`follow_rows` of the trajectory ``SleeveTrajectory(*segments)`` without making it: (start times
+        (n,), start states (n, 3), durations (n, nseg), jerks (n, nseg)), as a plan holds them; the merged
+        trajectory checks them."""
+        start_time_s, start_state, durations_s, jerks = segments
+        nseg = durations_s.shape[1]
         base = self.trajectory
         t0, st = base.start_time_s.copy(), base.start_state.copy()
         dur, jerk = np.zeros((self.nsim, nseg)), np.zeros((self.nsim, nseg))
-        t0[ids], st[ids] = trajectory.start_time_s, trajectory.start_state
-        dur[ids], jerk[ids] = trajectory.durations_s, trajectory.jerks_m_per_s3
+        t0[ids], st[ids] = start_time_s, start_state
+        dur[ids], jerk[ids] = durations_s, jerks
         if mask is None:
             mask = np.zeros(self.nsim, bool)
             mask[ids] = True
