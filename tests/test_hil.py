@@ -22,8 +22,8 @@ from nsamt_mj.hil import protocol
 from nsamt_mj.hil.clock import TickClock, realtime_priority, stalls
 from nsamt_mj.hil.compare import best_shift_s, compare
 from nsamt_mj.hil.controller import run_controller
-from nsamt_mj.hil.job import HilJob, make_controller, make_plant
-from nsamt_mj.hil.plant import await_controller, run_plant
+from nsamt_mj.hil.job import HilJob, make_controller, make_plant, plant_loop
+from nsamt_mj.hil.plant import _WarmUp, await_controller, run_plant
 from nsamt_mj.hil.protocol import HilError, job_fingerprint
 from nsamt_mj.hil.session import choose_real_time_factor, run_job
 from nsamt_mj.hil.settings import Faults, LinkSettings
@@ -276,6 +276,22 @@ def test_the_real_time_runs_objects_run_offline_as_the_offline_tracking(params):
         assert np.array_equal(values, offline[name]), name
 
 
+def test_the_plants_warm_up_steps_a_twin_and_leaves_the_run_the_offline_one(params):
+    job = HilJob("track", hold_s=0.02)
+    plant = make_plant(job, params)
+    twin = plant_loop(job, params, plant.loop.model)
+    assert twin.batch is not plant.loop.batch and twin.sensors is not plant.loop.sensors
+    warm = _WarmUp(time.perf_counter_ns() + 20_000_000, plant.initial_drive_torque_n_m)
+    run = twin.run(warm, plant.initial, plant.duration_s)
+    # Stopped at its time (20 ms of wall time), not at the end of the run (≈ 0.1 s of work).
+    assert 2 <= warm.ticks < round(plant.duration_s / params.simulation.control_period_s)
+    assert run.end_time_s[0] < plant.duration_s
+    plant.loop.run(make_controller(job, params), plant.initial, plant.duration_s, [plant.log])
+    offline = run_tracking(params, "backstepping", hold_s=0.02).trace
+    for name, values in plant.log.columns().items():
+        assert np.array_equal(values, offline[name]), name
+
+
 def test_a_shift_tcu_can_be_told_the_benchs_command_delay(params):
     told = HilJob("shift", tcu_delay_ticks=1)
     assert make_controller(told, params).command_delay_s == params.simulation.control_period_s
@@ -337,6 +353,7 @@ def test_dropped_packet_and_late_tick_are_counted(params):
     # While the controller stalled its commands came too late, unless the plant was itself behind its deadlines.
     assert p.counters["commands_late"] >= 1 or p.timing["deadline_misses"] >= 1
     assert p.ticks == 60
+    assert p.warm_up_ticks >= 1
 
 
 def test_a_shift_runs_the_tcu_on_the_plants_sensor_readings(params):

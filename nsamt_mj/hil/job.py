@@ -143,15 +143,7 @@ def make_plant(job: HilJob, params: Params, *, nthread: int = 1, model: mujoco.M
     """
     if model is None:
         model = tracking_plant_model(params) if job.job == "track" else compile_model(params)
-    # The road load and the sleeve interference are the plant's environment, as offline; the controller reads the
-    # sensor models.
-    if job.job == "track":
-        # The tracking model has collision detection off already: the contact gate would only test every tick.
-        loop = ClosedLoop(model, params, 1, nthread=nthread, environment=Environment(params, 1, road_load_n_m=0.0),
-                          sensors=SensorModels(params, 1), contact_gate=False)
-    else:
-        loop = ClosedLoop(plant_model(model, params), params, 1, nthread=nthread, environment=Environment(params, 1),
-                          sensors=SensorModels(params, 1))
+    loop = plant_loop(job, params, model if job.job == "track" else plant_model(model, params), nthread=nthread)
     if job.job == "track":
         initial = make_state(model, params, sleeve_position_m=0.0, output_speed_rad_per_s=0.0,
                              motor_speed_rad_per_s=0.0)
@@ -169,6 +161,19 @@ def make_plant(job: HilJob, params: Params, *, nthread: int = 1, model: mujoco.M
     log = StepLog(loop.index, finger_length_m=params.shift_actuator.finger_length_m,
                   nticks=round(duration / params.simulation.control_period_s), substeps=loop.substeps)
     return Plant(loop, initial, duration, log, contact)
+
+
+def plant_loop(job: HilJob, params: Params, model: mujoco.MjModel, *, nthread: int = 1) -> ClosedLoop:
+    """The closed loop (a batch of one) of ``job``'s plant on ``model`` (the plant's own: with the environment's
+    actuators), as :func:`make_plant` builds it."""
+    # The road load and the sleeve interference are the plant's environment, as offline; the controller reads the
+    # sensor models.
+    if job.job == "track":
+        # The tracking model has collision detection off already: the contact gate would only test every tick.
+        return ClosedLoop(model, params, 1, nthread=nthread, environment=Environment(params, 1, road_load_n_m=0.0),
+                          sensors=SensorModels(params, 1), contact_gate=False)
+    return ClosedLoop(model, params, 1, nthread=nthread, environment=Environment(params, 1),
+                      sensors=SensorModels(params, 1))
 
 
 class TickTimer:

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from nsamt_mj.hil.clock import CpuMeter, TickClock, quantiles, real_time_process
-from nsamt_mj.hil.job import HilJob, Plant
+from nsamt_mj.hil.job import HilJob, Plant, plant_loop
 from nsamt_mj.hil.protocol import (
     CONTROL_FIELDS,
     FLAG_DONE,
@@ -45,6 +45,40 @@ _NCONTROL = len(CONTROL_FIELDS)
 
 START_LEAD_S = 0.2
 """Time from the handshake to the first tick [s]: both sides are ready (the controller built before its hello)."""
+WARM_UP_S = 0.015
+"""The last part of the lead before the first tick in which the plant steps a twin of its loop [s] (see
+:class:`_WarmUp`)."""
+WARM_UP_MARGIN_S = 1e-3
+"""The warm-up ends this long before the first tick [s], for the run's own preparations (its loop's reset)."""
+
+
+class _WarmUp:
+    """The controller of the plant's warm-up: holds the initial commands until ``until_ns`` (perf_counter_ns), less
+    the longest tick so far (so that the last one ends before it).
+
+    A run's first tick took 1.0-1.7 ms of work where the others take 0.4-0.7 (``--job track``, every run of a series
+    missed its deadline at tick 0): the process has idled through the lead, and the loop's code, MuJoCo's and
+    numpy's have not run yet (their caches and the interpreter's specialised code are cold). Stepping a twin of the
+    loop (its own batch, sensor models and environment; the run's loop is not touched, so the run's states are the
+    offline run's bit for bit) in the last part of the lead runs that code right before the first tick.
+    """
+
+    def __init__(self, until_ns: int, hold_drive_torque_n_m: float) -> None:
+        self.until_ns = until_ns
+        self.done = np.zeros(1, bool)
+        self.ticks = 0
+        self._last_ns: int | None = None
+        self._longest_ns = 0
+        self._commands = Commands(np.zeros(1), np.array([hold_drive_torque_n_m]), {})
+
+    def step(self, meas: Measurements | Readings) -> Commands:
+        now = time.perf_counter_ns()
+        if self._last_ns is not None:
+            self._longest_ns = max(self._longest_ns, now - self._last_ns)
+        self._last_ns = now
+        self.ticks += 1
+        self.done[0] = now + self._longest_ns >= self.until_ns
+        return self._commands
 
 
 @dataclass
@@ -61,6 +95,8 @@ class PlantOutcome:
     ticks: int
     cpu: dict
     """this process's CPU time and the machine's busy share during the ticks (:class:`CpuMeter`)."""
+    warm_up_ticks: int = 0
+    """ticks the plant's twin stepped right before the first tick (:class:`_WarmUp`)."""
 
 
 def await_controller(link: Link, fingerprint: int, settings: LinkSettings) -> None:
@@ -264,6 +300,7 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
     process = contextlib.ExitStack()
     try:
         granted = process.enter_context(real_time_process(settings.rt_priority))
+        twin = plant_loop(job, params, plant.loop.model, nthread=plant.loop.batch.nthread)
         await_controller(link, fingerprint, settings)
         nticks = round(plant.duration_s / period_sim)
         clock = TickClock(period, spin_s=settings.spin_s)
@@ -272,10 +309,12 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
                                hold_drive_torque_n_m=plant.initial_drive_torque_n_m)
         clock.start(epoch)
         link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
-        while time.perf_counter_ns() < epoch - 20_000_000:
+        while time.perf_counter_ns() < epoch - round(WARM_UP_S * 1e9):
             # A repeated hello: the start was not received yet; answer it again.
             if any(p.kind is Kind.HELLO for p in link.wait(0.01)):
                 link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
+        warm = _WarmUp(epoch - round(WARM_UP_MARGIN_S * 1e9), plant.initial_drive_torque_n_m)
+        twin.run(warm, plant.initial, plant.duration_s)
         bench._last_heard = time.perf_counter()
         meter = CpuMeter()
         meter.start()
@@ -301,4 +340,4 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
     bench.counters["send_errors"] = link.send_errors
     return PlantOutcome(real_time_factor, period, clock.stats(), bench.counters,
                         quantiles(np.asarray(bench.rtt_ns) * 1e-6), quantiles(np.asarray(bench.latency_ns) * 1e-3),
-                        result, bench.k, meter.result)
+                        result, bench.k, meter.result, warm.ticks)

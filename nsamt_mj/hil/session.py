@@ -208,7 +208,8 @@ def _outcome_dict(o: PlantOutcome | ControllerOutcome) -> dict:
     if isinstance(o, PlantOutcome):
         return {"timing": o.timing, "counters": o.counters, "round_trip_ms": o.round_trip_ms,
                 "command_latency_us": o.command_latency_us, "ticks": o.ticks, "cpu": o.cpu,
-                "failed": bool(o.run.failed[0]), "failure": o.run.failure_reason[0] or None}
+                "warm_up_ticks": o.warm_up_ticks, "failed": bool(o.run.failed[0]),
+                "failure": o.run.failure_reason[0] or None}
     return {"timing": o.timing, "counters": o.counters, "compute_us": o.compute_us,
             "measurement_latency_us": o.measurement_latency_us, "response_us": o.response_us, "steps": o.steps,
             "cpu": o.cpu}
