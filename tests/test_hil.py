@@ -19,7 +19,7 @@ import pytest
 from nsamt_mj import params as params_mod
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.hil import protocol
-from nsamt_mj.hil.clock import TickClock, realtime_priority, stalls
+from nsamt_mj.hil.clock import DEFAULT_SPIN_S, TickClock, realtime_priority, stalls
 from nsamt_mj.hil.compare import best_shift_s, compare
 from nsamt_mj.hil.controller import run_controller
 from nsamt_mj.hil.job import HilJob, make_controller, make_plant, plant_loop
@@ -50,9 +50,10 @@ def params():
 def _settings(**kw) -> LinkSettings:
     plant, ctrl = _free_ports()
     # The normal scheduler: several tests run both sides as threads of this process, and realtime_priority acts on
-    # every thread of it.
+    # every thread of it. For the same reason the plant busy-waits only the controller's tail, not its whole period
+    # (a thread spinning in Python holds the interpreter's lock from the other).
     base = {"plant_port": plant, "controller_port": ctrl, "peer_timeout_s": 15.0, "lost_timeout_s": 2.0,
-            "pin_cpus": False, "rt_priority": None}
+            "pin_cpus": False, "rt_priority": None, "plant_spin_s": DEFAULT_SPIN_S}
     return LinkSettings(**(base | kw))
 
 
@@ -301,6 +302,16 @@ def test_a_shift_tcu_can_be_told_the_benchs_command_delay(params):
         HilJob("shift", tcu_delay_ticks=-1)
 
 
+def test_the_plant_busy_waits_its_whole_period_unless_told_and_bad_waits_are_refused():
+    assert LinkSettings().plant_busy_wait_s(1e-3) == 1e-3
+    assert LinkSettings().plant_busy_wait_s(4e-3) == 4e-3
+    assert LinkSettings(plant_spin_s=5e-5).plant_busy_wait_s(1e-3) == 5e-5
+    for name in ("spin_s", "plant_spin_s"):
+        for bad in (-1e-6, float("nan"), float("inf")):
+            with pytest.raises(ParameterError, match=name):
+                LinkSettings(**{name: bad})
+
+
 def test_real_time_factor_is_the_fastest_the_plant_holds():
     assert choose_real_time_factor(np.full(100, 0.3e-3), 1e-3) == 1.0
     assert choose_real_time_factor(np.full(100, 3.5e-3), 1e-3) == 0.2
@@ -308,8 +319,12 @@ def test_real_time_factor_is_the_fastest_the_plant_holds():
 
 def test_both_processes_exchange_finish_and_stop(params, tmp_path):
     job = HilJob("track", duration_s=0.06)
-    r = run_job(job, params, _settings(real_time_factor=0.25), role="both", out_dir=tmp_path, figures_on=True)
+    # Two processes: the plant busy-waits its whole period (the default), the controller its tail.
+    settings = dataclasses.replace(_settings(real_time_factor=0.25), plant_spin_s=None)
+    r = run_job(job, params, settings, role="both", out_dir=tmp_path, figures_on=True)
     plant, ctrl = r["plant"], r["controller"]
+    assert plant["timing"]["busy_wait_us"] == pytest.approx(4000.0)  # 1 ms of simulated time at 0.25×
+    assert ctrl["timing"]["busy_wait_us"] == pytest.approx(DEFAULT_SPIN_S * 1e6)
     assert plant["ticks"] == 60
     assert plant["counters"]["measurements_sent"] == 60
     # Lenient: on a loaded machine either side may fall behind (that is measured, not asserted).
@@ -439,3 +454,16 @@ def test_a_side_that_never_reports_is_stopped_not_waited_for(params):
     assert "the controller process gave no result within 1 s after the plant process reported" in str(err.value)
     assert "plant: no controller appeared (test)" in str(err.value)
     assert time.perf_counter() - t0 < 30.0  # two spawned interpreters and the grace, not the controller's 600 s
+
+
+def test_the_command_lines_busy_waits_reach_the_settings():
+    from nsamt_mj.cli import build_parser
+    from nsamt_mj.hil.cli import settings_from_args
+
+    default = settings_from_args(build_parser().parse_args(["hil"]))
+    assert default.plant_spin_s is None and default.spin_s == pytest.approx(DEFAULT_SPIN_S)
+    told = settings_from_args(build_parser().parse_args(["hil", "--plant-spin-us", "50", "--spin-us", "200"]))
+    assert told.plant_spin_s == pytest.approx(50e-6) and told.spin_s == pytest.approx(200e-6)
+    for flag in ("--plant-spin-us", "--spin-us"):
+        with pytest.raises(ParameterError, match=flag):
+            settings_from_args(build_parser().parse_args(["hil", flag, "-5"]))

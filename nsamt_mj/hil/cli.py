@@ -9,6 +9,7 @@ import sys
 import textwrap
 from pathlib import Path
 
+from nsamt_mj.errors import ParameterError
 from nsamt_mj.hil.clock import DEFAULT_SPIN_S, STALL_S
 from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
 from nsamt_mj.hil.settings import DEFAULT_RT_PRIORITY, ROLES, Faults, LinkSettings
@@ -54,7 +55,10 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--phase", type=float, default=0.5, metavar="FRACTION",
                    help="the controller's tick within the plant's period, as a fraction of it")
     p.add_argument("--spin-us", type=float, default=DEFAULT_SPIN_S * 1e6, metavar="US",
-                   help="busy-wait before each deadline [µs]")
+                   help="the controller's busy-wait before each of its deadlines [µs]")
+    p.add_argument("--plant-spin-us", type=float, default=None, metavar="US",
+                   help="the plant's busy-wait before each of its deadlines [µs]; default: its whole period (a "
+                        "sleeping virtual CPU can wake milliseconds late)")
     p.add_argument("--rt-priority", type=int, default=DEFAULT_RT_PRIORITY, metavar="N",
                    help="run both sides under SCHED_FIFO at priority N (1-99; 0: the normal scheduler): where "
                         "granted, the other jobs of a busy machine cannot take the run's deadlines")
@@ -85,9 +89,13 @@ def add_hil_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentP
 
 
 def settings_from_args(args: argparse.Namespace) -> LinkSettings:
+    for flag, v in (("--spin-us", args.spin_us), ("--plant-spin-us", args.plant_spin_us)):
+        if v is not None and not (v >= 0 and math.isfinite(v)):
+            raise ParameterError(f"{flag} = {v!r}; valid range [0, ∞) µs")
     return LinkSettings(plant_port=args.plant_port, controller_port=args.controller_port,
                         peer_timeout_s=args.peer_timeout, lost_timeout_s=args.lost_timeout,
                         real_time_factor=args.rtf, controller_phase=args.phase, spin_s=args.spin_us * 1e-6,
+                        plant_spin_s=None if args.plant_spin_us is None else args.plant_spin_us * 1e-6,
                         pin_cpus=args.pin, rt_priority=args.rt_priority or None,
                         faults=Faults(drop_measurements=frozenset(args.inject_drop),
                                       late_controller_ticks=frozenset(args.inject_late)))

@@ -97,6 +97,7 @@ class TickClock:
             "work_ms": quantiles((done - wake) * 1e-6),
             "deadline_misses": misses,
             "deadline_hit_percent": 100.0 * (n - misses) / n if n else None,
+            "busy_wait_us": self.spin_ns * 1e-3,
         } | stalls(due, wake, done, missed, self.period_ns)
 
 

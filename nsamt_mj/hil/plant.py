@@ -303,7 +303,7 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
         twin = plant_loop(job, params, plant.loop.model, nthread=plant.loop.batch.nthread)
         await_controller(link, fingerprint, settings)
         nticks = round(plant.duration_s / period_sim)
-        clock = TickClock(period, spin_s=settings.spin_s)
+        clock = TickClock(period, spin_s=settings.plant_busy_wait_s(period))
         epoch = time.perf_counter_ns() + round(START_LEAD_S * 1e9)
         bench = BenchPlantSide(job, params, link, clock, plant.log, plant.observers, settings,
                                hold_drive_torque_n_m=plant.initial_drive_torque_n_m)

@@ -41,7 +41,13 @@ class LinkSettings:
       real_time_factor: simulated time per wall time; None: the plant measures what it can hold.
       controller_phase: the controller's tick within the plant's, as a fraction of the period: the measurement
         sent at the plant's tick is read that much later, its command applied at the plant's next tick.
-      spin_s: busy-wait tail before each deadline [s].
+      spin_s: the controller's busy-wait before each of its deadlines [s].
+      plant_spin_s: the plant's busy-wait before each of its deadlines [s]; None: its whole period (the plant never
+        sleeps between ticks). A sleeping virtual CPU of this project's 2-core machine wakes late now and then
+        (0.6-11 ms, the wake-ups of most of the controller's missed deadlines), and the plant's work per tick
+        is 0.4-0.7 ms of the 1 ms tick where the controller's is 0.15-0.3, so the plant busy-waits. Not both:
+        with both sides busy-waiting the host took the machine's CPUs away for 2-35 ms at a time (README,
+        Real-time run).
       rt_priority: run each side under SCHED_FIFO at this priority (1–99; None: the normal scheduler). Where it
         is refused (no CAP_SYS_NICE) the run goes on under the normal scheduler and says so. On by default: on a
         2-core machine shared with other jobs the normal scheduler leaves a 1 kHz run next to no deadlines
@@ -58,9 +64,14 @@ class LinkSettings:
     real_time_factor: float | None = None
     controller_phase: float = 0.5
     spin_s: float = DEFAULT_SPIN_S
+    plant_spin_s: float | None = None
     pin_cpus: bool = False
     rt_priority: int | None = DEFAULT_RT_PRIORITY
     faults: Faults = field(default_factory=Faults)
+
+    def plant_busy_wait_s(self, period_s: float) -> float:
+        """The plant's busy-wait before each deadline at a tick period of ``period_s`` [s]."""
+        return period_s if self.plant_spin_s is None else self.plant_spin_s
 
     def __post_init__(self) -> None:
         for name in ("peer_timeout_s", "lost_timeout_s"):
@@ -69,6 +80,10 @@ class LinkSettings:
                 raise ParameterError(f"{name} = {v!r} must be positive and finite")
         if self.real_time_factor is not None and not (0 < self.real_time_factor <= 1):
             raise ParameterError(f"real_time_factor = {self.real_time_factor!r}; valid range (0, 1]")
+        for name in ("spin_s", "plant_spin_s"):
+            v = getattr(self, name)
+            if v is not None and not (v >= 0 and math.isfinite(v)):
+                raise ParameterError(f"{name} = {v!r} must be non-negative and finite [s]")
         if not 0.05 <= self.controller_phase <= 0.95:
             raise ParameterError(f"controller_phase = {self.controller_phase!r}; valid range [0.05, 0.95]")
         if self.rt_priority is not None and not 1 <= self.rt_priority <= 99:
