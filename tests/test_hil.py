@@ -467,3 +467,39 @@ def test_the_command_lines_busy_waits_reach_the_settings():
     for flag in ("--plant-spin-us", "--spin-us"):
         with pytest.raises(ParameterError, match=flag):
             settings_from_args(build_parser().parse_args(["hil", flag, "-5"]))
+
+
+def _run_result(plant_percent: float, controller_percent: float) -> dict:
+    timing = {"work_ms": {"p50": 0.3, "p99": 0.6, "max": 0.9}, "stalls": 0, "misses_after_stalls": 0}
+    return {"plant": {"timing": timing | {"deadline_hit_percent": plant_percent}},
+            "controller": {"timing": timing | {"deadline_hit_percent": controller_percent}},
+            "comparison": {"sleeve_position": {"max_difference_after_lag_mm": 0.002, "lag_ms": -0.01}},
+            "load": {"steal_percent": 0.0}}
+
+
+def test_a_repeated_series_counts_the_runs_that_met_the_target_on_both_sides():
+    from nsamt_mj.hil.cli import DEADLINE_TARGET_PERCENT, repeat_row, repeats_summary, repeats_table
+
+    runs = [_run_result(100.0, 99.5), _run_result(98.9, 100.0), _run_result(99.0, 98.99), _run_result(99.0, 99.0)]
+    s = repeats_summary([repeat_row(r) for r in runs])
+    assert DEADLINE_TARGET_PERCENT == 99.0
+    assert (s["runs"], s["runs_meeting_target"]) == (4, 2)
+    assert [r["met"] for r in s["rows"]] == [True, False, False, True]
+    assert "2 of 4 runs met 99 %" in repeats_table(s)
+
+
+def test_a_repeated_series_runs_each_time_and_writes_its_rows(tmp_path):
+    from nsamt_mj.cli import build_parser
+    from nsamt_mj.hil.cli import run_from_args
+
+    plant, ctrl = _free_ports()
+    args = build_parser().parse_args(["hil", "--job", "track", "--duration", "0.02", "--rtf", "0.25", "--repeat", "2",
+                                      "--rt-priority", "0", "--no-figures", "--out", str(tmp_path),
+                                      "--plant-port", str(plant), "--controller-port", str(ctrl)])
+    r = run_from_args(args)["track"]
+    saved = json.loads((tmp_path / "hil_track_repeats.json").read_text())
+    assert saved == r["repeats"] and saved["runs"] == 2 and len(saved["rows"]) == 2
+    assert all(row["plant_work_ms"]["p50"] is not None for row in saved["rows"])
+    for bad in (["--repeat", "0"], ["--repeat", "2", "--role", "plant"]):
+        with pytest.raises(ParameterError, match="--repeat"):
+            run_from_args(build_parser().parse_args(["hil", "--out", str(tmp_path), *bad]))

@@ -69,6 +69,10 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--inject-late", type=int, action="append", default=[], metavar="TICK",
                    help="fault injection: the controller stalls 2.5 periods at this tick (repeatable)")
     p.add_argument("--out", type=Path, default=DEFAULT_OUT, metavar="DIR", help="output folder (created if needed)")
+    p.add_argument("--repeat", type=int, default=1, metavar="N",
+                   help="run each job N times, one after the other (--role both), and report each run's deadlines "
+                        f"and comparison and how many runs met {DEADLINE_TARGET_PERCENT:g} %% on both sides (this "
+                        "machine's speed changes from minute to minute: one run says little)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
 
@@ -113,16 +117,66 @@ def jobs_from_args(args: argparse.Namespace) -> list:
 
 
 def run_from_args(args: argparse.Namespace) -> dict[str, dict]:
-    """Every job of the arguments, one after the other; results by job name."""
+    """Every job of the arguments, one after the other (each ``--repeat`` times); results by job name: the last
+    run's, with the repeated runs' rows under "repeats" (also written to ``hil_<job>_repeats.json``)."""
     from nsamt_mj import params as params_mod
     from nsamt_mj.hil.session import run_job
     from nsamt_mj.outputs import check_out_dir
 
+    if not args.repeat >= 1:
+        raise ParameterError(f"--repeat = {args.repeat!r}; valid range: an integer ≥ 1")
+    if args.repeat > 1 and args.role != "both":
+        raise ParameterError(f"--repeat {args.repeat} needs --role both (it is {args.role}): one command starts "
+                             "both sides of each run")
     check_out_dir(args.out)
     p = params_mod.load(args.config)
     settings = settings_from_args(args)
-    return {job.name: run_job(job, p, settings, role=args.role, out_dir=args.out, figures_on=not args.no_figures)
-            for job in jobs_from_args(args)}
+    results = {}
+    for job in jobs_from_args(args):
+        runs = [run_job(job, p, settings, role=args.role, out_dir=args.out, figures_on=not args.no_figures)
+                for _ in range(args.repeat)]
+        results[job.name] = runs[-1]
+        if args.repeat > 1:
+            runs[-1]["repeats"] = repeats_summary([repeat_row(r) for r in runs])
+            (args.out / f"hil_{job.name}_repeats.json").write_text(json.dumps(runs[-1]["repeats"], indent=2))
+    return results
+
+
+DEADLINE_TARGET_PERCENT = 99.0
+"""The share of ticks on time that a run of ``--repeat`` counts as met (the Fig. 14 case's target, on both sides)."""
+
+
+def repeat_row(r: dict) -> dict:
+    """One run's line of a ``--repeat`` series: each side's deadlines and work, the stalls, the comparison."""
+    row: dict = {}
+    for side in ("plant", "controller"):
+        t = r[side]["timing"]
+        row |= {f"{side}_deadline_hit_percent": t["deadline_hit_percent"], f"{side}_work_ms": t["work_ms"],
+                f"{side}_stalls": t["stalls"], f"{side}_misses_after_stalls": t["misses_after_stalls"]}
+    c = r["comparison"]["sleeve_position"]
+    return row | {"sleeve_max_difference_after_lag_mm": c["max_difference_after_lag_mm"], "lag_ms": c["lag_ms"],
+                  "steal_percent": r.get("load", {}).get("steal_percent")}
+
+
+def repeats_summary(rows: list[dict]) -> dict:
+    """The rows of a ``--repeat`` series and how many runs met :data:`DEADLINE_TARGET_PERCENT` on both sides."""
+    met = [min(row["plant_deadline_hit_percent"] or 0.0, row["controller_deadline_hit_percent"] or 0.0)
+           >= DEADLINE_TARGET_PERCENT for row in rows]
+    return {"runs": len(rows), "target_percent": DEADLINE_TARGET_PERCENT, "runs_meeting_target": sum(met),
+            "rows": [row | {"met": m} for row, m in zip(rows, met, strict=True)]}
+
+
+def repeats_table(summary: dict) -> str:
+    """A ``--repeat`` series as a text table, a run a line."""
+    rows = [[str(i + 1), f"{r['plant_deadline_hit_percent']:.2f}", _q(r["plant_work_ms"]),
+             f"{r['controller_deadline_hit_percent']:.2f}", _q(r["controller_work_ms"]),
+             f"{r['plant_stalls']} / {r['controller_stalls']}", f"{r['sleeve_max_difference_after_lag_mm']:.4f}",
+             f"{r['lag_ms']:.3f}", "yes" if r["met"] else "no"] for i, r in enumerate(summary["rows"])]
+    head = ["run", "plant on time %", "plant work p50/p99/max [ms]", "controller on time %",
+            "controller work p50/p99/max [ms]", "stalls plant / controller", "sleeve Δ after lag [mm]", "lag [ms]",
+            f"≥ {summary['target_percent']:g} % both"]
+    return (table(rows, head) + f"\n{summary['runs_meeting_target']} of {summary['runs']} runs met "
+            f"{summary['target_percent']:g} % of their deadlines on both sides")
 
 
 def cmd_hil(args: argparse.Namespace) -> int:
@@ -140,6 +194,9 @@ def cmd_hil(args: argparse.Namespace) -> int:
                 print(f"warning: {w}")
             if "figure" in r:
                 print(f"figure: {r['figure']}")
+            if "repeats" in r:
+                print(f"\n{r['job']}, {r['repeats']['runs']} runs:")
+                print(repeats_table(r["repeats"]))
         print(f"results: {args.out}/hil_*.json")
     return 0
 
