@@ -103,8 +103,13 @@ class _TickNoise:
         self._k0 = 0
         self._values: np.ndarray | None = None
 
+    def draw_ahead(self, ticks: int) -> None:
+        """Draw the ticks 0 … ``ticks`` − 1 now, in one call (a run of known length then draws none)."""
+        self._k0 = 0
+        self._values = self._stream.draw(np.arange(ticks)[:, None, None])
+
     def at(self, k: int) -> np.ndarray:
-        if self._values is None or not self._k0 <= k < self._k0 + self.block:
+        if self._values is None or not self._k0 <= k < self._k0 + len(self._values):
             self._k0 = k
             self._values = self._stream.draw(np.arange(k, k + self.block)[:, None, None])
         return self._values[k - self._k0]
@@ -290,6 +295,14 @@ class SensorModels:
         self._local: deque[tuple[np.ndarray, ...]] = deque()
         self._started = False
         self._last_sample_s = -math.inf
+
+    def draw_noise_ahead(self, ticks: int) -> None:
+        """Draw the per-tick noise of the reads 0 … ``ticks`` − 1 now (the same numbers, bit for bit), so that no
+        read of a run that long draws any: a real-time run's reads draw none in its deadlines (a simulation's block
+        of 256 ticks costs ≈ 0.2-0.4 ms, a fifth of a 1 ms tick, at its first read and every 256th)."""
+        if not (isinstance(ticks, int | np.integer) and ticks >= 1):
+            raise ParameterError(f"ticks = {ticks!r}; valid range: an integer of at least 1")
+        self._noise.draw_ahead(int(ticks))
 
     # ------------------------------------------------------------------------------------------ feeding
     def reset(self, truth: Truth) -> None:

@@ -6,7 +6,9 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import pytest
 
+from nsamt_mj.errors import ParameterError
 from nsamt_mj.params import Params
 from nsamt_mj.sensor_models import TICK_NOISE_BLOCK, SensorModels, StepAngles, Truth
 
@@ -14,10 +16,13 @@ P = Params()
 DT, S, T = P.simulation.timestep_s, P.simulation.substeps, P.simulation.control_period_s
 
 
-def _readings(nsim: int, sim_ids: np.ndarray, ticks: int) -> list:
-    """Speeds that pass tone-wheel edges, a varying torque and shift angle, through the default (realistic) models."""
+def _readings(nsim: int, sim_ids: np.ndarray, ticks: int, *, ahead: int | None = None) -> list:
+    """Speeds that pass tone-wheel edges, a varying torque and shift angle, through the default (realistic) models
+    (``ahead``: their noise of that many ticks drawn before the first read)."""
     w = 40.0 + 30.0 * sim_ids.astype(float)
     sm = SensorModels(P, nsim, sim_ids=sim_ids)
+    if ahead is not None:
+        sm.draw_noise_ahead(ahead)
 
     def out_angle(t):
         return 0.013 + w[:, None] * t + 0.01 * np.sin(30.0 * t)
@@ -55,3 +60,18 @@ def test_a_single_simulation_reads_what_its_row_of_a_batch_reads():
                     theirs = theirs[:mine.shape[0]] if mine.shape[0] <= theirs.shape[0] else theirs
                     assert np.all(np.isnan(np.asarray(getattr(b, f.name))[row, mine.shape[0]:])), (k, f.name)
                 np.testing.assert_array_equal(mine, theirs, err_msg=f"tick {k}, {f.name}, sim {sim_id}")
+
+
+def test_noise_drawn_ahead_for_a_run_reads_the_same_bit_for_bit():
+    # The real-time plant draws its run's noise before the first tick; shorter and longer than the run alike.
+    ids = np.array([5])
+    ticks = TICK_NOISE_BLOCK + 30
+    want = _readings(1, ids, ticks)
+    for ahead in (ticks, 40):
+        got = _readings(1, ids, ticks, ahead=ahead)
+        for k, (a, b) in enumerate(zip(got, want, strict=True)):
+            for f in dataclasses.fields(a):
+                np.testing.assert_array_equal(np.asarray(getattr(a, f.name)), np.asarray(getattr(b, f.name)),
+                                              err_msg=f"ahead {ahead}, tick {k}, {f.name}")
+    with pytest.raises(ParameterError, match="ticks = 0"):
+        SensorModels(P, 1).draw_noise_ahead(0)

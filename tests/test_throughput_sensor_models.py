@@ -108,6 +108,15 @@ def test_tick_noise_drawn_in_blocks_is_the_streams_draw_bit_for_bit(ids):
         got = block.at(k)
         for row, stream in zip(got, streams, strict=True):
             np.testing.assert_array_equal(row, stream.draw(k))
+    ahead = _TickNoise(11, ids, channels, block=16)
+    ahead.draw_ahead(50)  # one draw for a run of 50 ticks: none in it, and after it blocks again
+    drawn = ahead._values
+    for i, k in enumerate([*range(50), 50, 70, 3]):
+        got = ahead.at(k)
+        if i < 50:
+            assert ahead._values is drawn, k
+        for row, stream in zip(got, streams, strict=True):
+            np.testing.assert_array_equal(row, stream.draw(k))
 
 
 def test_quantise_rounds_as_np_round_does():
