@@ -10,7 +10,9 @@ load average and busy share during the ticks, the stalls (≥ 2 ms lost at once)
 and the sleeve against the offline run (lag, difference after it). ``--hold`` lengthens the run's holding (0.3 s: the
 paper's case).
 Settings: ``normal`` (the normal scheduler, ``--rt-priority 0``), ``rt`` (SCHED_FIFO, the default), ``rt-pin``
-(also ``--pin``). Writes
+(also ``--pin``), ``rt-plant-sleeps`` (the plant busy-waits only the controller's 100 µs before each tick instead of
+its whole period, ``--plant-spin-us 100``: the previous default), ``rt-both-spin`` (the controller too busy-waits its
+whole period, ``--spin-us 1000``). The default runs the first three. Writes
 ``<out>/hil_timing.json`` (default ``<repo>/out/hil/``).
 """
 
@@ -25,18 +27,22 @@ from pathlib import Path
 
 from nsamt_mj import params as params_mod
 from nsamt_mj.cli import guard
+from nsamt_mj.hil.clock import DEFAULT_SPIN_S
 from nsamt_mj.hil.job import HilJob
 from nsamt_mj.hil.session import run_job
 from nsamt_mj.hil.settings import LinkSettings
 from nsamt_mj.tables import table
 
 DEFAULT_OUT = Path(__file__).resolve().parent.parent / "out" / "hil"
-SETTINGS = ("normal", "rt", "rt-pin")
+SETTINGS = ("normal", "rt", "rt-pin", "rt-plant-sleeps", "rt-both-spin")
+DEFAULT_SETTINGS = SETTINGS[:3]
 
 
 def link_settings(name: str, priority: int) -> LinkSettings:
+    # At a real-time factor of 1 the period is the control period, 1 ms.
+    busy_waits = {"rt-plant-sleeps": {"plant_spin_s": DEFAULT_SPIN_S}, "rt-both-spin": {"spin_s": 1e-3}}
     return LinkSettings(real_time_factor=1.0, rt_priority=None if name == "normal" else priority,
-                        pin_cpus=name == "rt-pin")
+                        pin_cpus=name == "rt-pin", **busy_waits.get(name, {}))
 
 
 def one_run(name: str, params, priority: int, scratch: Path, hold_s: float) -> dict:
@@ -90,7 +96,7 @@ def run(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--settings", nargs="+", choices=SETTINGS, default=list(SETTINGS))
+    parser.add_argument("--settings", nargs="+", choices=SETTINGS, default=list(DEFAULT_SETTINGS))
     parser.add_argument("--rt-priority", type=int, default=10)
     parser.add_argument("--hold", type=float, default=0.3)
     parser.add_argument("--config", type=Path, default=None)
