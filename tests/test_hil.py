@@ -26,7 +26,7 @@ from nsamt_mj.hil.job import HilJob, make_controller, make_plant, plant_loop
 from nsamt_mj.hil.plant import _WarmUp, await_controller, run_plant
 from nsamt_mj.hil.protocol import HilError, job_fingerprint
 from nsamt_mj.hil.session import choose_real_time_factor, run_job
-from nsamt_mj.hil.settings import Faults, LinkSettings
+from nsamt_mj.hil.settings import PLANT_REST_SHARE, Faults, LinkSettings
 from nsamt_mj.hil.trace_log import COLUMNS, StepLog
 from nsamt_mj.interfaces import Readings
 from nsamt_mj.track import run_tracking
@@ -305,11 +305,37 @@ def test_a_shift_tcu_can_be_told_the_benchs_command_delay(params):
 def test_the_plant_busy_waits_its_whole_period_unless_told_and_bad_waits_are_refused():
     assert LinkSettings().plant_busy_wait_s(1e-3) == 1e-3
     assert LinkSettings().plant_busy_wait_s(4e-3) == 4e-3
+    assert LinkSettings().plant_rest_s(4e-3) == pytest.approx(PLANT_REST_SHARE * 4e-3)
     assert LinkSettings(plant_spin_s=5e-5).plant_busy_wait_s(1e-3) == 5e-5
+    assert LinkSettings(plant_spin_s=5e-5).plant_rest_s(1e-3) == 0.0
     for name in ("spin_s", "plant_spin_s"):
         for bad in (-1e-6, float("nan"), float("inf")):
             with pytest.raises(ParameterError, match=name):
                 LinkSettings(**{name: bad})
+
+
+def test_a_clock_that_busy_waits_its_whole_period_still_rests_after_each_tick(monkeypatch):
+    # Under SCHED_FIFO a clock busy-waiting its whole period would exceed the kernel's real-time budget (95 % of
+    # each second) in a run longer than a second and be stopped for 50 ms: the rest keeps it below.
+    from nsamt_mj.hil import clock as clock_mod
+
+    for rest_s, want in ((0.0, []), (0.5e-3, [0.5e-3] * 5)):
+        naps: list[float] = []
+        monkeypatch.setattr(clock_mod.time, "sleep", naps.append)  # the busy-wait then covers the whole period
+        c = TickClock(2e-3, spin_s=2e-3, rest_s=rest_s)
+        c.start(time.perf_counter_ns())
+        for k in range(6):
+            c.wait(k)
+        assert naps == pytest.approx(want, abs=1e-9)
+        assert c.stats()["rest_us"] == pytest.approx(rest_s * 1e6)
+    # No rest where the deadline is too near for one.
+    naps = []
+    monkeypatch.setattr(clock_mod.time, "sleep", naps.append)
+    c = TickClock(2e-3, spin_s=2e-3, rest_s=1.95e-3)
+    c.start(time.perf_counter_ns())
+    for k in range(3):
+        c.wait(k)
+    assert naps == []
 
 
 def test_real_time_factor_is_the_fastest_the_plant_holds():

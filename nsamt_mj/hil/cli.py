@@ -57,8 +57,9 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--spin-us", type=float, default=DEFAULT_SPIN_S * 1e6, metavar="US",
                    help="the controller's busy-wait before each of its deadlines [µs]")
     p.add_argument("--plant-spin-us", type=float, default=None, metavar="US",
-                   help="the plant's busy-wait before each of its deadlines [µs]; default: its whole period (a "
-                        "sleeping virtual CPU can wake milliseconds late)")
+                   help="the plant's busy-wait before each of its deadlines [µs]; default: its whole period but a "
+                        "rest of a tenth of it after each tick's work (a sleeping virtual CPU can wake milliseconds "
+                        "late; the rest keeps the plant under the kernel's real-time budget)")
     p.add_argument("--rt-priority", type=int, default=DEFAULT_RT_PRIORITY, metavar="N",
                    help="run both sides under SCHED_FIFO at priority N (1-99; 0: the normal scheduler): where "
                         "granted, the other jobs of a busy machine cannot take the run's deadlines")

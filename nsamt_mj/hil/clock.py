@@ -27,6 +27,9 @@ STALL_S = 2e-3
 much later than it could have (after its deadline and the previous tick's end), or worked that much longer than the
 run's median tick. Two periods of the 1 kHz run, whose own work varies by a fraction of a period while a stall of
 the machine takes several; a paced run's work varies by milliseconds (tooth contact), so there it is a period."""
+REST_GUARD_NS = 100_000
+"""A rest (``TickClock(rest_s=…)``) is taken only this much ahead of the deadline [ns]: a sleep wakes up to ≈ 85 µs
+late."""
 TIMER_SLACK_NS = 1
 """The process's timer slack while it ticks [ns]: Linux lets a normal task's sleep end up to its slack (default
 50 µs) late, to batch wake-ups; a tick wants the wake-up it asked for."""
@@ -39,11 +42,16 @@ class TickClock:
     Args:
       period_s: tick period in wall-clock time [s].
       spin_s: busy-wait tail before each deadline [s].
+      rest_s: sleep at least this long after each tick's work, where the deadline is at least that and
+        :data:`REST_GUARD_NS` away [s] (then busy-wait): a clock that busy-waits its whole period under SCHED_FIFO
+        would exceed the kernel's real-time budget (``/proc/sys/kernel/sched_rt_runtime_us``, 95 % of each second)
+        in a run longer than a second and be stopped for the rest of that second.
     """
 
-    def __init__(self, period_s: float, *, spin_s: float = DEFAULT_SPIN_S) -> None:
+    def __init__(self, period_s: float, *, spin_s: float = DEFAULT_SPIN_S, rest_s: float = 0.0) -> None:
         self.period_ns = round(period_s * 1e9)
         self.spin_ns = round(spin_s * 1e9)
+        self.rest_ns = round(rest_s * 1e9)
         self.epoch_ns = time.perf_counter_ns()
         self._due: list[int] = []
         self._wake: list[int] = []
@@ -64,6 +72,8 @@ class TickClock:
             self._done.append(now)
         due = self.deadline_ns(k)
         remaining = due - now - self.spin_ns
+        if self.rest_ns and due - now >= self.rest_ns + REST_GUARD_NS:
+            remaining = max(remaining, self.rest_ns)
         if remaining > 0:
             time.sleep(remaining * 1e-9)
         now = time.perf_counter_ns()
@@ -98,6 +108,7 @@ class TickClock:
             "deadline_misses": misses,
             "deadline_hit_percent": 100.0 * (n - misses) / n if n else None,
             "busy_wait_us": self.spin_ns * 1e-3,
+            "rest_us": self.rest_ns * 1e-3,
         } | stalls(due, wake, done, missed, self.period_ns)
 
 

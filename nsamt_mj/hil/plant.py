@@ -305,7 +305,7 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
         nticks = round(plant.duration_s / period_sim)
         if plant.loop.sensors is not None:
             plant.loop.sensors.draw_noise_ahead(nticks + 1)
-        clock = TickClock(period, spin_s=settings.plant_busy_wait_s(period))
+        clock = TickClock(period, spin_s=settings.plant_busy_wait_s(period), rest_s=settings.plant_rest_s(period))
         epoch = time.perf_counter_ns() + round(START_LEAD_S * 1e9)
         bench = BenchPlantSide(job, params, link, clock, plant.log, plant.observers, settings,
                                hold_drive_torque_n_m=plant.initial_drive_torque_n_m)
