@@ -299,8 +299,9 @@ class SensorModels:
     def draw_noise_ahead(self, ticks: int) -> None:
         """Draw the per-tick noise of the reads 0 … ``ticks`` − 1 now (the same numbers, bit for bit), so that no
         read of a run that long draws any: a real-time run's reads draw none in its deadlines (a simulation's block
-        of 256 ticks costs ≈ 0.2-0.4 ms, a fifth of a 1 ms tick, at its first read and every 256th)."""
-        if not (isinstance(ticks, int | np.integer) and ticks >= 1):
+        of 256 ticks costs ≈ 0.2-0.4 ms, a fifth of a 1 ms tick, at its first read and every 256th). Reads past
+        them, and a run after a jump back (a restart), draw in blocks again, the same numbers."""
+        if not (isinstance(ticks, int | np.integer) and not isinstance(ticks, bool) and ticks >= 1):
             raise ParameterError(f"ticks = {ticks!r}; valid range: an integer of at least 1")
         self._noise.draw_ahead(int(ticks))
 

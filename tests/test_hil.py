@@ -26,7 +26,7 @@ from nsamt_mj.hil.job import HilJob, make_controller, make_plant, plant_loop
 from nsamt_mj.hil.plant import _WarmUp, await_controller, run_plant
 from nsamt_mj.hil.protocol import HilError, job_fingerprint
 from nsamt_mj.hil.session import choose_real_time_factor, run_job
-from nsamt_mj.hil.settings import PLANT_REST_SHARE, Faults, LinkSettings
+from nsamt_mj.hil.settings import PLANT_BUSY_WAIT_MAX_S, PLANT_REST_SHARE, Faults, LinkSettings
 from nsamt_mj.hil.trace_log import COLUMNS, StepLog
 from nsamt_mj.interfaces import Readings
 from nsamt_mj.track import run_tracking
@@ -277,16 +277,40 @@ def test_the_real_time_runs_objects_run_offline_as_the_offline_tracking(params):
         assert np.array_equal(values, offline[name]), name
 
 
-def test_the_plants_warm_up_steps_a_twin_and_leaves_the_run_the_offline_one(params):
+class _FakeTime:
+    """A clock for the time module's place: ``perf_counter_ns`` advances ``step_ns`` a read, ``sleep`` by what it is
+    asked (recorded)."""
+
+    def __init__(self, step_ns: int) -> None:
+        self.now, self.step_ns, self.naps = 0, step_ns, []
+
+    def perf_counter_ns(self) -> int:
+        self.now += self.step_ns
+        return self.now
+
+    def sleep(self, seconds: float) -> None:
+        self.naps.append(seconds)
+        self.now += round(seconds * 1e9)
+
+
+def test_the_plants_warm_up_steps_a_twin_and_leaves_the_run_the_offline_one(params, monkeypatch):
+    from nsamt_mj.hil import plant as plant_mod
+
     job = HilJob("track", hold_s=0.02)
     plant = make_plant(job, params)
     twin = plant_loop(job, params, plant.loop.model)
     assert twin.batch is not plant.loop.batch and twin.sensors is not plant.loop.sensors
-    warm = _WarmUp(time.perf_counter_ns() + 20_000_000, plant.initial_drive_torque_n_m)
+    fake = _FakeTime(step_ns=500_000)  # every twin tick takes 0.5 ms of this clock
+    monkeypatch.setattr(plant_mod, "time", fake)
+    # Until 10 ms: the first tick is guarded by a whole period, the later ones by the longest tick so far; the tick
+    # that would end past it is not stepped.
+    warm = _WarmUp(10_000_000, plant.initial_drive_torque_n_m, first_tick_ns=1_000_000)
     run = twin.run(warm, plant.initial, plant.duration_s)
-    # Stopped at its time (20 ms of wall time), not at the end of the run (≈ 0.1 s of work).
-    assert 2 <= warm.ticks < round(plant.duration_s / params.simulation.control_period_s)
-    assert run.end_time_s[0] < plant.duration_s
+    assert warm.ticks == 18
+    assert run.end_time_s[0] == pytest.approx(18 * params.simulation.control_period_s)
+    late = _WarmUp(fake.now + 800_000, plant.initial_drive_torque_n_m, first_tick_ns=1_000_000)
+    plant_loop(job, params, plant.loop.model).run(late, plant.initial, plant.duration_s)  # a loop runs once
+    assert late.ticks == 0  # less than a period left: none
     plant.loop.run(make_controller(job, params), plant.initial, plant.duration_s, [plant.log])
     offline = run_tracking(params, "backstepping", hold_s=0.02).trace
     for name, values in plant.log.columns().items():
@@ -304,7 +328,7 @@ def test_a_shift_tcu_can_be_told_the_benchs_command_delay(params):
 
 def test_the_plant_busy_waits_its_whole_period_unless_told_and_bad_waits_are_refused():
     assert LinkSettings().plant_busy_wait_s(1e-3) == 1e-3
-    assert LinkSettings().plant_busy_wait_s(4e-3) == 4e-3
+    assert LinkSettings().plant_busy_wait_s(4e-3) == PLANT_BUSY_WAIT_MAX_S == 2e-3  # a paced run sleeps the rest
     assert LinkSettings().plant_rest_s(4e-3) == pytest.approx(PLANT_REST_SHARE * 4e-3)
     assert LinkSettings(plant_spin_s=5e-5).plant_busy_wait_s(1e-3) == 5e-5
     assert LinkSettings(plant_spin_s=5e-5).plant_rest_s(1e-3) == 0.0
@@ -319,23 +343,23 @@ def test_a_clock_that_busy_waits_its_whole_period_still_rests_after_each_tick(mo
     # each second) in a run longer than a second and be stopped for 50 ms: the rest keeps it below.
     from nsamt_mj.hil import clock as clock_mod
 
-    for rest_s, want in ((0.0, []), (0.5e-3, [0.5e-3] * 5)):
-        naps: list[float] = []
-        monkeypatch.setattr(clock_mod.time, "sleep", naps.append)  # the busy-wait then covers the whole period
+    for rest_s in (0.0, 0.5e-3, 1.95e-3):
+        fake = _FakeTime(step_ns=10_000)
+        monkeypatch.setattr(clock_mod, "time", fake)
         c = TickClock(2e-3, spin_s=2e-3, rest_s=rest_s)
-        c.start(time.perf_counter_ns())
+        c.start(fake.perf_counter_ns())
         for k in range(6):
             c.wait(k)
-        assert naps == pytest.approx(want, abs=1e-9)
         assert c.stats()["rest_us"] == pytest.approx(rest_s * 1e6)
-    # No rest where the deadline is too near for one.
-    naps = []
-    monkeypatch.setattr(clock_mod.time, "sleep", naps.append)
-    c = TickClock(2e-3, spin_s=2e-3, rest_s=1.95e-3)
-    c.start(time.perf_counter_ns())
-    for k in range(3):
-        c.wait(k)
-    assert naps == []
+        assert c.stats()["deadline_misses"] == 0
+        if rest_s == 0.0:
+            assert fake.naps == []  # busy-waits the whole period
+        elif rest_s == 0.5e-3:
+            assert fake.naps == pytest.approx([0.5e-3] * 5, abs=1e-12)  # after each tick but the first (due at once)
+        else:
+            # Longer than the deadline leaves room for: as much of it as ends REST_GUARD_NS before the deadline.
+            assert len(fake.naps) == 5
+            assert all(1.8e-3 < nap <= 2e-3 - clock_mod.REST_GUARD_NS * 1e-9 for nap in fake.naps)
 
 
 def test_real_time_factor_is_the_fastest_the_plant_holds():
@@ -349,7 +373,9 @@ def test_both_processes_exchange_finish_and_stop(params, tmp_path):
     settings = dataclasses.replace(_settings(real_time_factor=0.25), plant_spin_s=None)
     r = run_job(job, params, settings, role="both", out_dir=tmp_path, figures_on=True)
     plant, ctrl = r["plant"], r["controller"]
-    assert plant["timing"]["busy_wait_us"] == pytest.approx(4000.0)  # 1 ms of simulated time at 0.25×
+    assert plant["timing"]["busy_wait_us"] == pytest.approx(2000.0)  # of a period of 4 ms (1 ms at 0.25×)
+    assert plant["timing"]["rest_us"] == pytest.approx(400.0)
+    assert plant["warm_up_ticks"] >= 1
     assert ctrl["timing"]["busy_wait_us"] == pytest.approx(DEFAULT_SPIN_S * 1e6)
     assert plant["ticks"] == 60
     assert plant["counters"]["measurements_sent"] == 60
@@ -495,7 +521,7 @@ def test_the_command_lines_busy_waits_reach_the_settings():
             settings_from_args(build_parser().parse_args(["hil", flag, "-5"]))
 
 
-def _run_result(plant_percent: float, controller_percent: float) -> dict:
+def _run_result(plant_percent: float | None, controller_percent: float | None) -> dict:
     timing = {"work_ms": {"p50": 0.3, "p99": 0.6, "max": 0.9}, "stalls": 0, "misses_after_stalls": 0}
     return {"plant": {"timing": timing | {"deadline_hit_percent": plant_percent}},
             "controller": {"timing": timing | {"deadline_hit_percent": controller_percent}},
@@ -506,12 +532,17 @@ def _run_result(plant_percent: float, controller_percent: float) -> dict:
 def test_a_repeated_series_counts_the_runs_that_met_the_target_on_both_sides():
     from nsamt_mj.hil.cli import DEADLINE_TARGET_PERCENT, repeat_row, repeats_summary, repeats_table
 
-    runs = [_run_result(100.0, 99.5), _run_result(98.9, 100.0), _run_result(99.0, 98.99), _run_result(99.0, 99.0)]
-    s = repeats_summary([repeat_row(r) for r in runs])
+    runs = [_run_result(100.0, 99.5), _run_result(98.9, 100.0), _run_result(99.0, 98.99), _run_result(99.0, 99.0),
+            _run_result(100.0, 100.0), _run_result(None, None)]
+    runs[4]["plant"]["failed"] = True  # on time, but MuJoCo failed: not met
+    rows = [repeat_row(r) for r in runs] + [{"error": "the controller stopped answering"}]
+    s = repeats_summary(rows)
     assert DEADLINE_TARGET_PERCENT == 99.0
-    assert (s["runs"], s["runs_meeting_target"]) == (4, 2)
-    assert [r["met"] for r in s["rows"]] == [True, False, False, True]
-    assert "2 of 4 runs met 99 %" in repeats_table(s)
+    assert (s["runs"], s["runs_meeting_target"]) == (7, 2)
+    assert [r["met"] for r in s["rows"]] == [True, False, False, True, False, False, False]
+    text = repeats_table(s)
+    assert "2 of 7 runs met 99 %" in text and "(plant failed)" in text and "failed: the controller stopped" in text
+    assert "—" in text  # a run without ticks: no percentage
 
 
 def test_a_repeated_series_runs_each_time_and_writes_its_rows(tmp_path):
@@ -529,3 +560,31 @@ def test_a_repeated_series_runs_each_time_and_writes_its_rows(tmp_path):
     for bad in (["--repeat", "0"], ["--repeat", "2", "--role", "plant"]):
         with pytest.raises(ParameterError, match="--repeat"):
             run_from_args(build_parser().parse_args(["hil", "--out", str(tmp_path), *bad]))
+
+
+def test_a_failed_run_of_a_repeated_series_is_a_row_and_the_series_goes_on(tmp_path, monkeypatch):
+    from nsamt_mj.cli import build_parser
+    from nsamt_mj.hil import session
+    from nsamt_mj.hil.cli import run_from_args
+    from nsamt_mj.hil.protocol import HilError
+
+    outcomes = iter([_run_result(100.0, 100.0), HilError("the plant stopped sending"), _run_result(98.0, 100.0)])
+
+    def fake_run_job(*args, **kwargs):
+        r = next(outcomes)
+        if isinstance(r, Exception):
+            raise r
+        return r
+
+    monkeypatch.setattr(session, "run_job", fake_run_job)
+    args = build_parser().parse_args(["hil", "--repeat", "3", "--out", str(tmp_path)])
+    r = run_from_args(args)["track"]
+    saved = json.loads((tmp_path / "hil_track_repeats.json").read_text())
+    assert saved == r["repeats"]
+    assert [row.get("error") for row in saved["rows"]] == [None, "the plant stopped sending", None]
+    assert [row["met"] for row in saved["rows"]] == [True, False, False] and saved["runs_meeting_target"] == 1
+    # Every run failing: the error, with the rows written.
+    outcomes = iter([HilError("lost"), HilError("lost again")])
+    with pytest.raises(HilError, match="lost again"):
+        run_from_args(build_parser().parse_args(["hil", "--repeat", "2", "--out", str(tmp_path)]))
+    assert len(json.loads((tmp_path / "hil_track_repeats.json").read_text())["rows"]) == 2

@@ -11,11 +11,15 @@ from pathlib import Path
 
 from nsamt_mj.errors import ParameterError
 from nsamt_mj.hil.clock import DEFAULT_SPIN_S, STALL_S
-from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
+from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT, HilError
 from nsamt_mj.hil.settings import DEFAULT_RT_PRIORITY, ROLES, Faults, LinkSettings
 from nsamt_mj.tables import table
 
 DEFAULT_OUT = Path("out") / "hil"
+
+
+DEADLINE_TARGET_PERCENT = 99.0
+"""The share of ticks on time that a run of ``--repeat`` counts as met (the Fig. 14 case's target, on both sides)."""
 
 
 def add_hil_options(p: argparse.ArgumentParser) -> None:
@@ -57,9 +61,10 @@ def add_hil_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--spin-us", type=float, default=DEFAULT_SPIN_S * 1e6, metavar="US",
                    help="the controller's busy-wait before each of its deadlines [µs]")
     p.add_argument("--plant-spin-us", type=float, default=None, metavar="US",
-                   help="the plant's busy-wait before each of its deadlines [µs]; default: its whole period but a "
-                        "rest of a tenth of it after each tick's work (a sleeping virtual CPU can wake milliseconds "
-                        "late; the rest keeps the plant under the kernel's real-time budget)")
+                   help="the plant's busy-wait before each of its deadlines [µs]; default: the last 2 ms of its "
+                        "period (a 1 kHz run's whole period) after a rest of a tenth of the period after each tick's "
+                        "work (a sleeping virtual CPU can wake milliseconds late; the rest keeps the plant under the "
+                        "kernel's real-time budget); a given value has no rest")
     p.add_argument("--rt-priority", type=int, default=DEFAULT_RT_PRIORITY, metavar="N",
                    help="run both sides under SCHED_FIFO at priority N (1-99; 0: the normal scheduler): where "
                         "granted, the other jobs of a busy machine cannot take the run's deadlines")
@@ -122,7 +127,7 @@ def run_from_args(args: argparse.Namespace) -> dict[str, dict]:
     run's, with the repeated runs' rows under "repeats" (also written to ``hil_<job>_repeats.json``)."""
     from nsamt_mj import params as params_mod
     from nsamt_mj.hil.session import run_job
-    from nsamt_mj.outputs import check_out_dir
+    from nsamt_mj.outputs import check_out_dir, write_atomic
 
     if not args.repeat >= 1:
         raise ParameterError(f"--repeat = {args.repeat!r}; valid range: an integer ≥ 1")
@@ -134,22 +139,38 @@ def run_from_args(args: argparse.Namespace) -> dict[str, dict]:
     settings = settings_from_args(args)
     results = {}
     for job in jobs_from_args(args):
-        runs = [run_job(job, p, settings, role=args.role, out_dir=args.out, figures_on=not args.no_figures)
-                for _ in range(args.repeat)]
-        results[job.name] = runs[-1]
-        if args.repeat > 1:
-            runs[-1]["repeats"] = repeats_summary([repeat_row(r) for r in runs])
-            (args.out / f"hil_{job.name}_repeats.json").write_text(json.dumps(runs[-1]["repeats"], indent=2))
+        if args.repeat == 1:
+            results[job.name] = run_job(job, p, settings, role=args.role, out_dir=args.out,
+                                        figures_on=not args.no_figures)
+            continue
+        # A run that fails (a side lost, a stall past the timeouts) is a row of the series, not its end; an
+        # interruption keeps the rows so far.
+        rows: list[dict] = []
+        last: dict | None = None
+        error: HilError | None = None
+        try:
+            for _ in range(args.repeat):
+                try:
+                    last = run_job(job, p, settings, role=args.role, out_dir=args.out, figures_on=not args.no_figures)
+                except HilError as exc:
+                    error = exc
+                    rows.append({"error": str(exc)})
+                else:
+                    rows.append(repeat_row(last))
+        finally:
+            if rows:
+                summary = repeats_summary(rows)
+                write_atomic(args.out / f"hil_{job.name}_repeats.json", json.dumps(summary, indent=2))
+        if last is None:
+            raise error if error is not None else HilError(f"{job.name}: no run")
+        results[job.name] = last | {"repeats": summary}
     return results
 
 
-DEADLINE_TARGET_PERCENT = 99.0
-"""The share of ticks on time that a run of ``--repeat`` counts as met (the Fig. 14 case's target, on both sides)."""
-
-
 def repeat_row(r: dict) -> dict:
-    """One run's line of a ``--repeat`` series: each side's deadlines and work, the stalls, the comparison."""
-    row: dict = {}
+    """One run's line of a ``--repeat`` series: its pace, whether the plant failed, each side's deadlines and work,
+    the stalls, the comparison."""
+    row: dict = {"real_time_factor": r.get("real_time_factor"), "plant_failed": r["plant"].get("failed", False)}
     for side in ("plant", "controller"):
         t = r[side]["timing"]
         row |= {f"{side}_deadline_hit_percent": t["deadline_hit_percent"], f"{side}_work_ms": t["work_ms"],
@@ -160,8 +181,10 @@ def repeat_row(r: dict) -> dict:
 
 
 def repeats_summary(rows: list[dict]) -> dict:
-    """The rows of a ``--repeat`` series and how many runs met :data:`DEADLINE_TARGET_PERCENT` on both sides."""
-    met = [min(row["plant_deadline_hit_percent"] or 0.0, row["controller_deadline_hit_percent"] or 0.0)
+    """The rows of a ``--repeat`` series and how many runs met :data:`DEADLINE_TARGET_PERCENT` on both sides (a run
+    that failed, or whose plant failed, did not)."""
+    met = ["error" not in row and not row["plant_failed"]
+           and min(row["plant_deadline_hit_percent"] or 0.0, row["controller_deadline_hit_percent"] or 0.0)
            >= DEADLINE_TARGET_PERCENT for row in rows]
     return {"runs": len(rows), "target_percent": DEADLINE_TARGET_PERCENT, "runs_meeting_target": sum(met),
             "rows": [row | {"met": m} for row, m in zip(rows, met, strict=True)]}
@@ -169,11 +192,21 @@ def repeats_summary(rows: list[dict]) -> dict:
 
 def repeats_table(summary: dict) -> str:
     """A ``--repeat`` series as a text table, a run a line."""
-    rows = [[str(i + 1), f"{r['plant_deadline_hit_percent']:.2f}", _q(r["plant_work_ms"]),
-             f"{r['controller_deadline_hit_percent']:.2f}", _q(r["controller_work_ms"]),
-             f"{r['plant_stalls']} / {r['controller_stalls']}", f"{r['sleeve_max_difference_after_lag_mm']:.4f}",
-             f"{r['lag_ms']:.3f}", "yes" if r["met"] else "no"] for i, r in enumerate(summary["rows"])]
-    head = ["run", "plant on time %", "plant work p50/p99/max [ms]", "controller on time %",
+    def cell(v, fmt: str) -> str:
+        return "—" if v is None else fmt.format(v)
+
+    rows = []
+    for i, r in enumerate(summary["rows"]):
+        if "error" in r:
+            rows.append([str(i + 1), f"failed: {r['error']}", "", "", "", "", "", "", "", "no"])
+            continue
+        rows.append([str(i + 1), cell(r["real_time_factor"], "{:g}"),
+                     cell(r["plant_deadline_hit_percent"], "{:.2f}") + (" (plant failed)" if r["plant_failed"] else ""),
+                     _q(r["plant_work_ms"]), cell(r["controller_deadline_hit_percent"], "{:.2f}"),
+                     _q(r["controller_work_ms"]), f"{r['plant_stalls']} / {r['controller_stalls']}",
+                     cell(r["sleeve_max_difference_after_lag_mm"], "{:.4f}"), cell(r["lag_ms"], "{:.3f}"),
+                     "yes" if r["met"] else "no"])
+    head = ["run", "real-time factor", "plant on time %", "plant work p50/p99/max [ms]", "controller on time %",
             "controller work p50/p99/max [ms]", "stalls plant / controller", "sleeve Δ after lag [mm]", "lag [ms]",
             f"≥ {summary['target_percent']:g} % both"]
     return (table(rows, head) + f"\n{summary['runs_meeting_target']} of {summary['runs']} runs met "

@@ -28,8 +28,8 @@ much later than it could have (after its deadline and the previous tick's end), 
 run's median tick. Two periods of the 1 kHz run, whose own work varies by a fraction of a period while a stall of
 the machine takes several; a paced run's work varies by milliseconds (tooth contact), so there it is a period."""
 REST_GUARD_NS = 100_000
-"""A rest (``TickClock(rest_s=…)``) is taken only this much ahead of the deadline [ns]: a sleep wakes up to ≈ 85 µs
-late."""
+"""A rest (``TickClock(rest_s=…)``) ends at least this long before the deadline [ns]: a sleep usually wakes up to
+≈ 85 µs late (a sleeping virtual CPU now and then milliseconds late: that is what the busy-wait after it avoids)."""
 TIMER_SLACK_NS = 1
 """The process's timer slack while it ticks [ns]: Linux lets a normal task's sleep end up to its slack (default
 50 µs) late, to batch wake-ups; a tick wants the wake-up it asked for."""
@@ -42,10 +42,10 @@ class TickClock:
     Args:
       period_s: tick period in wall-clock time [s].
       spin_s: busy-wait tail before each deadline [s].
-      rest_s: sleep at least this long after each tick's work, where the deadline is at least that and
-        :data:`REST_GUARD_NS` away [s] (then busy-wait): a clock that busy-waits its whole period under SCHED_FIFO
-        would exceed the kernel's real-time budget (``/proc/sys/kernel/sched_rt_runtime_us``, 95 % of each second)
-        in a run longer than a second and be stopped for the rest of that second.
+      rest_s: sleep at least this long after each tick's work [s] (then busy-wait), as far as the deadline
+        leaves room, less :data:`REST_GUARD_NS`: a clock that busy-waits its whole period under SCHED_FIFO would
+        exceed the kernel's real-time budget (``/proc/sys/kernel/sched_rt_runtime_us``, 95 % of each second) in a
+        run longer than a second and be stopped for the rest of that second.
     """
 
     def __init__(self, period_s: float, *, spin_s: float = DEFAULT_SPIN_S, rest_s: float = 0.0) -> None:
@@ -72,8 +72,9 @@ class TickClock:
             self._done.append(now)
         due = self.deadline_ns(k)
         remaining = due - now - self.spin_ns
-        if self.rest_ns and due - now >= self.rest_ns + REST_GUARD_NS:
-            remaining = max(remaining, self.rest_ns)
+        if self.rest_ns:
+            # As much of the rest as the deadline leaves room for.
+            remaining = max(remaining, min(self.rest_ns, due - now - REST_GUARD_NS))
         if remaining > 0:
             time.sleep(remaining * 1e-9)
         now = time.perf_counter_ns()

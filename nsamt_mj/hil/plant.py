@@ -54,30 +54,34 @@ WARM_UP_MARGIN_S = 1e-3
 
 class _WarmUp:
     """The controller of the plant's warm-up: holds the initial commands until ``until_ns`` (perf_counter_ns), less
-    the longest tick so far (so that the last one ends before it).
+    the longest tick so far (so that the last one ends before it; before the first, ``first_tick_ns``: a tick of the
+    run's pace fits its period, so the first runs only where a period is left).
 
-    A run's first tick took 1.0-1.7 ms of work where the others take 0.4-0.7 (``--job track``, every run of a series
+    A run's first tick took 1.0-1.9 ms of work where the others take 0.4-0.7 (``--job track``, every run of a series
     missed its deadline at tick 0): the process has idled through the lead, and the loop's code, MuJoCo's and
     numpy's have not run yet (their caches and the interpreter's specialised code are cold). Stepping a twin of the
     loop (its own batch, sensor models and environment; the run's loop is not touched, so the run's states are the
     offline run's bit for bit) in the last part of the lead runs that code right before the first tick.
+    ``ticks`` counts the twin's ticks stepped.
     """
 
-    def __init__(self, until_ns: int, hold_drive_torque_n_m: float) -> None:
+    def __init__(self, until_ns: int, hold_drive_torque_n_m: float, *, first_tick_ns: int) -> None:
         self.until_ns = until_ns
         self.done = np.zeros(1, bool)
         self.ticks = 0
         self._last_ns: int | None = None
-        self._longest_ns = 0
+        self._longest_ns = first_tick_ns
         self._commands = Commands(np.zeros(1), np.array([hold_drive_torque_n_m]), {})
 
     def step(self, meas: Measurements | Readings) -> Commands:
         now = time.perf_counter_ns()
         if self._last_ns is not None:
-            self._longest_ns = max(self._longest_ns, now - self._last_ns)
+            tick = now - self._last_ns
+            self._longest_ns = tick if self.ticks == 1 else max(self._longest_ns, tick)
         self._last_ns = now
-        self.ticks += 1
         self.done[0] = now + self._longest_ns >= self.until_ns
+        if not self.done[0]:
+            self.ticks += 1  # the loop steps the tick this answers (it stops at once where done)
         return self._commands
 
 
@@ -304,18 +308,20 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
         await_controller(link, fingerprint, settings)
         nticks = round(plant.duration_s / period_sim)
         if plant.loop.sensors is not None:
-            plant.loop.sensors.draw_noise_ahead(nticks + 1)
+            plant.loop.sensors.draw_noise_ahead(nticks)  # the loop reads once a tick
         clock = TickClock(period, spin_s=settings.plant_busy_wait_s(period), rest_s=settings.plant_rest_s(period))
         epoch = time.perf_counter_ns() + round(START_LEAD_S * 1e9)
         bench = BenchPlantSide(job, params, link, clock, plant.log, plant.observers, settings,
                                hold_drive_torque_n_m=plant.initial_drive_torque_n_m)
         clock.start(epoch)
         link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
-        while time.perf_counter_ns() < epoch - round(WARM_UP_S * 1e9):
+        warm_from = epoch - round(WARM_UP_S * 1e9)
+        while (left := warm_from - time.perf_counter_ns()) > 0:
             # A repeated hello: the start was not received yet; answer it again.
-            if any(p.kind is Kind.HELLO for p in link.wait(0.01)):
+            if any(p.kind is Kind.HELLO for p in link.wait(min(0.01, left * 1e-9))):
                 link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
-        warm = _WarmUp(epoch - round(WARM_UP_MARGIN_S * 1e9), plant.initial_drive_torque_n_m)
+        warm = _WarmUp(epoch - round(WARM_UP_MARGIN_S * 1e9), plant.initial_drive_torque_n_m,
+                       first_tick_ns=clock.period_ns)
         twin.run(warm, plant.initial, plant.duration_s)
         bench._last_heard = time.perf_counter()
         meter = CpuMeter()

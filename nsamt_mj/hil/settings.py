@@ -11,6 +11,9 @@ from nsamt_mj.hil.protocol import DEFAULT_CONTROLLER_PORT, DEFAULT_PLANT_PORT
 
 DEFAULT_RT_PRIORITY = 10
 """SCHED_FIFO priority of both sides by default: any; no other real-time task runs on the machine."""
+PLANT_BUSY_WAIT_MAX_S = 2e-3
+"""The plant's default busy-wait before each deadline at most [s]: the whole period of a 1 kHz run; a paced run's
+period (10-20 ms for a shift) sleeps the rest (a paced shift met 100 % of its deadlines either way)."""
 PLANT_REST_SHARE = 0.1
 """The share of each period the plant sleeps at least after its tick's work, where it busy-waits the rest by default
 (:class:`LinkSettings`): its CPU stays below the kernel's real-time budget of 95 %."""
@@ -45,13 +48,15 @@ class LinkSettings:
       controller_phase: the controller's tick within the plant's, as a fraction of the period: the measurement
         sent at the plant's tick is read that much later, its command applied at the plant's next tick.
       spin_s: the controller's busy-wait before each of its deadlines [s].
-      plant_spin_s: the plant's busy-wait before each of its deadlines [s]; None: its whole period less a rest of
+      plant_spin_s: the plant's busy-wait before each of its deadlines [s]; None: the last
+        :data:`PLANT_BUSY_WAIT_MAX_S` of its period, at most the whole period, after a rest of
         :data:`PLANT_REST_SHARE` of it after each tick's work. A sleeping virtual CPU of this project's 2-core
         machine wakes late now and then (0.6-11 ms, the wake-ups of most of the controller's missed deadlines),
         and the plant's work per tick is 0.4-0.7 ms of the 1 ms tick where the controller's is 0.15-0.3, so the
         plant busy-waits; the rest keeps it under the kernel's real-time budget (95 % of each second) in runs
-        longer than a second. Not both sides: with both busy-waiting the host took the machine's CPUs away for
-        2-35 ms at a time (README, Real-time run).
+        longer than a second. A given value has no rest (busy-waiting a whole period then runs into that
+        budget). Not both sides: with both busy-waiting the host took the machine's CPUs away for 2-35 ms at a
+        time (README, Real-time run).
       rt_priority: run each side under SCHED_FIFO at this priority (1–99; None: the normal scheduler). Where it
         is refused (no CAP_SYS_NICE) the run goes on under the normal scheduler and says so. On by default: on a
         2-core machine shared with other jobs the normal scheduler leaves a 1 kHz run next to no deadlines
@@ -75,7 +80,7 @@ class LinkSettings:
 
     def plant_busy_wait_s(self, period_s: float) -> float:
         """The plant's busy-wait before each deadline at a tick period of ``period_s`` [s]."""
-        return period_s if self.plant_spin_s is None else self.plant_spin_s
+        return min(period_s, PLANT_BUSY_WAIT_MAX_S) if self.plant_spin_s is None else self.plant_spin_s
 
     def plant_rest_s(self, period_s: float) -> float:
         """The plant's least sleep after each tick's work at a tick period of ``period_s`` [s] (with its default
