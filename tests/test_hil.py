@@ -521,10 +521,16 @@ def test_the_command_lines_busy_waits_reach_the_settings():
             settings_from_args(build_parser().parse_args(["hil", flag, "-5"]))
 
 
-def _run_result(plant_percent: float | None, controller_percent: float | None) -> dict:
+def _run_result(plant_percent: float | None, controller_percent: float | None, ticks: int = 1000) -> dict:
     timing = {"work_ms": {"p50": 0.3, "p99": 0.6, "max": 0.9}, "stalls": 0, "misses_after_stalls": 0}
-    return {"plant": {"timing": timing | {"deadline_hit_percent": plant_percent}},
-            "controller": {"timing": timing | {"deadline_hit_percent": controller_percent}},
+
+    def side(percent):
+        if percent is None:
+            return {"ticks": 0, "deadline_misses": 0, "deadline_hit_percent": None}
+        return {"ticks": ticks, "deadline_misses": round(ticks * (1 - percent / 100)), "deadline_hit_percent": percent}
+
+    return {"plant": {"timing": timing | side(plant_percent)},
+            "controller": {"timing": timing | side(controller_percent)},
             "comparison": {"sleeve_position": {"max_difference_after_lag_mm": 0.002, "lag_ms": -0.01}},
             "load": {"steal_percent": 0.0}}
 
@@ -543,6 +549,11 @@ def test_a_repeated_series_counts_the_runs_that_met_the_target_on_both_sides():
     text = repeats_table(s)
     assert "2 of 7 runs met 99 %" in text and "(plant failed)" in text and "failed: the controller stopped" in text
     assert "—" in text  # a run without ticks: no percentage
+    # Over all the ticks of the five runs with ticks, 1000 each: the plant missed 0 + 11 + 10 + 10 + 0, the
+    # controller 5 + 0 + 10 + 10 + 0.
+    assert s["over_all_runs"]["plant_ticks_on_time_percent"] == pytest.approx(100 * (5000 - 31) / 5000)
+    assert s["over_all_runs"]["controller_ticks_on_time_percent"] == pytest.approx(100 * (5000 - 25) / 5000)
+    assert "over all runs' ticks on time: plant 99.38 %, controller 99.50 %" in text
 
 
 def test_a_repeated_series_runs_each_time_and_writes_its_rows(tmp_path):

@@ -173,7 +173,8 @@ def repeat_row(r: dict) -> dict:
     row: dict = {"real_time_factor": r.get("real_time_factor"), "plant_failed": r["plant"].get("failed", False)}
     for side in ("plant", "controller"):
         t = r[side]["timing"]
-        row |= {f"{side}_deadline_hit_percent": t["deadline_hit_percent"], f"{side}_work_ms": t["work_ms"],
+        row |= {f"{side}_ticks": t.get("ticks"), f"{side}_deadline_misses": t.get("deadline_misses"),
+                f"{side}_deadline_hit_percent": t["deadline_hit_percent"], f"{side}_work_ms": t["work_ms"],
                 f"{side}_stalls": t["stalls"], f"{side}_misses_after_stalls": t["misses_after_stalls"]}
     c = r["comparison"]["sleeve_position"]
     return row | {"sleeve_max_difference_after_lag_mm": c["max_difference_after_lag_mm"], "lag_ms": c["lag_ms"],
@@ -186,8 +187,15 @@ def repeats_summary(rows: list[dict]) -> dict:
     met = ["error" not in row and not row["plant_failed"]
            and min(row["plant_deadline_hit_percent"] or 0.0, row["controller_deadline_hit_percent"] or 0.0)
            >= DEADLINE_TARGET_PERCENT for row in rows]
+    pooled = {}
+    for side in ("plant", "controller"):
+        # Every tick of the runs that ran, as one sample.
+        done = [row for row in rows if "error" not in row and row.get(f"{side}_ticks")]
+        ticks = sum(row[f"{side}_ticks"] for row in done)
+        misses = sum(row[f"{side}_deadline_misses"] for row in done)
+        pooled[f"{side}_ticks_on_time_percent"] = 100.0 * (ticks - misses) / ticks if ticks else None
     return {"runs": len(rows), "target_percent": DEADLINE_TARGET_PERCENT, "runs_meeting_target": sum(met),
-            "rows": [row | {"met": m} for row, m in zip(rows, met, strict=True)]}
+            "over_all_runs": pooled, "rows": [row | {"met": m} for row, m in zip(rows, met, strict=True)]}
 
 
 def repeats_table(summary: dict) -> str:
@@ -209,8 +217,11 @@ def repeats_table(summary: dict) -> str:
     head = ["run", "real-time factor", "plant on time %", "plant work p50/p99/max [ms]", "controller on time %",
             "controller work p50/p99/max [ms]", "stalls plant / controller", "sleeve Δ after lag [mm]", "lag [ms]",
             f"≥ {summary['target_percent']:g} % both"]
+    pooled = summary["over_all_runs"]
     return (table(rows, head) + f"\n{summary['runs_meeting_target']} of {summary['runs']} runs met "
-            f"{summary['target_percent']:g} % of their deadlines on both sides")
+            f"{summary['target_percent']:g} % of their deadlines on both sides; over all runs' ticks on time: plant "
+            f"{cell(pooled['plant_ticks_on_time_percent'], '{:.2f}')} %, controller "
+            f"{cell(pooled['controller_ticks_on_time_percent'], '{:.2f}')} %")
 
 
 def cmd_hil(args: argparse.Namespace) -> int:
