@@ -326,7 +326,7 @@ def test_a_shift_tcu_can_be_told_the_benchs_command_delay(params):
         HilJob("shift", tcu_delay_ticks=-1)
 
 
-def test_the_plant_busy_waits_its_whole_period_unless_told_and_bad_waits_are_refused():
+def test_the_plants_default_busy_wait_and_rest_and_bad_waits_are_refused():
     assert LinkSettings().plant_busy_wait_s(1e-3) == 1e-3
     assert LinkSettings().plant_busy_wait_s(4e-3) == PLANT_BUSY_WAIT_MAX_S == 2e-3  # a paced run sleeps the rest
     assert LinkSettings().plant_rest_s(4e-3) == pytest.approx(PLANT_REST_SHARE * 4e-3)
@@ -369,7 +369,7 @@ def test_real_time_factor_is_the_fastest_the_plant_holds():
 
 def test_both_processes_exchange_finish_and_stop(params, tmp_path):
     job = HilJob("track", duration_s=0.06)
-    # Two processes: the plant busy-waits its whole period (the default), the controller its tail.
+    # Two processes: the plant busy-waits its default (2 ms of the 4 ms period at 0.25×), the controller its tail.
     settings = dataclasses.replace(_settings(real_time_factor=0.25), plant_spin_s=None)
     r = run_job(job, params, settings, role="both", out_dir=tmp_path, figures_on=True)
     plant, ctrl = r["plant"], r["controller"]
@@ -538,8 +538,8 @@ def _run_result(plant_percent: float | None, controller_percent: float | None, t
 def test_a_repeated_series_counts_the_runs_that_met_the_target_on_both_sides():
     from nsamt_mj.hil.cli import DEADLINE_TARGET_PERCENT, repeat_row, repeats_summary, repeats_table
 
-    runs = [_run_result(100.0, 99.5), _run_result(98.9, 100.0), _run_result(99.0, 98.99), _run_result(99.0, 99.0),
-            _run_result(100.0, 100.0), _run_result(None, None)]
+    runs = [_run_result(100.0, 99.5), _run_result(98.9, 100.0, ticks=2000), _run_result(99.0, 98.99),
+            _run_result(99.0, 99.0, ticks=500), _run_result(100.0, 100.0), _run_result(None, None)]
     runs[4]["plant"]["failed"] = True  # on time, but MuJoCo failed: not met
     rows = [repeat_row(r) for r in runs] + [{"error": "the controller stopped answering"}]
     s = repeats_summary(rows)
@@ -547,13 +547,16 @@ def test_a_repeated_series_counts_the_runs_that_met_the_target_on_both_sides():
     assert (s["runs"], s["runs_meeting_target"]) == (7, 2)
     assert [r["met"] for r in s["rows"]] == [True, False, False, True, False, False, False]
     text = repeats_table(s)
-    assert "2 of 7 runs met 99 %" in text and "(plant failed)" in text and "failed: the controller stopped" in text
+    assert "2 of 7 runs met 99 %" in text and "(plant failed)" in text and "no: the controller stopped" in text
     assert "—" in text  # a run without ticks: no percentage
-    # Over all the ticks of the five runs with ticks, 1000 each: the plant missed 0 + 11 + 10 + 10 + 0, the
-    # controller 5 + 0 + 10 + 10 + 0.
-    assert s["over_all_runs"]["plant_ticks_on_time_percent"] == pytest.approx(100 * (5000 - 31) / 5000)
-    assert s["over_all_runs"]["controller_ticks_on_time_percent"] == pytest.approx(100 * (5000 - 25) / 5000)
-    assert "over all runs' ticks on time: plant 99.38 %, controller 99.50 %" in text
+    # Over all the ticks of the six runs that finished (1000, 2000, 1000, 500, 1000 and 0 ticks): the plant missed
+    # 0 + 22 + 10 + 5 + 0, the controller 5 + 0 + 10 + 5 + 0 of 5500 (the mean of the percentages would differ).
+    pooled = s["over_finished_runs"]
+    assert (pooled["runs"], pooled["plant_ticks"], pooled["controller_ticks"]) == (6, 5500, 5500)
+    assert pooled["plant_ticks_on_time_percent"] == pytest.approx(100 * (5500 - 37) / 5500)
+    assert pooled["controller_ticks_on_time_percent"] == pytest.approx(100 * (5500 - 20) / 5500)
+    assert ("of the ticks of the 6 runs that finished, on time: plant 99.33 % of 5500, controller 99.64 % of 5500"
+            in text)
 
 
 def test_a_repeated_series_runs_each_time_and_writes_its_rows(tmp_path):
@@ -583,7 +586,7 @@ def test_a_failed_run_of_a_repeated_series_is_a_row_and_the_series_goes_on(tmp_p
 
     def fake_run_job(*args, **kwargs):
         r = next(outcomes)
-        if isinstance(r, Exception):
+        if isinstance(r, BaseException):
             raise r
         return r
 
@@ -594,8 +597,20 @@ def test_a_failed_run_of_a_repeated_series_is_a_row_and_the_series_goes_on(tmp_p
     assert saved == r["repeats"]
     assert [row.get("error") for row in saved["rows"]] == [None, "the plant stopped sending", None]
     assert [row["met"] for row in saved["rows"]] == [True, False, False] and saved["runs_meeting_target"] == 1
+    assert (saved["planned"], saved["interrupted"]) == (3, False)
     # Every run failing: the error, with the rows written.
     outcomes = iter([HilError("lost"), HilError("lost again")])
     with pytest.raises(HilError, match="lost again"):
         run_from_args(build_parser().parse_args(["hil", "--repeat", "2", "--out", str(tmp_path)]))
     assert len(json.loads((tmp_path / "hil_track_repeats.json").read_text())["rows"]) == 2
+    # Ctrl-C in the second run: it goes on up, and the file holds the first run, marked interrupted.
+    outcomes = iter([_run_result(100.0, 100.0), KeyboardInterrupt()])
+    with pytest.raises(KeyboardInterrupt):
+        run_from_args(build_parser().parse_args(["hil", "--repeat", "3", "--out", str(tmp_path)]))
+    saved = json.loads((tmp_path / "hil_track_repeats.json").read_text())
+    assert (len(saved["rows"]), saved["planned"], saved["interrupted"]) == (1, 3, True)
+    # Ctrl-C before the first row: no file from the earlier series is left to be read as this one's.
+    outcomes = iter([KeyboardInterrupt()])
+    with pytest.raises(KeyboardInterrupt):
+        run_from_args(build_parser().parse_args(["hil", "--repeat", "2", "--out", str(tmp_path)]))
+    assert not (tmp_path / "hil_track_repeats.json").exists()

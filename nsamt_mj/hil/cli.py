@@ -123,8 +123,9 @@ def jobs_from_args(args: argparse.Namespace) -> list:
 
 
 def run_from_args(args: argparse.Namespace) -> dict[str, dict]:
-    """Every job of the arguments, one after the other (each ``--repeat`` times); results by job name: the last
-    run's, with the repeated runs' rows under "repeats" (also written to ``hil_<job>_repeats.json``)."""
+    """Every job of the arguments, one after the other (each ``--repeat`` times); results by job name: the last run
+    that finished, with the repeated runs' rows under "repeats" (also written to ``hil_<job>_repeats.json``, also
+    when the series is interrupted: then it says so)."""
     from nsamt_mj import params as params_mod
     from nsamt_mj.hil.session import run_job
     from nsamt_mj.outputs import check_out_dir, write_atomic
@@ -148,6 +149,9 @@ def run_from_args(args: argparse.Namespace) -> dict[str, dict]:
         rows: list[dict] = []
         last: dict | None = None
         error: HilError | None = None
+        interrupted = True
+        path = args.out / f"hil_{job.name}_repeats.json"
+        path.unlink(missing_ok=True)  # a file left from an earlier series would read as this one's
         try:
             for _ in range(args.repeat):
                 try:
@@ -157,10 +161,11 @@ def run_from_args(args: argparse.Namespace) -> dict[str, dict]:
                     rows.append({"error": str(exc)})
                 else:
                     rows.append(repeat_row(last))
+            interrupted = False
         finally:
             if rows:
-                summary = repeats_summary(rows)
-                write_atomic(args.out / f"hil_{job.name}_repeats.json", json.dumps(summary, indent=2))
+                summary = repeats_summary(rows) | {"planned": args.repeat, "interrupted": interrupted}
+                write_atomic(path, json.dumps(summary, indent=2))
         if last is None:
             raise error if error is not None else HilError(f"{job.name}: no run")
         results[job.name] = last | {"repeats": summary}
@@ -187,15 +192,17 @@ def repeats_summary(rows: list[dict]) -> dict:
     met = ["error" not in row and not row["plant_failed"]
            and min(row["plant_deadline_hit_percent"] or 0.0, row["controller_deadline_hit_percent"] or 0.0)
            >= DEADLINE_TARGET_PERCENT for row in rows]
-    pooled = {}
+    # Every tick of the runs that finished (a failed run's ticks were not returned), as one sample; a run whose
+    # plant failed in MuJoCo finished: its ticks count.
+    finished = [row for row in rows if "error" not in row]
+    pooled: dict = {"runs": len(finished)}
     for side in ("plant", "controller"):
-        # Every tick of the runs that ran, as one sample.
-        done = [row for row in rows if "error" not in row and row.get(f"{side}_ticks")]
-        ticks = sum(row[f"{side}_ticks"] for row in done)
-        misses = sum(row[f"{side}_deadline_misses"] for row in done)
+        ticks = sum(row[f"{side}_ticks"] or 0 for row in finished)
+        misses = sum(row[f"{side}_deadline_misses"] or 0 for row in finished)
+        pooled[f"{side}_ticks"] = ticks
         pooled[f"{side}_ticks_on_time_percent"] = 100.0 * (ticks - misses) / ticks if ticks else None
     return {"runs": len(rows), "target_percent": DEADLINE_TARGET_PERCENT, "runs_meeting_target": sum(met),
-            "over_all_runs": pooled, "rows": [row | {"met": m} for row, m in zip(rows, met, strict=True)]}
+            "over_finished_runs": pooled, "rows": [row | {"met": m} for row, m in zip(rows, met, strict=True)]}
 
 
 def repeats_table(summary: dict) -> str:
@@ -206,7 +213,7 @@ def repeats_table(summary: dict) -> str:
     rows = []
     for i, r in enumerate(summary["rows"]):
         if "error" in r:
-            rows.append([str(i + 1), f"failed: {r['error']}", "", "", "", "", "", "", "", "no"])
+            rows.append([str(i + 1), "—", "failed", "", "", "", "", "", "", f"no: {r['error']}"])
             continue
         rows.append([str(i + 1), cell(r["real_time_factor"], "{:g}"),
                      cell(r["plant_deadline_hit_percent"], "{:.2f}") + (" (plant failed)" if r["plant_failed"] else ""),
@@ -217,11 +224,12 @@ def repeats_table(summary: dict) -> str:
     head = ["run", "real-time factor", "plant on time %", "plant work p50/p99/max [ms]", "controller on time %",
             "controller work p50/p99/max [ms]", "stalls plant / controller", "sleeve Δ after lag [mm]", "lag [ms]",
             f"≥ {summary['target_percent']:g} % both"]
-    pooled = summary["over_all_runs"]
+    pooled = summary["over_finished_runs"]
     return (table(rows, head) + f"\n{summary['runs_meeting_target']} of {summary['runs']} runs met "
-            f"{summary['target_percent']:g} % of their deadlines on both sides; over all runs' ticks on time: plant "
-            f"{cell(pooled['plant_ticks_on_time_percent'], '{:.2f}')} %, controller "
-            f"{cell(pooled['controller_ticks_on_time_percent'], '{:.2f}')} %")
+            f"{summary['target_percent']:g} % of their deadlines on both sides; of the ticks of the "
+            f"{pooled['runs']} runs that finished, on time: plant "
+            f"{cell(pooled['plant_ticks_on_time_percent'], '{:.2f} %')} of {pooled['plant_ticks']}, controller "
+            f"{cell(pooled['controller_ticks_on_time_percent'], '{:.2f} %')} of {pooled['controller_ticks']}")
 
 
 def cmd_hil(args: argparse.Namespace) -> int:

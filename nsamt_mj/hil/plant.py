@@ -54,8 +54,7 @@ WARM_UP_MARGIN_S = 1e-3
 
 class _WarmUp:
     """The controller of the plant's warm-up: holds the initial commands until ``until_ns`` (perf_counter_ns), less
-    the longest tick so far (so that the last one ends before it; before the first, ``first_tick_ns``: a tick of the
-    run's pace fits its period, so the first runs only where a period is left).
+    the longest tick so far (so that the last one ends before it; before the first, ``first_tick_ns``).
 
     A run's first tick took 1.0-1.9 ms of work where the others take 0.4-0.7 (``--job track``, every run of a series
     missed its deadline at tick 0): the process has idled through the lead, and the loop's code, MuJoCo's and
@@ -320,8 +319,10 @@ def run_plant(job: HilJob, params: Params, plant: Plant, settings: LinkSettings,
             # A repeated hello: the start was not received yet; answer it again.
             if any(p.kind is Kind.HELLO for p in link.wait(min(0.01, left * 1e-9))):
                 link.send(Kind.START, 0, 0.0, (fingerprint, epoch - time.perf_counter_ns(), clock.period_ns, nticks))
+        # The first twin tick needs a period left (a tick of the run's pace fits one), at most half the warm-up's
+        # time: a slow pace's period is longer than the warm-up.
         warm = _WarmUp(epoch - round(WARM_UP_MARGIN_S * 1e9), plant.initial_drive_torque_n_m,
-                       first_tick_ns=clock.period_ns)
+                       first_tick_ns=min(clock.period_ns, round((WARM_UP_S - WARM_UP_MARGIN_S) * 1e9) // 2))
         twin.run(warm, plant.initial, plant.duration_s)
         bench._last_heard = time.perf_counter()
         meter = CpuMeter()

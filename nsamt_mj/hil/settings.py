@@ -15,8 +15,9 @@ PLANT_BUSY_WAIT_MAX_S = 2e-3
 """The plant's default busy-wait before each deadline at most [s]: the whole period of a 1 kHz run; a paced run's
 period (10-20 ms for a shift) sleeps the rest (a paced shift met 100 % of its deadlines either way)."""
 PLANT_REST_SHARE = 0.1
-"""The share of each period the plant sleeps at least after its tick's work, where it busy-waits the rest by default
-(:class:`LinkSettings`): its CPU stays below the kernel's real-time budget of 95 %."""
+"""The share of each period the plant sleeps at least after its tick's work with its default busy-wait
+(:class:`LinkSettings`), so that at 1 kHz, where that busy-wait is the whole period, its CPU stays below the kernel's
+real-time budget of 95 %."""
 ROLES = ("both", "plant", "controller")
 """Which side(s) a command runs: both (two spawned processes), or one of them (the other started separately)."""
 
