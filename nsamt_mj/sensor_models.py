@@ -103,15 +103,17 @@ class _TickNoise:
         self._k0 = 0
         self._values: np.ndarray | None = None
 
+    def _draw(self, k0: int, ticks: int) -> None:
+        self._k0 = k0
+        self._values = self._stream.draw(np.arange(k0, k0 + ticks)[:, None, None])
+
     def draw_ahead(self, ticks: int) -> None:
         """Draw the ticks 0 … ``ticks`` − 1 now, in one call (a run of known length then draws none)."""
-        self._k0 = 0
-        self._values = self._stream.draw(np.arange(ticks)[:, None, None])
+        self._draw(0, ticks)
 
     def at(self, k: int) -> np.ndarray:
         if self._values is None or not self._k0 <= k < self._k0 + len(self._values):
-            self._k0 = k
-            self._values = self._stream.draw(np.arange(k, k + self.block)[:, None, None])
+            self._draw(k, self.block)
         return self._values[k - self._k0]
 
 
