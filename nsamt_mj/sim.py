@@ -200,9 +200,9 @@ class ClosedLoop:
         self._observed_columns = [self.index.sensor[name].start
                                   for name in ("output_shaft_pos", "drive_motor_pos", "drive_motor_torque")]
         self._records: list | None = None
-        # Every simulation active, none gated: the common tick's masks, read-only.
-        self._everyone, self._all_ids, self._ungated = np.ones(nsim, bool), np.arange(nsim), np.zeros(nsim, bool)
-        for a in (self._everyone, self._all_ids, self._ungated):
+        # Every simulation active: the common tick's mask and ids, read-only.
+        self._everyone, self._all_ids = np.ones(nsim, bool), np.arange(nsim)
+        for a in (self._everyone, self._all_ids):
             a.setflags(write=False)
         # The controllers' sensors are joint positions and speeds (the state), the drive motor's torque (gain·act
         # for a plain filter actuator) and the shift motor's current (force/K of dcmotor, which integrates the
@@ -302,9 +302,7 @@ class ClosedLoop:
             everyone = len(ids) == self.nsim
             out = self._out if everyone else self._subset_out(len(ids))
             gate = self.contact_gate
-            if gate is None:
-                gated = self._ungated[:len(ids)]  # detection_off stays as run() set it: all False
-            else:
+            if gate is not None:  # (without a gate detection_off stays as run() set it: all False)
                 if everyone:
                     gated = gate.free(self._qpos, self._qvel, reach_s=period, qacc=gate_acc)
                     self._flags[:] = np.where(gated, self._detect_off, self._detect_on)

@@ -75,19 +75,33 @@ def _readings(edges: int) -> Readings:
                     one * 0.01, one * 0.25, one * 2.0)
 
 
+def _pack_readings(readings: Readings) -> tuple[tuple, int]:
+    """(payload, edges dropped) of simulation 0's readings for a READINGS packet, field by field: the reference
+    the plant's ``readings_body`` packs byte for byte."""
+    values = [float("nan") if getattr(readings, n) is None else float(getattr(readings, n)[0])
+              for n in protocol.READING_FIELDS]
+    width = readings.output_time_s.shape[1]
+    kept = min(width, protocol.MAX_EDGES)
+    dropped = int(np.count_nonzero(~np.isnan(readings.output_time_s[0, kept:])))
+    edges = np.full((len(protocol.EDGE_FIELDS), protocol.MAX_EDGES), np.nan)
+    for i, n in enumerate(protocol.EDGE_FIELDS):
+        edges[i, :kept] = getattr(readings, n)[0, :kept]
+    return (*values, kept, *edges.reshape(-1).tolist()), dropped
+
+
 def test_readings_cross_the_link_as_they_left_and_extra_edges_are_counted():
     r = _readings(3)
-    payload, dropped = protocol.pack_readings(r)
+    payload, dropped = _pack_readings(r)
     data = protocol.encode(protocol.Kind.READINGS, 250, r.time_s, payload)
     back = protocol.unpack_readings(r.time_s, protocol.decode(data, 0).payload)
     assert dropped == 0
     for f in dataclasses.fields(Readings):
         np.testing.assert_array_equal(getattr(back, f.name), getattr(r, f.name), err_msg=f.name)
-    _, dropped = protocol.pack_readings(_readings(protocol.MAX_EDGES + 2))
+    _, dropped = _pack_readings(_readings(protocol.MAX_EDGES + 2))
     assert dropped == 2
     # A late packet delivered with the next: the newest values, every edge once, in order.
     later = dataclasses.replace(_readings(1), motor_angle_rad=np.array([2.0]))
-    merged = protocol.merged_readings(0.251, [protocol.pack_readings(r)[0], protocol.pack_readings(later)[0]])
+    merged = protocol.merged_readings(0.251, [_pack_readings(r)[0], _pack_readings(later)[0]])
     assert merged.motor_angle_rad[0] == 2.0
     np.testing.assert_array_equal(merged.output_time_s[0], np.concatenate([r.output_time_s[0], later.output_time_s[0]]))
     stale = protocol.stale_readings(r, 0.251)
@@ -99,7 +113,7 @@ def test_the_plants_readings_body_is_the_packed_payload_byte_for_byte():
     single = dataclasses.replace(_readings(3), output_angle_rad=_readings(3).output_angle_rad.astype(np.float32))
     for r in (_readings(0), _readings(1), _readings(protocol.MAX_EDGES), _readings(protocol.MAX_EDGES + 3), no_current,
               single):
-        payload, dropped = protocol.pack_readings(r)
+        payload, dropped = _pack_readings(r)
         body, dropped_too = protocol.readings_body(r)
         assert dropped_too == dropped
         assert protocol.encode(protocol.Kind.READINGS, 9, r.time_s, body, sent_ns=1) == protocol.encode(
@@ -123,7 +137,7 @@ def test_unpacked_readings_are_the_reference_unpacking_exactly():
         # Varied values: every scalar different, negative zero and NaN among them.
         r = dataclasses.replace(r, motor_angle_rad=rng.normal(size=1), drive_torque_n_m=np.array([-0.0]),
                                 shift_shaft_angle_rad=rng.normal(size=1))
-        payload = protocol.decode(protocol.encode(protocol.Kind.READINGS, 3, r.time_s, protocol.pack_readings(r)[0]),
+        payload = protocol.decode(protocol.encode(protocol.Kind.READINGS, 3, r.time_s, _pack_readings(r)[0]),
                                   0).payload
         got, want = protocol.unpack_readings(r.time_s, payload), _unpack_readings_reference(r.time_s, payload)
         for f in dataclasses.fields(Readings):

@@ -174,23 +174,11 @@ def unpack_signals(mask: int, values: tuple[float, ...]) -> dict[str, np.ndarray
     return {name: np.array([values[i]]) for i, name in enumerate(SIGNALS) if mask >> i & 1}
 
 
-def pack_readings(readings: Readings) -> tuple[tuple, int]:
-    """(payload, edges dropped) of simulation 0's readings for a READINGS packet."""
-    values = [float("nan") if getattr(readings, n) is None else float(getattr(readings, n)[0])
-              for n in READING_FIELDS]
-    width = readings.output_time_s.shape[1]
-    kept = min(width, MAX_EDGES)
-    dropped = int(np.count_nonzero(~np.isnan(readings.output_time_s[0, kept:])))
-    edges = np.full((len(EDGE_FIELDS), MAX_EDGES), np.nan)
-    for i, n in enumerate(EDGE_FIELDS):
-        edges[i, :kept] = getattr(readings, n)[0, :kept]
-    return (*values, kept, *edges.reshape(-1).tolist()), dropped
-
-
 def readings_body(readings: Readings) -> tuple[bytes, int]:
-    """(body, edges dropped) of a READINGS packet: ``_READINGS.pack(*pack_readings(readings)[0])`` byte for byte
-    (tested), each edge column's kept slots as their little-endian float64 bytes followed by the packed NaN after them
-    (the plant sends one every tick)."""
+    """(body, edges dropped) of a READINGS packet: the packed payload of simulation 0's readings (its scalars, the
+    edges kept, then each edge column's :data:`MAX_EDGES` slots NaN-padded) byte for byte (tested), each edge
+    column's kept slots as their little-endian float64 bytes followed by the packed NaN after them (the plant sends
+    one every tick)."""
     angle, speed, times = _edge_columns(readings)
     kept = times.shape[1]
     dropped = 0
