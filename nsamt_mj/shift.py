@@ -298,7 +298,10 @@ def run_shift(params: Params, strategy: Strategy | str, initial_angle_rad: Seque
                       sensors=sensors)
     initial = shift_initial_state(params, direction, angles, model, output_speed_rad_per_s=output_speed_rad_per_s)
     seq = ShiftSequencer(controller_view(params), nsim, strategy, direction, law)
-    tcu = Tcu.after_driving(seq, initial.qvel[:, loop.index.qvel["output_shaft"]].copy())
+    # The TCU's prior is the shift speed the scenario drives at (what its sensors showed while driving), taken from
+    # the scenario, not from the plant's initial state (the same numbers: the state is built from it).
+    w_drive = params.driveline.output_speed_rad_per_s if output_speed_rad_per_s is None else output_speed_rad_per_s
+    tcu = Tcu.after_driving(seq, np.broadcast_to(np.asarray(w_drive, float), (nsim,)).copy())
     contact = ContactMetricsRecorder(loop, params, direction.target_ring,
                                      clash_threshold_n=params.shift.clash_force_threshold_n,
                                      engaged_m=seq.xi_engaged)
