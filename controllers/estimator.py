@@ -319,8 +319,8 @@ class DrivelineEstimator:
         """each filter's row among ``_p_rows``."""
         self.filters: KinematicFilter | None = None
         """both sides' filters in one batch (one array operation serves both): rows [0, nsim) the drive motor's,
-        [nsim, 2 nsim) the output shaft's. The motor's rows share one covariance, kept in row 0 (``p[1:nsim]``
-        mirror it; :class:`Estimate`'s ``motor_cov`` is a read-only view of it)."""
+        [nsim, 2 nsim) the output shaft's. The motor's rows share one covariance, kept in row 0 (``p[1:nsim]`` are
+        not kept up: nothing reads them; :class:`Estimate`'s ``motor_cov`` is a read-only view of row 0)."""
         # Torque timeline: demand d_k held from tick time t_k; reports of the delivered torque at their times.
         self._demand_t: list[float] = []
         self._demand: list[np.ndarray] = []
@@ -523,8 +523,6 @@ class DrivelineEstimator:
             else:
                 kf.x[rows], kf.t[rows] = x, t_new
             kf.p[p_rows] = p
-            if motor:
-                kf.p[1:n] = p[0]
 
     def _fit_lag(self, t_q: float, torque_q: np.ndarray) -> None:
         """Update the lag fit with the report (t_q, torque_q) after the previous one, under the demand sent
