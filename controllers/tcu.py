@@ -79,7 +79,9 @@ class Tcu:
         t = float(readings.time_s) + self.command_delay_s  # when this tick's commands act
         # The drive motor turns free (only the idlers on it) while the sleeve is in neutral: there its acceleration
         # shows the motor's real torque gain (the estimator fits it).
-        self.estimator.set_motor_free(self.sequencer.phase == SYNCHRONIZE_I)
+        ph = self.sequencer.phase
+        synchronizing = ph == SYNCHRONIZE_I
+        self.estimator.set_motor_free(synchronizing)
         self.estimator.step(readings)
         est = self.estimator.at(t)
         shift_read = readings.shift_shaft_angle_rad
@@ -100,10 +102,7 @@ class Tcu:
         # bang-bang torque faster than the filter follows, and the alignment's feedback handles it as before.
         # In gear the output's acceleration is the drive torque's and the driveline's doing, so until the sleeve is
         # in neutral the TCU plans with its calibrated nominal road load (``driveline.road_load_n_m``).
-        # Decided from the phase array itself, not from the phase machine's counts: those are recounted only when the
-        # sequencer steps, and a phase written directly (``PhaseMachine.recount``) would leave them stale here.
-        ph = self.sequencer.machine.phase
-        neutral = (ph == SYNCHRONIZE_I) | (ph == ENGAGE_I)
+        neutral = synchronizing | (ph == ENGAGE_I)
         if neutral.any():
             measured = -est.output[:, 2] * self.output_inertia_kg_m2 * np.sign(est.output[:, 1])
             self.sequencer.road_load_n_m = np.where(neutral, measured, self.params.driveline.road_load_n_m)
