@@ -32,3 +32,16 @@ def test_the_study_throughput_replay_retraces_the_closed_loop():
         assert 0 < r[f"t_{strategy}_closed_loop_rollout_share"] < 1
         assert 0 < r[f"t_{strategy}_gated_steps"] < 1
         assert r[f"t_{strategy}_physics_steps_per_shift"] > 1e4
+
+
+def test_hil_timing_settings_set_the_busy_waits_they_name():
+    from nsamt_mj.hil.clock import DEFAULT_SPIN_S
+
+    ht = load_experiment("hil_timing")
+    period = 1e-3  # the Fig. 14 case at a real-time factor of 1
+    rt, sleeps, both = (ht.link_settings(name, 10) for name in ("rt", "rt-plant-sleeps", "rt-both-spin"))
+    assert (rt.plant_busy_wait_s(period), rt.plant_rest_s(period), rt.spin_s) == (period, 0.1 * period, DEFAULT_SPIN_S)
+    assert (sleeps.plant_busy_wait_s(period), sleeps.plant_rest_s(period)) == (DEFAULT_SPIN_S, 0.0)
+    assert both.spin_s == period and both.plant_busy_wait_s(period) == period
+    assert ht.link_settings("normal", 10).rt_priority is None and ht.link_settings("rt-pin", 10).pin_cpus
+    assert set(ht.DEFAULT_SETTINGS) == {"normal", "rt", "rt-pin"}
